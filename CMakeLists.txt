@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(navbed VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Testbed for mobile-robot navigation in changing environments")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NAVBED_WERROR "Treat compiler warnings as errors" OFF)
+option(NAVBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NAVBED_BUILD_TESTS "Build the test suite" ON)
+option(NAVBED_BUILD_BENCH "Build the benchmarks in tools/bench" ON)
+
+# --- Dependencies: Debian 12 packages only (see README "Dependencies"). ---------------------
+find_package(PkgConfig REQUIRED)
+# Debian's BulletConfig.cmake has relative paths and names a library it does not ship, so
+# Bullet comes through pkg-config. The default 'bullet' module is single precision; never
+# define BT_USE_DOUBLE_PRECISION with it (src/sim checks sizeof(btScalar) at compile time).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+# OSMesa through pkg-config only: linking -lGL beside it turns every GL call into a no-op.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)  # 0.7: the target is plain 'yaml-cpp'
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+# --- Warnings and sanitizers for navbed's own targets. --------------------------------------
+add_library(navbed_options INTERFACE)
+target_compile_options(navbed_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${NAVBED_WERROR}>:-Werror>)
+# GCC 12 at -O2 reports -Wrestrict on ordinary std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(navbed_options INTERFACE -Wno-restrict)
+endif()
+if(NAVBED_SANITIZE)
+  target_compile_options(navbed_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(navbed_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# navbed_module(NAME SOURCES... DEPS targets...): one library per module of DESIGN.md. The
+# link graph is the layer graph: a module can only include what it links.
+function(navbed_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(navbed_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(navbed_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(navbed_${name} PUBLIC ${ARG_DEPS} PRIVATE navbed_options)
+  target_compile_definitions(navbed_${name} PRIVATE
+                             NAVBED_VERSION="${PROJECT_VERSION}")
+endfunction()
+
+add_subdirectory(src)
+if(NAVBED_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(NAVBED_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+  add_subdirectory(tools/bench)
+endif()

@@ -1,0 +1,17 @@
+navbed_module(core
+  SOURCES core/error.cpp core/file_io.cpp core/rng.cpp core/text.cpp
+  DEPS Eigen3::Eigen)
+navbed_module(map
+  SOURCES map/connectivity.cpp map/distance_field.cpp map/map_io.cpp map/moving_ai_scen.cpp
+          map/occupancy_grid.cpp map/yaml_document.cpp
+  DEPS navbed_core yaml-cpp)
+navbed_module(scenario
+  SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
+  DEPS navbed_map)
+navbed_module(sim
+  SOURCES sim/bullet_info.cpp
+  DEPS navbed_core PkgConfig::BULLET)
+
+add_executable(navbed cli/main.cpp cli/validate_command.cpp)
+target_link_libraries(navbed PRIVATE navbed_scenario navbed_sim CLI11::CLI11 navbed_options)
+target_compile_definitions(navbed PRIVATE NAVBED_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,67 @@
+// The navbed program: argument parsing for every subcommand (CLI11 is included in this file
+// only, since it costs seconds per translation unit), then a call into the subcommand's file.
+// Exit codes (DESIGN.md): 0 success, 1 a run whose outcome failed --require-arrival, 2 bad
+// input or usage, 3 an internal error (a bug: please report it with the command line).
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/validate_command.hpp"
+#include "core/check.hpp"
+#include "core/geometry.hpp"  // Eigen, for its version macros
+#include "core/error.hpp"
+#include "sim/bullet_info.hpp"
+
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr int kExitInternal = 3;
+
+std::string VersionText() {
+  return std::string("navbed ") + NAVBED_VERSION + " (" + navbed::sim::BulletVersionString() +
+         ", Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+         std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) + ")";
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"navbed: a testbed for mobile-robot navigation in changing environments.\n"
+               "Exit codes: 0 success, 1 outcome failed --require-arrival, 2 bad input, "
+               "3 internal error."};
+  app.set_version_flag("--version", VersionText());
+  app.require_subcommand(1);
+
+  navbed::cli::ValidateOptions validate;
+  CLI::App* validate_command =
+      app.add_subcommand("validate", "Check scenario, map and .scen files; print OK or every problem");
+  validate_command->add_option("files", validate.files, "Scenario .yaml, ROS map .yaml, .map or .scen")
+      ->required();
+  validate_command->add_option("--set", validate.overrides,
+                               "Override a scenario key, e.g. --set robot.radius_m=0.3");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : kExitUsage;
+  }
+  if (validate_command->parsed()) return navbed::cli::RunValidate(validate);
+  return kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const navbed::InputError& error) {
+    std::cerr << error.what() << "\n";
+    return kExitUsage;
+  } catch (const navbed::CheckError& error) {
+    std::cerr << "navbed: internal error: " << error.what() << "\n";
+    return kExitInternal;
+  } catch (const std::exception& error) {
+    std::cerr << "navbed: internal error: " << error.what() << "\n";
+    return kExitInternal;
+  }
+}

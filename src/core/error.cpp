@@ -1,0 +1,54 @@
+#include "core/error.hpp"
+
+#include <sstream>
+
+namespace navbed {
+namespace {
+
+std::string JoinLines(const std::vector<Problem>& problems) {
+  std::string text;
+  for (const Problem& problem : problems) {
+    if (!text.empty()) text += '\n';
+    text += problem.ToString();
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string SourceLocation::ToString() const {
+  std::ostringstream out;
+  out << file;
+  if (line > 0) {
+    out << ':' << line;
+    if (column > 0) out << ':' << column;
+  }
+  return out.str();
+}
+
+std::string Problem::ToString() const {
+  std::string text = where.ToString();
+  if (!field.empty()) {
+    text += ": " + field;
+    if (!value.empty()) text += " = " + value;
+  }
+  text += ": " + rule;
+  return text;
+}
+
+InputError::InputError(std::vector<Problem> problems)
+    : std::runtime_error(JoinLines(problems)), problems_(std::move(problems)) {}
+
+InputError::InputError(Problem problem) : InputError(std::vector<Problem>{std::move(problem)}) {}
+
+void ProblemList::Add(SourceLocation where, std::string field, std::string value,
+                      std::string rule) {
+  problems_.push_back(
+      Problem{std::move(where), std::move(field), std::move(value), std::move(rule)});
+}
+
+void ProblemList::ThrowIfAny() const {
+  if (!problems_.empty()) throw InputError(problems_);
+}
+
+}  // namespace navbed

@@ -1,0 +1,20 @@
+#pragma once
+/// Reading input files with the checks every loader needs: the file exists, is a regular
+/// file, is readable, and is not larger than a limit (checked before anything is allocated).
+
+#include <cstddef>
+#include <string>
+
+namespace navbed {
+
+/// Default limit for text inputs (scenarios, maps, .scen files): 256 MiB.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{256} << 20;
+
+/// Throws InputError naming `path` unless it exists and is a regular file.
+void CheckRegularFileOrThrow(const std::string& path);
+
+/// Returns the whole file as bytes. Throws InputError naming `path` when it is missing, is a
+/// directory or another non-regular file, cannot be read, or is larger than `max_bytes`.
+std::string ReadFileOrThrow(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
+
+}  // namespace navbed

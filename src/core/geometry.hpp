@@ -1,0 +1,49 @@
+#pragma once
+/// Planar geometry vocabulary shared by every module: points, poses, twists and grid cells.
+/// Frames follow REP-103 (x forward, y left, yaw counter-clockwise from +x); units are SI.
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+namespace navbed {
+
+/// A point or vector in the plane, metres unless a name says otherwise.
+using Vec2 = Eigen::Vector2d;
+
+/// A planar pose: position in metres and heading in radians (counter-clockwise from +x).
+struct Pose2 {
+  Vec2 p_m = Vec2::Zero();  ///< position, m
+  double yaw_rad = 0.0;     ///< heading, rad; not necessarily wrapped
+};
+
+/// A planar body twist of a differential-drive robot: forward speed and yaw rate.
+struct Twist2 {
+  double v_mps = 0.0;     ///< linear speed along the body x axis, m/s
+  double w_radps = 0.0;   ///< yaw rate, rad/s, counter-clockwise positive
+};
+
+/// A grid cell index: column i and row j, j counted from the bottom of the map (DESIGN.md).
+/// Grid indices are always integers; a cell's centre in metres comes from its grid.
+struct Cell {
+  int i = 0;  ///< column, 0 at the left edge
+  int j = 0;  ///< row, 0 at the bottom edge
+
+  friend bool operator==(Cell a, Cell b) { return a.i == b.i && a.j == b.j; }
+  friend bool operator!=(Cell a, Cell b) { return !(a == b); }
+  /// Lexicographic (j, then i) order, so sorted cells read like rows of the map.
+  friend bool operator<(Cell a, Cell b) { return a.j != b.j ? a.j < b.j : a.i < b.i; }
+};
+
+}  // namespace navbed
+
+template <>
+struct std::hash<navbed::Cell> {
+  std::size_t operator()(navbed::Cell c) const noexcept {
+    return std::hash<std::uint64_t>{}((static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i))
+                                       << 32) |
+                                      static_cast<std::uint32_t>(c.j));
+  }
+};

@@ -1,0 +1,144 @@
+#include "map/distance_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/check.hpp"
+
+namespace navbed::map {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One 1-D pass. Input f[q], q in [0, n): the squared distance (in half cells, squared) already
+// known for cell q along the other axis, +inf for none. Output out[p] = min_q f[q] + phi(p - q),
+// in the same units, where phi is the squared distance from p's centre to q's closed interval.
+// In half-cell units cell q spans [2q, 2q + 2] with centre 2q + 1, so the minimum is attained
+// at one of the lattice sites k = 0 .. 2n (edges even, centres odd) and the problem is the
+// classic lower envelope of parabolas (x - k)^2 + g[k] evaluated at x = 2p + 1.
+class LineTransform {
+ public:
+  explicit LineTransform(int max_n)
+      : site_value_(2 * max_n + 1), roots_(2 * max_n + 1), bounds_(2 * max_n + 2) {}
+
+  void Run(const double* f, std::ptrdiff_t stride, int n, bool closed_ends, double* out,
+           std::ptrdiff_t out_stride) {
+    const int sites = 2 * n + 1;
+    for (int k = 0; k < sites; ++k) site_value_[k] = kInf;
+    for (int q = 0; q < n; ++q) {
+      const double value = f[q * stride];
+      // The closed interval of cell q holds its left edge, centre and right edge.
+      site_value_[2 * q] = std::min(site_value_[2 * q], value);
+      site_value_[2 * q + 1] = value;
+      site_value_[2 * q + 2] = std::min(site_value_[2 * q + 2], value);
+    }
+    if (closed_ends) {
+      site_value_[0] = 0.0;          // the outside cell at -1 touches the left edge
+      site_value_[sites - 1] = 0.0;  // and the one at n the right edge
+    }
+    int count = 0;  // parabolas in the envelope
+    for (int k = 0; k < sites; ++k) {
+      if (site_value_[k] == kInf) continue;
+      const double value = site_value_[k] + double(k) * k;
+      double s = -kInf;
+      while (count > 0) {
+        const int r = roots_[count - 1];
+        s = (value - (site_value_[r] + double(r) * r)) / (2.0 * (k - r));
+        if (s > bounds_[count - 1]) break;
+        --count;
+      }
+      if (count == 0) s = -kInf;
+      roots_[count] = k;
+      bounds_[count] = s;
+      ++count;
+    }
+    if (count == 0) {
+      for (int p = 0; p < n; ++p) out[p * out_stride] = kInf;
+      return;
+    }
+    int segment = 0;
+    for (int p = 0; p < n; ++p) {
+      const double x = 2.0 * p + 1.0;
+      while (segment + 1 < count && bounds_[segment + 1] < x) ++segment;
+      const int r = roots_[segment];
+      out[p * out_stride] = (x - r) * (x - r) + site_value_[r];
+    }
+  }
+
+ private:
+  std::vector<double> site_value_;
+  std::vector<int> roots_;
+  std::vector<double> bounds_;
+};
+
+}  // namespace
+
+DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options)
+    : width_(grid.width()), height_(grid.height()) {
+  const std::size_t cells = grid.cell_count();
+  std::vector<double> column_pass(cells);
+  for (std::size_t index = 0; index < cells; ++index) {
+    column_pass[index] = grid.cells()[index] ? 0.0 : kInf;
+  }
+  LineTransform transform(std::max(width_, height_));
+  std::vector<double> squared(cells);
+  // Along each column (j varies, stride = width), then along each row.
+  for (int i = 0; i < width_; ++i) {
+    transform.Run(column_pass.data() + i, width_, height_, options.outside_is_blocked,
+                  squared.data() + i, width_);
+  }
+  column_pass.swap(squared);
+  for (int j = 0; j < height_; ++j) {
+    const std::size_t row = static_cast<std::size_t>(j) * width_;
+    transform.Run(column_pass.data() + row, 1, width_, options.outside_is_blocked,
+                  squared.data() + row, 1);
+  }
+  // squared is in half cells squared: distance = res * sqrt(squared) / 2.
+  const double scale = 0.5 * grid.resolution_m();
+  for (double& value : squared) value = scale * std::sqrt(value);
+  distances_m_ = std::move(squared);
+}
+
+double DistanceField::Distance(Cell c) const {
+  NAVBED_CHECK(c.i >= 0 && c.j >= 0 && c.i < width_ && c.j < height_, c.i, c.j, width_, height_);
+  return distances_m_[static_cast<std::size_t>(c.j) * width_ + c.i];
+}
+
+double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_radius_m) {
+  NAVBED_CHECK(p_m.allFinite() && std::isfinite(search_radius_m) && search_radius_m >= 0.0,
+               p_m.x(), p_m.y(), search_radius_m);
+  const double res = grid.resolution_m();
+  const Vec2 local = (p_m - grid.origin_m()) / res;  // in cells
+  const int reach = static_cast<int>(std::ceil(search_radius_m / res)) + 1;
+  const int ci = static_cast<int>(std::floor(local.x()));
+  const int cj = static_cast<int>(std::floor(local.y()));
+  double best = search_radius_m;
+  // Cells outside the grid count as blocked, so the window may extend past the border.
+  for (int j = cj - reach; j <= cj + reach; ++j) {
+    for (int i = ci - reach; i <= ci + reach; ++i) {
+      if (!grid.IsBlocked(Cell{i, j})) continue;
+      const double dx = std::max({i - local.x(), local.x() - (i + 1), 0.0});
+      const double dy = std::max({j - local.y(), local.y() - (j + 1), 0.0});
+      best = std::min(best, res * std::hypot(dx, dy));
+    }
+  }
+  return best;
+}
+
+OccupancyGrid Inflate(const OccupancyGrid& grid, const DistanceField& field, double radius_m) {
+  NAVBED_CHECK(field.width() == grid.width() && field.height() == grid.height(), field.width(),
+               grid.width(), field.height(), grid.height());
+  NAVBED_CHECK(std::isfinite(radius_m) && radius_m >= 0.0, radius_m);
+  OccupancyGrid inflated = grid;
+  for (std::size_t index = 0; index < grid.cell_count(); ++index) {
+    if (field.distances_m()[index] < radius_m) inflated.SetBlocked(grid.CellAt(index), true);
+  }
+  return inflated;
+}
+
+OccupancyGrid Inflate(const OccupancyGrid& grid, double radius_m) {
+  return Inflate(grid, DistanceField(grid), radius_m);
+}
+
+}  // namespace navbed::map

@@ -1,0 +1,385 @@
+#include "map/map_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/file_io.hpp"
+#include "core/text.hpp"
+#include "map/yaml_document.hpp"
+
+namespace navbed::map {
+namespace {
+
+SourceLocation At(const std::string& path, int line, int column = 0) {
+  return SourceLocation{path, line, column};
+}
+
+std::string Quote(std::string_view text) { return "'" + QuoteForMessage(text) + "'"; }
+
+std::string DescribeChar(char c) {
+  return Quote(std::string_view(&c, 1));
+}
+
+}  // namespace
+
+OccupancyGrid ParseRows(const std::vector<TextRow>& rows, double resolution_m) {
+  const SourceLocation first = rows.empty() ? SourceLocation{} : rows.front().where;
+  if (rows.empty()) throw InputError(Problem{first, "map.rows", "", "must have at least one row"});
+  const std::int64_t width = static_cast<std::int64_t>(rows.front().text.size());
+  CheckGridSizeOrThrow(width, static_cast<std::int64_t>(rows.size()), first, "map.rows");
+  ProblemList problems;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (static_cast<std::int64_t>(rows[r].text.size()) != width) {
+      problems.Add(rows[r].where, "map.rows", Quote(rows[r].text),
+                   "row " + std::to_string(r + 1) + " has " +
+                       std::to_string(rows[r].text.size()) + " cells, the first row has " +
+                       std::to_string(width));
+    }
+  }
+  problems.ThrowIfAny();
+  OccupancyGrid grid(static_cast<int>(width), static_cast<int>(rows.size()), resolution_m);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const int j = static_cast<int>(rows.size() - 1 - r);
+    for (int i = 0; i < width; ++i) {
+      const char c = rows[r].text[static_cast<std::size_t>(i)];
+      if (c == '#' || c == '@') {
+        grid.SetBlocked(Cell{i, j}, true);
+      } else if (c != '.') {
+        SourceLocation where = rows[r].where;
+        where.column += i;
+        problems.Add(where, "map.rows", DescribeChar(c),
+                     "a cell must be '.' (free), '#' or '@' (blocked)");
+      }
+    }
+  }
+  problems.ThrowIfAny();
+  return grid;
+}
+
+OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
+                               double resolution_m) {
+  if (const auto offset = FindBinaryByte(text)) {
+    throw InputError(Problem{At(path, 0), "", "",
+                             "is not a text file (binary data at byte " +
+                                 std::to_string(*offset) + ")"});
+  }
+  const std::vector<std::string_view> lines = SplitLines(text);
+  if (lines.empty()) throw InputError(Problem{At(path, 0), "", "", "file is empty"});
+  auto header = [&](std::size_t index) -> std::vector<std::string_view> {
+    return index < lines.size() ? SplitWhitespace(lines[index]) : std::vector<std::string_view>{};
+  };
+  const std::vector<std::string_view> type = header(0);
+  if (type.size() != 2 || type[0] != "type" || type[1] != "octile") {
+    throw InputError(Problem{At(path, 1, 1), "header", Quote(lines[0]),
+                             "a Moving AI map must start with 'type octile'"});
+  }
+  std::int64_t height = -1, width = -1;
+  for (std::size_t index = 1; index <= 2; ++index) {
+    const std::vector<std::string_view> field = header(index);
+    const int line = static_cast<int>(index) + 1;
+    const std::string shown = index < lines.size() ? Quote(lines[index]) : "end of file";
+    if (field.size() != 2 || (field[0] != "height" && field[0] != "width")) {
+      throw InputError(Problem{At(path, line, 1), "header", shown,
+                               "expected 'height H' and 'width W' after 'type octile'"});
+    }
+    const auto value = ParseInt(field[1]);
+    if (!value || *value < 0) {
+      throw InputError(Problem{At(path, line, 1), std::string(field[0]), Quote(field[1]),
+                               "must be a non-negative integer"});
+    }
+    std::int64_t& target = field[0] == "height" ? height : width;
+    if (target != -1) {
+      throw InputError(Problem{At(path, line, 1), std::string(field[0]), "", "given twice"});
+    }
+    target = *value;
+  }
+  const std::vector<std::string_view> map_word = header(3);
+  if (map_word.size() != 1 || map_word[0] != "map") {
+    throw InputError(Problem{At(path, 4, 1), "header",
+                             lines.size() > 3 ? Quote(lines[3]) : "end of file",
+                             "expected the line 'map' before the rows"});
+  }
+  CheckGridSizeOrThrow(width, height, At(path, 2), "height x width");
+  constexpr std::size_t kFirstRow = 4;
+  const std::size_t rows_present = lines.size() - kFirstRow;
+  if (rows_present < static_cast<std::size_t>(height)) {
+    throw InputError(Problem{At(path, static_cast<int>(lines.size())), "rows",
+                             std::to_string(rows_present),
+                             "the header says height " + std::to_string(height)});
+  }
+  for (std::size_t index = kFirstRow + height; index < lines.size(); ++index) {
+    if (!SplitWhitespace(lines[index]).empty()) {
+      throw InputError(Problem{At(path, static_cast<int>(index) + 1, 1), "rows",
+                               Quote(lines[index]),
+                               "more rows than the header's height " + std::to_string(height)});
+    }
+  }
+  OccupancyGrid grid(static_cast<int>(width), static_cast<int>(height), resolution_m);
+  ProblemList problems;
+  for (std::int64_t y = 0; y < height && problems.size() < 20; ++y) {
+    const std::string_view row = lines[kFirstRow + y];
+    const int line = static_cast<int>(kFirstRow + y) + 1;
+    if (static_cast<std::int64_t>(row.size()) != width) {
+      problems.Add(At(path, line, 1), "row", std::to_string(row.size()) + " characters",
+                   "every row must have the header's width " + std::to_string(width));
+      continue;
+    }
+    for (std::int64_t x = 0; x < width; ++x) {
+      const char c = row[static_cast<std::size_t>(x)];
+      switch (c) {
+        case '.': case 'G': case 'S':
+          break;
+        case '@': case 'O': case 'T': case 'W':
+          grid.SetBlocked(CellFromMovingAi(static_cast<int>(x), static_cast<int>(y),
+                                           static_cast<int>(height)),
+                          true);
+          break;
+        default:
+          problems.Add(At(path, line, static_cast<int>(x) + 1), "cell", DescribeChar(c),
+                       "must be one of . G S (free) or @ O T W (blocked)");
+      }
+    }
+  }
+  problems.ThrowIfAny();
+  return grid;
+}
+
+OccupancyGrid LoadMovingAiMap(const std::string& path, double resolution_m) {
+  return ParseMovingAiMap(ReadFileOrThrow(path), path, resolution_m);
+}
+
+PgmImage ParsePgm(std::string_view bytes, const std::string& path) {
+  const SourceLocation whole = At(path, 0);
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+    throw InputError(Problem{whole, "magic", Quote(bytes.substr(0, 2)),
+                             "a PGM image must start with P5 (binary) or P2 (text)"});
+  }
+  const bool binary = bytes[1] == '5';
+  std::size_t pos = 2;
+  int line = 1;
+  // Header: width, height, maxval, each separated by whitespace and '#' comments.
+  auto next_token = [&](const char* name) -> std::int64_t {
+    while (pos < bytes.size()) {
+      if (bytes[pos] == '#') {
+        while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
+      } else if (std::isspace(static_cast<unsigned char>(bytes[pos]))) {
+        if (bytes[pos] == '\n') ++line;
+        ++pos;
+      } else {
+        break;
+      }
+    }
+    const std::size_t start = pos;
+    while (pos < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[pos])) &&
+           bytes[pos] != '#') {
+      ++pos;
+    }
+    const std::string_view token = bytes.substr(start, pos - start);
+    const auto value = ParseInt(token);
+    if (!value || *value < 0) {
+      throw InputError(Problem{At(path, line), name,
+                               token.empty() ? "end of file" : Quote(token),
+                               "must be a non-negative integer in the PGM header"});
+    }
+    return *value;
+  };
+  const std::int64_t width = next_token("width");
+  const std::int64_t height = next_token("height");
+  const std::int64_t max_value = next_token("maxval");
+  CheckGridSizeOrThrow(width, height, At(path, line), "width x height");
+  if (max_value < 1 || max_value > 65535) {
+    throw InputError(Problem{At(path, line), "maxval", std::to_string(max_value),
+                             "must be in 1..65535"});
+  }
+  PgmImage image;
+  image.width = static_cast<int>(width);
+  image.height = static_cast<int>(height);
+  image.max_value = static_cast<int>(max_value);
+  const std::size_t count = static_cast<std::size_t>(width * height);
+  if (binary) {
+    // Exactly one whitespace byte separates maxval from the raster.
+    if (pos >= bytes.size()) {
+      throw InputError(Problem{whole, "data", "0 bytes",
+                               "the header says " + std::to_string(width) + "x" +
+                                   std::to_string(height) + " pixels"});
+    }
+    ++pos;
+    const std::size_t bytes_per_pixel = max_value > 255 ? 2 : 1;
+    const std::size_t needed = count * bytes_per_pixel;
+    if (bytes.size() - pos < needed) {
+      throw InputError(Problem{whole, "data", std::to_string(bytes.size() - pos) + " bytes",
+                               "the header says " + std::to_string(width) + "x" +
+                                   std::to_string(height) + " pixels, " +
+                                   std::to_string(needed) + " bytes"});
+    }
+    image.pixels.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto hi = static_cast<unsigned char>(bytes[pos + k * bytes_per_pixel]);
+      image.pixels[k] = bytes_per_pixel == 1
+                            ? hi
+                            : static_cast<std::uint16_t>(
+                                  (hi << 8) |
+                                  static_cast<unsigned char>(bytes[pos + k * 2 + 1]));
+      if (image.pixels[k] > max_value) {
+        throw InputError(Problem{whole, "pixel " + std::to_string(k),
+                                 std::to_string(image.pixels[k]),
+                                 "exceeds maxval " + std::to_string(max_value)});
+      }
+    }
+  } else {
+    image.pixels.reserve(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::int64_t value = next_token("pixel");
+      if (value > max_value) {
+        throw InputError(Problem{At(path, line), "pixel " + std::to_string(k),
+                                 std::to_string(value),
+                                 "exceeds maxval " + std::to_string(max_value)});
+      }
+      image.pixels.push_back(static_cast<std::uint16_t>(value));
+    }
+  }
+  return image;
+}
+
+namespace {
+
+struct RosMapSpec {
+  std::string image;
+  double resolution_m = 0.0;
+  Vec2 origin_m = Vec2::Zero();
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+};
+
+std::optional<double> ReadRosNumber(const YamlDocument& document, const YAML::Node& node,
+                                    const std::string& field, ProblemList& problems) {
+  const auto value = node.IsScalar() ? ParseDouble(node.Scalar()) : std::optional<double>{};
+  if (!value) {
+    problems.Add(Locate(document.path, node), field, DescribeValue(node), "must be a number");
+    return std::nullopt;
+  }
+  if (!std::isfinite(*value)) {
+    problems.Add(Locate(document.path, node), field, DescribeValue(node), "must be finite");
+    return std::nullopt;
+  }
+  return value;
+}
+
+RosMapSpec ReadRosMapSpec(const YamlDocument& document) {
+  RosMapSpec spec;
+  ProblemList problems;
+  bool has_image = false, has_resolution = false, has_origin = false;
+  const std::string& path = document.path;
+  for (const auto& entry : document.root) {
+    const std::string key = entry.first.Scalar();
+    const YAML::Node& value = entry.second;
+    if (key == "image") {
+      has_image = true;
+      if (!value.IsScalar() || value.Scalar().empty()) {
+        problems.Add(Locate(path, value), key, DescribeValue(value), "must be a file name");
+      } else {
+        spec.image = value.Scalar();
+      }
+    } else if (key == "resolution") {
+      has_resolution = true;
+      const auto resolution = ReadRosNumber(document, value, key, problems);
+      if (resolution && *resolution <= 0.0) {
+        problems.Add(Locate(path, value), key, DescribeValue(value), "must be > 0");
+      }
+      spec.resolution_m = resolution.value_or(1.0);
+    } else if (key == "origin") {
+      has_origin = true;
+      if (!value.IsSequence() || value.size() != 3) {
+        problems.Add(Locate(path, value), key, DescribeValue(value), "must be [x, y, yaw]");
+        continue;
+      }
+      spec.origin_m.x() = ReadRosNumber(document, value[0], "origin[0]", problems).value_or(0.0);
+      spec.origin_m.y() = ReadRosNumber(document, value[1], "origin[1]", problems).value_or(0.0);
+      const auto yaw = ReadRosNumber(document, value[2], "origin[2]", problems);
+      if (yaw && *yaw != 0.0) {
+        problems.Add(Locate(path, value[2]), "origin[2]", DescribeValue(value[2]),
+                     "must be 0: rotated maps are not supported");
+      }
+    } else if (key == "negate") {
+      const std::string text = value.IsScalar() ? value.Scalar() : "";
+      if (text == "0" || text == "false") {
+        spec.negate = false;
+      } else if (text == "1" || text == "true") {
+        spec.negate = true;
+      } else {
+        problems.Add(Locate(path, value), key, DescribeValue(value), "must be 0 or 1");
+      }
+    } else if (key == "occupied_thresh" || key == "free_thresh") {
+      const auto threshold = ReadRosNumber(document, value, key, problems);
+      if (!threshold) continue;
+      (key == "occupied_thresh" ? spec.occupied_thresh : spec.free_thresh) = *threshold;
+      if (*threshold < 0.0 || *threshold > 1.0) {
+        problems.Add(Locate(path, value), key, DescribeValue(value), "must be in [0, 1]");
+      }
+    } else if (key == "mode") {
+      const std::string text = value.IsScalar() ? value.Scalar() : "";
+      if (text != "trinary" && text != "scale") {
+        problems.Add(Locate(path, value), key, DescribeValue(value),
+                     "must be trinary or scale (raw is not supported)");
+      }
+    } else {
+      problems.Add(Locate(path, entry.first), key, "",
+                   "unknown key (expected image, resolution, origin, negate, occupied_thresh, "
+                   "free_thresh, mode)");
+    }
+  }
+  const SourceLocation whole{path, 0, 0};
+  if (!has_image) problems.Add(whole, "image", "", "is required");
+  if (!has_resolution) problems.Add(whole, "resolution", "", "is required");
+  if (!has_origin) problems.Add(whole, "origin", "", "is required");
+  if (problems.empty() && spec.free_thresh >= spec.occupied_thresh) {
+    problems.Add(whole, "free_thresh", std::to_string(spec.free_thresh),
+                 "must be below occupied_thresh " + std::to_string(spec.occupied_thresh));
+  }
+  problems.ThrowIfAny();
+  return spec;
+}
+
+}  // namespace
+
+OccupancyGrid LoadRosMap(const std::string& yaml_path, const RosMapOptions& options) {
+  const YamlDocument document = LoadYamlFile(yaml_path);
+  const RosMapSpec spec = ReadRosMapSpec(document);
+  namespace fs = std::filesystem;
+  const fs::path image_path = fs::path(yaml_path).parent_path() / spec.image;
+  const std::string extension = image_path.extension().string();
+  if (extension != ".pgm" && extension != ".PGM") {
+    throw InputError(Problem{Locate(yaml_path, document.root["image"]), "image", spec.image,
+                             "only PGM images (P5 or P2) are supported"});
+  }
+  const std::string image_file = image_path.string();
+  const PgmImage image = ParsePgm(ReadFileOrThrow(image_file), image_file);
+  OccupancyGrid grid(image.width, image.height, spec.resolution_m, spec.origin_m);
+  const double max_value = image.max_value;
+  for (int row = 0; row < image.height; ++row) {
+    const int j = image.height - 1 - row;
+    for (int i = 0; i < image.width; ++i) {
+      const double v = image.pixels[static_cast<std::size_t>(row) * image.width + i];
+      const double occupancy = spec.negate ? v / max_value : (max_value - v) / max_value;
+      bool blocked = options.unknown_is_blocked;
+      if (occupancy >= spec.occupied_thresh) {
+        blocked = true;
+      } else if (occupancy <= spec.free_thresh) {
+        blocked = false;
+      }
+      if (blocked) grid.SetBlocked(Cell{i, j}, true);
+    }
+  }
+  return grid;
+}
+
+OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".map") return LoadMovingAiMap(path, options.resolution_m);
+  if (extension == ".yaml" || extension == ".yml") return LoadRosMap(path, options.ros);
+  throw InputError(Problem{SourceLocation{path, 0, 0}, "", "",
+                           "unknown map format: expected a Moving AI .map or a ROS .yaml"});
+}
+
+}  // namespace navbed::map

@@ -1,0 +1,58 @@
+#include "map/occupancy_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/check.hpp"
+
+namespace navbed::map {
+
+void CheckGridSizeOrThrow(std::int64_t width, std::int64_t height, const SourceLocation& where,
+                          const std::string& field) {
+  const std::string value = std::to_string(width) + "x" + std::to_string(height);
+  if (width < 1 || height < 1) {
+    throw InputError(Problem{where, field, value, "width and height must be at least 1"});
+  }
+  if (width > kMaxGridSide || height > kMaxGridSide) {
+    throw InputError(Problem{where, field, value,
+                             "width and height must be at most " + std::to_string(kMaxGridSide)});
+  }
+  if (width * height > kMaxGridCells) {
+    throw InputError(Problem{where, field, value,
+                             "must have at most " + std::to_string(kMaxGridCells) + " cells"});
+  }
+}
+
+OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, Vec2 origin_m)
+    : width_(width), height_(height), resolution_m_(resolution_m), origin_m_(origin_m) {
+  NAVBED_CHECK(width >= 1 && height >= 1 && width <= kMaxGridSide && height <= kMaxGridSide &&
+                   std::int64_t{width} * height <= kMaxGridCells,
+               width, height);
+  NAVBED_CHECK(std::isfinite(resolution_m) && resolution_m > 0.0, resolution_m);
+  NAVBED_CHECK(origin_m.allFinite(), origin_m.x(), origin_m.y());
+  cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+}
+
+void OccupancyGrid::SetBlocked(Cell c, bool blocked) {
+  NAVBED_CHECK(InBounds(c), c.i, c.j, width_, height_);
+  cells_[Index(c)] = blocked ? 1 : 0;
+}
+
+Vec2 OccupancyGrid::CellCenter(Cell c) const {
+  return origin_m_ + Vec2((c.i + 0.5) * resolution_m_, (c.j + 0.5) * resolution_m_);
+}
+
+std::optional<Cell> OccupancyGrid::CellContaining(const Vec2& p_m) const {
+  const Vec2 local = (p_m - origin_m_) / resolution_m_;
+  if (!local.allFinite()) return std::nullopt;
+  const double fi = std::floor(local.x());
+  const double fj = std::floor(local.y());
+  if (fi < 0.0 || fj < 0.0 || fi >= width_ || fj >= height_) return std::nullopt;
+  return Cell{static_cast<int>(fi), static_cast<int>(fj)};
+}
+
+std::size_t OccupancyGrid::BlockedCount() const {
+  return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
+}
+
+}  // namespace navbed::map

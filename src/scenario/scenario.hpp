@@ -1,0 +1,232 @@
+#pragma once
+/// The scenario file as plain structs (DESIGN.md, "Scenario file"). Every default lives in a
+/// member initialiser here and nowhere else; each struct's Visit() lists its keys once, for
+/// the reader (scenario_io.hpp), validation and `--set key.path=value` overrides. Lengths in
+/// metres, angles in radians, rates in hertz, unless a key says otherwise.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "map/occupancy_grid.hpp"
+#include "scenario/field_rules.hpp"
+
+namespace navbed::scenario {
+
+/// Where the known map comes from: inline `rows` or a `file`, exactly one of them.
+struct MapSpec {
+  /// Cell size for inline rows and Moving AI maps, m. A ROS map's own .yaml sets its size.
+  double resolution_m = 1.0;
+  /// Inline rows, '.' free and '#' or '@' blocked, the first line the top row.
+  std::string rows;
+  /// A Moving AI .map or ROS map_server .yaml, relative to the scenario file.
+  std::string file;
+  /// ROS maps: whether unknown pixels count as blocked (safe default) or free.
+  bool unknown_is_blocked = true;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("resolution_m", resolution_m, NumberRule::Positive());
+    v("rows", rows, ChoiceRule{});
+    v("file", file, ChoiceRule{});
+    v("unknown_is_blocked", unknown_is_blocked);
+  }
+};
+
+/// The robot's initial pose in the world frame.
+struct StartSpec {
+  double x_m = 0.0;     ///< required
+  double y_m = 0.0;     ///< required
+  double yaw_rad = 0.0; ///< heading, counter-clockwise from +x
+
+  template <typename V>
+  void Visit(V& v) {
+    v("x_m", x_m, NumberRule::Any().Required());
+    v("y_m", y_m, NumberRule::Any().Required());
+    v("yaw_rad", yaw_rad, NumberRule::Between(-100.0, 100.0));
+  }
+};
+
+/// The goal point and how close the robot's centre must come to it.
+struct GoalSpec {
+  double x_m = 0.0;          ///< required
+  double y_m = 0.0;          ///< required
+  double tolerance_m = 0.3;  ///< arrival radius around the goal point, > 0
+
+  template <typename V>
+  void Visit(V& v) {
+    v("x_m", x_m, NumberRule::Any().Required());
+    v("y_m", y_m, NumberRule::Any().Required());
+    v("tolerance_m", tolerance_m, NumberRule::Positive());
+  }
+};
+
+/// A differential-drive robot with a circular footprint. These are the limits the planner
+/// assumes; the simulated motors' real limits are a separate setting (issue "Physics world").
+struct RobotConfig {
+  double radius_m = 0.2;              ///< footprint radius, (0, 10]
+  double max_speed_mps = 1.0;         ///< forward speed limit, > 0
+  double max_yaw_rate_radps = 2.0;    ///< yaw rate limit, > 0
+  double max_accel_mps2 = 1.0;        ///< linear acceleration limit, > 0
+  double max_yaw_accel_radps2 = 3.0;  ///< angular acceleration limit, > 0
+  double wheel_radius_m = 0.05;       ///< > 0
+  double wheel_base_m = 0.3;          ///< distance between the wheels, > 0
+
+  template <typename V>
+  void Visit(V& v) {
+    v("radius_m", radius_m, NumberRule{0.0, 10.0, true});
+    v("max_speed_mps", max_speed_mps, NumberRule::Positive());
+    v("max_yaw_rate_radps", max_yaw_rate_radps, NumberRule::Positive());
+    v("max_accel_mps2", max_accel_mps2, NumberRule::Positive());
+    v("max_yaw_accel_radps2", max_yaw_accel_radps2, NumberRule::Positive());
+    v("wheel_radius_m", wheel_radius_m, NumberRule::Positive());
+    v("wheel_base_m", wheel_base_m, NumberRule::Positive());
+  }
+};
+
+/// A planar lidar on the robot.
+struct LidarConfig {
+  int beams = 360;            ///< beams over the field of view, 1..100000
+  double range_m = 6.0;       ///< maximum range, > 0
+  double rate_hz = 10.0;      ///< scans per second; physics_hz must be a multiple of it
+  double noise_std_m = 0.0;   ///< Gaussian range noise, >= 0
+
+  template <typename V>
+  void Visit(V& v) {
+    v("beams", beams, NumberRule::Between(1, 100000));
+    v("range_m", range_m, NumberRule::Positive());
+    v("rate_hz", rate_hz, NumberRule::Positive());
+    v("noise_std_m", noise_std_m, NumberRule::NonNegative());
+  }
+};
+
+/// The paper's DWA evaluation weights, G = a*heading + b*velocity + s*path + d*clearance
+/// (its equation 5 with the section 4.2 values). Each >= 0, their sum > 0.
+struct DwaWeights {
+  double heading = 0.3;
+  double velocity = 0.2;
+  double path = 0.3;
+  double clearance = 0.2;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("heading", heading, NumberRule::NonNegative());
+    v("velocity", velocity, NumberRule::NonNegative());
+    v("path", path, NumberRule::NonNegative());
+    v("clearance", clearance, NumberRule::NonNegative());
+  }
+};
+
+struct PlannerConfig {
+  /// Global planner by name (DESIGN.md "Planner names"); none gives pure DWA to the goal.
+  std::string global = "improved";
+  std::string local = "dwa";
+  DwaWeights dwa;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("global", global, ChoiceRule{"bfs", "dijkstra", "astar", "improved", "theta", "jps", "none"});
+    v("local", local, ChoiceRule{"dwa"});
+    v("dwa", dwa);
+  }
+};
+
+/// Static obstacles the global planner does not know about and the lidar must find.
+struct UnknownObstaclesSpec {
+  /// That many cells on the first global path, drawn from the episode seed.
+  int random_on_path = 0;
+  /// Fixed cells [i, j], j counted from the bottom; each must be free on the known map.
+  std::vector<Cell> cells;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("random_on_path", random_on_path, NumberRule::Between(0, 10000));
+    v("cells", cells);
+  }
+};
+
+/// How a dynamic obstacle moves. Only `waypoints` is read so far; linear, random_walk and
+/// appear arrive with the physics world.
+struct MotionSpec {
+  std::string type = "waypoints";
+  /// Waypoints in the world frame, m; the obstacle starts at the first.
+  std::vector<Vec2> points_m;
+  double speed_mps = 0.5;  ///< > 0
+  std::string loop = "pingpong";
+
+  template <typename V>
+  void Visit(V& v) {
+    v("type", type, ChoiceRule{"waypoints"});
+    v("points_m", points_m);
+    v("speed_mps", speed_mps, NumberRule::Positive());
+    v("loop", loop, ChoiceRule{"cycle", "pingpong", "once"});
+  }
+};
+
+struct DynamicObstacleSpec {
+  std::string shape = "cylinder";
+  double radius_m = 0.3;  ///< cylinder radius, or half the side of a square box, > 0
+  MotionSpec motion;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("shape", shape, ChoiceRule{"cylinder", "box"});
+    v("radius_m", radius_m, NumberRule::Positive());
+    v("motion", motion);
+  }
+};
+
+/// Rates and limits of the episode loop, all on simulated time.
+struct SimConfig {
+  double physics_hz = 240.0;  ///< fixed physics step rate; a multiple of control_hz and rate_hz
+  double control_hz = 10.0;   ///< control cycles per second, > 0
+  double time_limit_s = 120.0;  ///< episode ends with timeout after this, > 0
+
+  template <typename V>
+  void Visit(V& v) {
+    v("physics_hz", physics_hz, NumberRule{1.0, 100000.0});
+    v("control_hz", control_hz, NumberRule::Positive());
+    v("time_limit_s", time_limit_s, NumberRule{0.0, 1e6, true});
+  }
+};
+
+/// A whole scenario file. `name` defaults to the file's stem; `seed` is overridden by --seed.
+struct Scenario {
+  std::string name;
+  std::uint64_t seed = 0;
+  MapSpec map;
+  StartSpec start;
+  GoalSpec goal;
+  RobotConfig robot;
+  LidarConfig lidar;
+  PlannerConfig planner;
+  UnknownObstaclesSpec unknown_obstacles;
+  std::vector<DynamicObstacleSpec> dynamic_obstacles;
+  SimConfig sim;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("name", name, ChoiceRule{});
+    v("seed", seed);
+    v("map", map, Presence::kRequired);
+    v("start", start, Presence::kRequired);
+    v("goal", goal, Presence::kRequired);
+    v("robot", robot);
+    v("lidar", lidar);
+    v("planner", planner);
+    v("unknown_obstacles", unknown_obstacles);
+    v("dynamic_obstacles", dynamic_obstacles);
+    v("sim", sim);
+  }
+};
+
+/// A scenario as loaded: the structs, where they came from, and the known map they describe.
+struct LoadedScenario {
+  Scenario scenario;
+  std::string path;           ///< the scenario file as given
+  std::string map_path;       ///< the resolved map file, empty for inline rows
+  map::OccupancyGrid grid;    ///< the known map (what the global planner sees)
+};
+
+}  // namespace navbed::scenario

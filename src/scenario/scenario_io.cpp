@@ -1,0 +1,512 @@
+#include "scenario/scenario_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+#include "core/file_io.hpp"
+#include "core/text.hpp"
+#include "map/connectivity.hpp"
+#include "map/distance_field.hpp"
+#include "map/map_io.hpp"
+#include "map/yaml_document.hpp"
+
+namespace navbed::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::string FormatNumber(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+/// What every reader of one scenario shares: the file, the problems so far, which fields came
+/// from --set, and where each field's value was found (for checks that span several fields).
+struct ReadContext {
+  const map::YamlDocument& document;
+  ProblemList& problems;
+  std::map<std::string, std::string> override_labels;  // field path -> "--set a.b=v"
+  std::map<std::string, SourceLocation> locations;     // field path -> where its value is
+
+  SourceLocation Where(const std::string& field, const YAML::Node& node) const {
+    for (const auto& [path, label] : override_labels) {
+      if (field == path || field.rfind(path + ".", 0) == 0 || field.rfind(path + "[", 0) == 0) {
+        return SourceLocation{label, 0, 0};
+      }
+    }
+    return map::Locate(document.path, node);
+  }
+  /// Where a field's value was, or the whole file when it was left at its default.
+  SourceLocation WhereField(const std::string& field) const {
+    const auto found = locations.find(field);
+    return found != locations.end() ? found->second : SourceLocation{document.path, 0, 0};
+  }
+};
+
+template <typename T, typename = void>
+struct HasVisit : std::false_type {};
+template <typename T>
+struct HasVisit<T, std::void_t<decltype(std::declval<T&>().Visit(std::declval<int&>()))>>
+    : std::true_type {};
+
+/// Reads the keys of one YAML mapping into the fields a Visit() names.
+class MappingReader {
+ public:
+  MappingReader(ReadContext& context, YAML::Node node, std::string prefix)
+      : context_(context), node_(std::move(node)), prefix_(std::move(prefix)) {}
+
+  void operator()(const char* key, double& value, const NumberRule& rule) {
+    const YAML::Node* node = Find(key, rule.presence);
+    if (node == nullptr) return;
+    if (const auto parsed = ReadDouble(key, *node)) {
+      if (const auto broken = rule.Check(*parsed)) {
+        Problem(key, *node, *broken);
+      } else {
+        value = *parsed;
+      }
+    }
+  }
+
+  void operator()(const char* key, int& value, const NumberRule& rule) {
+    const YAML::Node* node = Find(key, rule.presence);
+    if (node == nullptr) return;
+    const auto parsed = node->IsScalar() ? ParseInt(node->Scalar()) : std::nullopt;
+    if (!parsed) {
+      Problem(key, *node, "must be an integer");
+    } else if (const auto broken = rule.Check(static_cast<double>(*parsed))) {
+      Problem(key, *node, *broken);
+    } else {
+      value = static_cast<int>(*parsed);
+    }
+  }
+
+  void operator()(const char* key, std::uint64_t& value) {
+    const YAML::Node* node = Find(key, Presence::kOptional);
+    if (node == nullptr) return;
+    const auto parsed = node->IsScalar() ? ParseInt(node->Scalar()) : std::nullopt;
+    if (!parsed || *parsed < 0) {
+      Problem(key, *node, "must be an integer >= 0");
+    } else {
+      value = static_cast<std::uint64_t>(*parsed);
+    }
+  }
+
+  void operator()(const char* key, bool& value) {
+    const YAML::Node* node = Find(key, Presence::kOptional);
+    if (node == nullptr) return;
+    const std::string text = node->IsScalar() ? node->Scalar() : "";
+    if (text == "true") {
+      value = true;
+    } else if (text == "false") {
+      value = false;
+    } else {
+      Problem(key, *node, "must be true or false");
+    }
+  }
+
+  void operator()(const char* key, std::string& value, const ChoiceRule& rule) {
+    const YAML::Node* node = Find(key, Presence::kOptional);
+    if (node == nullptr) return;
+    if (!node->IsScalar()) {
+      Problem(key, *node, "must be a string");
+    } else if (const auto broken = rule.Check(node->Scalar())) {
+      Problem(key, *node, *broken);
+    } else {
+      value = node->Scalar();
+    }
+  }
+
+  void operator()(const char* key, std::vector<Vec2>& points) {
+    ReadPairs(key, [&](const YAML::Node& item, const std::string& field) {
+      const auto x = ReadDouble(field + "[0]", item[0]);
+      const auto y = ReadDouble(field + "[1]", item[1]);
+      if (x && y) points.emplace_back(*x, *y);
+    });
+  }
+
+  void operator()(const char* key, std::vector<Cell>& cells) {
+    ReadPairs(key, [&](const YAML::Node& item, const std::string& field) {
+      std::optional<std::int64_t> ij[2];
+      for (int k = 0; k < 2; ++k) {
+        const YAML::Node element = item[k];
+        ij[k] = element.IsScalar() ? ParseInt(element.Scalar()) : std::nullopt;
+        if (!ij[k] || std::abs(*ij[k]) > map::kMaxGridSide) {
+          AddProblem(field + "[" + std::to_string(k) + "]", element,
+                     "must be an integer cell index");
+          ij[k].reset();
+        }
+      }
+      if (ij[0] && ij[1]) cells.push_back(Cell{static_cast<int>(*ij[0]), static_cast<int>(*ij[1])});
+    });
+  }
+
+  template <typename T, std::enable_if_t<HasVisit<T>::value, int> = 0>
+  void operator()(const char* key, T& nested, Presence presence = Presence::kOptional) {
+    const YAML::Node* node = Find(key, presence);
+    if (node == nullptr) return;
+    ReadStruct(Join(prefix_, key), *node, nested);
+  }
+
+  template <typename T, std::enable_if_t<HasVisit<T>::value, int> = 0>
+  void operator()(const char* key, std::vector<T>& items) {
+    const YAML::Node* node = Find(key, Presence::kOptional);
+    if (node == nullptr) return;
+    if (!node->IsSequence()) {
+      Problem(key, *node, "must be a list");
+      return;
+    }
+    items.assign(node->size(), T{});
+    for (std::size_t k = 0; k < node->size(); ++k) {
+      ReadStruct(Join(prefix_, key) + "[" + std::to_string(k) + "]", (*node)[k], items[k]);
+    }
+  }
+
+  /// Reads `node` (which must be a mapping) into `target` through its Visit().
+  template <typename T>
+  void ReadStruct(const std::string& field, const YAML::Node& node, T& target) {
+    if (!node.IsMap()) {
+      context_.problems.Add(context_.Where(field, node), field, map::DescribeValue(node),
+                            "must be a mapping of keys to values");
+      return;
+    }
+    MappingReader reader(context_, node, field);
+    target.Visit(reader);
+    reader.ReportUnknownKeys();
+  }
+
+  void ReportUnknownKeys() {
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+      if (seen_.count(key) == 0) {
+        std::string known;
+        for (const std::string& name : seen_order_) known += (known.empty() ? "" : ", ") + name;
+        context_.problems.Add(context_.Where(Join(prefix_, key), entry.first), Join(prefix_, key),
+                              "", "unknown key (known here: " + known + ")");
+      }
+    }
+  }
+
+ private:
+  const YAML::Node* Find(const char* key, Presence presence) {
+    seen_.insert(key);
+    seen_order_.push_back(key);
+    found_.reset(node_[key]);
+    const std::string field = Join(prefix_, key);
+    if (!found_.IsDefined() || found_.IsNull()) {
+      if (presence == Presence::kRequired) {
+        context_.problems.Add(context_.Where(prefix_, node_), field, "", "is required");
+      }
+      return nullptr;
+    }
+    context_.locations[field] = context_.Where(field, found_);
+    return &found_;
+  }
+
+  std::optional<double> ReadDouble(const std::string& key, const YAML::Node& node) {
+    const auto parsed = node.IsScalar() ? ParseYamlNumber(node.Scalar()) : std::nullopt;
+    if (!parsed) {
+      AddProblem(Join(prefix_, key), node, "must be a number");
+    } else if (!std::isfinite(*parsed)) {
+      AddProblem(Join(prefix_, key), node, "must be a finite number");
+      return std::nullopt;
+    }
+    return parsed;
+  }
+
+  static std::optional<double> ParseYamlNumber(const std::string& text) {
+    if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::nan("");
+    if (text == ".inf" || text == "+.inf" || text == ".Inf" || text == "+.Inf") return INFINITY;
+    if (text == "-.inf" || text == "-.Inf") return -INFINITY;
+    return ParseDouble(text.size() > 1 && text[0] == '+' ? text.substr(1) : text);
+  }
+
+  template <typename ReadItem>
+  void ReadPairs(const char* key, ReadItem read_item) {
+    const YAML::Node* node = Find(key, Presence::kOptional);
+    if (node == nullptr) return;
+    if (!node->IsSequence()) {
+      Problem(key, *node, "must be a list of [a, b] pairs");
+      return;
+    }
+    for (std::size_t k = 0; k < node->size(); ++k) {
+      const YAML::Node item = (*node)[k];
+      const std::string field = std::string(key) + "[" + std::to_string(k) + "]";
+      if (!item.IsSequence() || item.size() != 2) {
+        AddProblem(Join(prefix_, field), item, "must be a pair [a, b]");
+        continue;
+      }
+      read_item(item, field);
+    }
+  }
+
+  void Problem(const char* key, const YAML::Node& node, const std::string& rule) {
+    AddProblem(Join(prefix_, key), node, rule);
+  }
+  void AddProblem(const std::string& field, const YAML::Node& node, const std::string& rule) {
+    const std::string full = field.rfind(prefix_, 0) == 0 ? field : Join(prefix_, field);
+    context_.problems.Add(context_.Where(full, node), full, map::DescribeValue(node), rule);
+  }
+
+  ReadContext& context_;
+  YAML::Node node_;
+  std::string prefix_;
+  YAML::Node found_;
+  std::set<std::string> seen_;
+  std::vector<std::string> seen_order_;
+};
+
+/// Applies one --set override to the YAML tree, creating mappings along the path.
+void ApplyOverride(YAML::Node root, const Override& override_, ReadContext& context) {
+  const SourceLocation where{"--set " + override_.text, 0, 0};
+  const std::size_t equals = override_.text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    context.problems.Add(where, "", "", "must be key.path=value");
+    return;
+  }
+  const std::string path = override_.text.substr(0, equals);
+  const std::string value_text = override_.text.substr(equals + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::Exception& error) {
+    context.problems.Add(where, path, value_text, "value is not valid YAML: " + error.msg);
+    return;
+  }
+  std::vector<std::string> keys;
+  std::stringstream stream(path);
+  for (std::string key; std::getline(stream, key, '.');) keys.push_back(key);
+  YAML::Node current = root;
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    if (keys[k].empty()) break;
+    YAML::Node child = current[keys[k]];
+    if (!child.IsDefined() || child.IsNull()) {
+      current[keys[k]] = YAML::Node(YAML::NodeType::Map);
+    } else if (!child.IsMap()) {
+      context.problems.Add(where, path, "", keys[k] + " is not a mapping");
+      return;
+    }
+    current.reset(current[keys[k]]);
+  }
+  if (keys.empty() || keys.back().empty()) {
+    context.problems.Add(where, path, "", "the key path has an empty part");
+    return;
+  }
+  current[keys.back()] = value;
+  context.override_labels[path] = where.file;
+}
+
+/// The rows of an inline map with the file location of each row's first character.
+std::vector<map::TextRow> InlineRows(const Scenario& scenario, const ReadContext& context,
+                                     const YAML::Node& rows_node) {
+  const SourceLocation base = context.Where("map.rows", rows_node);
+  const std::vector<std::string_view> source_lines = SplitLines(context.document.text);
+  // A literal block ("rows: |") starts on the line after its indicator.
+  const bool literal_block = base.line > 0 && base.line <= static_cast<int>(source_lines.size()) &&
+                             base.column > 0 &&
+                             source_lines[base.line - 1].substr(base.column - 1, 1) == "|";
+  std::vector<map::TextRow> rows;
+  int k = 0;
+  for (std::string_view row : SplitLines(scenario.map.rows)) {
+    SourceLocation where = base;
+    if (literal_block) {
+      where.line = base.line + 1 + k;
+      if (where.line <= static_cast<int>(source_lines.size())) {
+        const std::string_view line = source_lines[where.line - 1];
+        where.column = static_cast<int>(line.find_first_not_of(' ')) + 1;
+      }
+    }
+    rows.push_back(map::TextRow{row, where});
+    ++k;
+  }
+  return rows;
+}
+
+map::OccupancyGrid LoadKnownMap(LoadedScenario& loaded, const ReadContext& context) {
+  const MapSpec& spec = loaded.scenario.map;
+  if (!spec.rows.empty()) {
+    return map::ParseRows(InlineRows(loaded.scenario, context, context.document.root["map"]["rows"]),
+                          spec.resolution_m);
+  }
+  fs::path file = spec.file;
+  if (file.is_relative()) file = fs::path(loaded.path).parent_path() / file;
+  loaded.map_path = file.lexically_normal().string();
+  map::MapLoadOptions options;
+  options.resolution_m = spec.resolution_m;
+  options.ros.unknown_is_blocked = spec.unknown_is_blocked;
+  return map::LoadMap(loaded.map_path, options);
+}
+
+void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& problems) {
+  auto multiple = [](double big, double small) {
+    const double ratio = big / small;
+    return std::abs(ratio - std::round(ratio)) < 1e-9 * ratio && std::round(ratio) >= 1.0;
+  };
+  if (!multiple(s.sim.physics_hz, s.sim.control_hz)) {
+    problems.Add(context.WhereField("sim.control_hz"), "sim.control_hz",
+                 FormatNumber(s.sim.control_hz),
+                 "sim.physics_hz (" + FormatNumber(s.sim.physics_hz) +
+                     ") must be an integer multiple of it");
+  }
+  if (!multiple(s.sim.physics_hz, s.lidar.rate_hz)) {
+    problems.Add(context.WhereField("lidar.rate_hz"), "lidar.rate_hz",
+                 FormatNumber(s.lidar.rate_hz),
+                 "sim.physics_hz (" + FormatNumber(s.sim.physics_hz) +
+                     ") must be an integer multiple of it");
+  }
+  const DwaWeights& w = s.planner.dwa;
+  if (w.heading + w.velocity + w.path + w.clearance <= 0.0) {
+    problems.Add(context.WhereField("planner.dwa"), "planner.dwa", "",
+                 "the weights must not all be 0");
+  }
+}
+
+void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
+                   ProblemList& problems) {
+  const Scenario& s = loaded.scenario;
+  const map::OccupancyGrid& grid = loaded.grid;
+  const map::DistanceField field(grid);
+  const double radius = s.robot.radius_m;
+  struct End {
+    const char* name;
+    Vec2 p_m;
+  };
+  const End ends[] = {{"start", Vec2(s.start.x_m, s.start.y_m)},
+                      {"goal", Vec2(s.goal.x_m, s.goal.y_m)}};
+  bool ends_ok = true;
+  for (const End& end : ends) {
+    const std::string field_name = std::string(end.name) + ".x_m";
+    const SourceLocation where = context.WhereField(field_name);
+    const std::string shown = "(" + FormatNumber(end.p_m.x()) + ", " + FormatNumber(end.p_m.y()) + ")";
+    const auto cell = grid.CellContaining(end.p_m);
+    if (!cell) {
+      problems.Add(where, end.name, shown, "is outside the map");
+      ends_ok = false;
+    } else if (grid.IsBlocked(*cell)) {
+      problems.Add(where, end.name, shown,
+                   "is inside an obstacle (cell " + std::to_string(cell->i) + ", " +
+                       std::to_string(cell->j) + ")");
+      ends_ok = false;
+    } else {
+      const double clearance = map::PointClearance(grid, end.p_m, radius);
+      if (clearance < radius) {
+        problems.Add(where, end.name, shown,
+                     "a robot of radius " + FormatNumber(radius) +
+                         " m there would overlap an obstacle (clearance " +
+                         FormatNumber(clearance) + " m)");
+        ends_ok = false;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < s.unknown_obstacles.cells.size(); ++k) {
+    const Cell c = s.unknown_obstacles.cells[k];
+    const std::string name = "unknown_obstacles.cells[" + std::to_string(k) + "]";
+    const std::string shown = "[" + std::to_string(c.i) + ", " + std::to_string(c.j) + "]";
+    const SourceLocation where = context.WhereField("unknown_obstacles.cells");
+    if (!grid.InBounds(c)) {
+      problems.Add(where, name, shown, "is outside the map");
+    } else if (grid.IsBlocked(c)) {
+      problems.Add(where, name, shown, "is already blocked on the known map");
+    } else if (c == grid.CellContaining(ends[0].p_m) || c == grid.CellContaining(ends[1].p_m)) {
+      problems.Add(where, name, shown, "must not be the start's or the goal's cell");
+    }
+  }
+  for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
+    const MotionSpec& motion = s.dynamic_obstacles[k].motion;
+    const std::string name = "dynamic_obstacles[" + std::to_string(k) + "].motion.points_m";
+    const SourceLocation where = context.WhereField(name);
+    if (motion.type == "waypoints" && motion.points_m.size() < 2) {
+      problems.Add(where, name, std::to_string(motion.points_m.size()) + " points",
+                   "waypoints need at least 2 points");
+    }
+    for (const Vec2& p : motion.points_m) {
+      if (!grid.CellContaining(p)) {
+        problems.Add(where, name, "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")",
+                     "is outside the map");
+      }
+    }
+  }
+  if (!ends_ok) return;
+  // Reachability for the robot's footprint: flood fill over the map inflated by its radius.
+  const map::OccupancyGrid inflated = map::Inflate(grid, field, radius);
+  const Cell start = *grid.CellContaining(ends[0].p_m);
+  const Cell goal = *grid.CellContaining(ends[1].p_m);
+  const std::vector<std::uint8_t> reached = map::ReachableCells(inflated, start);
+  bool goal_reached = reached[grid.Index(goal)] != 0;
+  // The goal cell's centre may be inflated although the goal point itself is clear.
+  for (int di = -1; di <= 1 && !goal_reached; ++di) {
+    for (int dj = -1; dj <= 1 && !goal_reached; ++dj) {
+      const Cell next{goal.i + di, goal.j + dj};
+      goal_reached = grid.InBounds(next) && reached[grid.Index(next)] != 0;
+    }
+  }
+  if (!goal_reached) {
+    problems.Add(context.WhereField("goal.x_m"), "goal",
+                 "(" + FormatNumber(s.goal.x_m) + ", " + FormatNumber(s.goal.y_m) + ")",
+                 "is unreachable from the start on the known map for a robot of radius " +
+                     FormatNumber(radius) + " m");
+  }
+}
+
+}  // namespace
+
+LoadedScenario ParseScenario(const std::string& text, const std::string& path,
+                             const std::vector<Override>& overrides) {
+  return ReadScenario(map::ParseYamlText(text, path), overrides);
+}
+
+LoadedScenario ReadScenario(const map::YamlDocument& document,
+                            const std::vector<Override>& overrides) {
+  const std::string& path = document.path;
+  ProblemList problems;
+  ReadContext context{document, problems, {}, {}};
+  for (const Override& override_ : overrides) ApplyOverride(document.root, override_, context);
+  problems.ThrowIfAny();
+
+  LoadedScenario loaded;
+  loaded.path = path;
+  MappingReader top(context, document.root, "");
+  loaded.scenario.Visit(top);
+  top.ReportUnknownKeys();
+
+  Scenario& s = loaded.scenario;
+  if (s.name.empty()) s.name = fs::path(path).stem().string();
+  if (s.map.rows.empty() == s.map.file.empty()) {
+    problems.Add(context.WhereField("map"), "map", "",
+                 "give exactly one of rows (inline) and file (.map or ROS .yaml)");
+  }
+  if (!s.map.file.empty() && context.locations.count("map.resolution_m") != 0 &&
+      (fs::path(s.map.file).extension() == ".yaml" || fs::path(s.map.file).extension() == ".yml")) {
+    problems.Add(context.WhereField("map.resolution_m"), "map.resolution_m",
+                 FormatNumber(s.map.resolution_m),
+                 "must not be set for a ROS map, whose .yaml gives its resolution");
+  }
+  CheckRates(s, context, problems);
+  // The map's own problems join the report; the geometric checks need a sound scenario.
+  if (s.map.rows.empty() != s.map.file.empty()) {
+    try {
+      loaded.grid = LoadKnownMap(loaded, context);
+    } catch (const InputError& error) {
+      for (const Problem& problem : error.problems()) problems.Add(problem);
+    }
+  }
+  problems.ThrowIfAny();
+  CheckGeometry(loaded, context, problems);
+  problems.ThrowIfAny();
+  return loaded;
+}
+
+LoadedScenario LoadScenario(const std::string& path, const std::vector<Override>& overrides) {
+  return ParseScenario(ReadFileOrThrow(path), path, overrides);
+}
+
+}  // namespace navbed::scenario

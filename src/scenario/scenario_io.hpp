@@ -1,0 +1,37 @@
+#pragma once
+/// Reading and validating scenario files (YAML, DESIGN.md "Scenario file").
+///
+/// Every problem is reported as "file:line:col: field.path = value: rule", and all of them
+/// are collected into one InputError: unknown keys, wrong types, duplicate keys, missing
+/// required keys, non-finite or out-of-range numbers, a map given both inline and as a file,
+/// rates that are not multiples of each other, a start or goal outside the map, inside an
+/// obstacle or closer to one than the robot's radius, unknown obstacles on blocked cells, and
+/// a goal the robot cannot reach on the known map. Relative map files resolve against the
+/// scenario file's folder.
+
+#include <string>
+#include <vector>
+
+#include "map/yaml_document.hpp"
+#include "scenario/scenario.hpp"
+
+namespace navbed::scenario {
+
+/// One `--set key.path=value` override; the value is parsed as YAML ("0.3", "[1, 2]", "dwa").
+struct Override {
+  std::string text;  ///< "robot.radius_m=0.3", as the user typed it
+};
+
+/// Reads, overrides, validates and loads the map of the scenario at `path`.
+/// Throws InputError with every problem found.
+LoadedScenario LoadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// Same from text already in memory; `path` names it in messages and anchors relative paths.
+LoadedScenario ParseScenario(const std::string& text, const std::string& path,
+                             const std::vector<Override>& overrides = {});
+
+/// Same from a YAML document already parsed (its root is modified by the overrides).
+LoadedScenario ReadScenario(const map::YamlDocument& document,
+                            const std::vector<Override>& overrides = {});
+
+}  // namespace navbed::scenario
