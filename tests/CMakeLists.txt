@@ -1,1 +1,29 @@
-# tests added below
+include(GoogleTest)
+
+# navbed_test(NAME SOURCES... DEPS... [LABELS...]): one gtest executable; each TEST becomes a
+# ctest test. Tests find the repository through NAVBED_SOURCE_DIR and the CLI through
+# NAVBED_BINARY, so they run from any working directory.
+function(navbed_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main navbed_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NAVBED_BINARY="$<TARGET_FILE:navbed>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARG_LABELS}")
+endfunction()
+
+navbed_test(core_test
+  SOURCES core/rng_test.cpp core/core_test.cpp
+  DEPS navbed_core)
+navbed_test(map_test
+  SOURCES map/distance_field_test.cpp map/map_io_test.cpp map/moving_ai_scen_test.cpp
+  DEPS navbed_map)
+navbed_test(scenario_test
+  SOURCES scenario/scenario_io_test.cpp
+  DEPS navbed_scenario)
+navbed_test(cli_test
+  SOURCES cli/validate_cli_test.cpp
+  DEPS navbed_core
+  LABELS cli)
+add_dependencies(cli_test navbed)

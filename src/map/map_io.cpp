@@ -99,7 +99,7 @@ OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
                              lines.size() > 3 ? Quote(lines[3]) : "end of file",
                              "expected the line 'map' before the rows"});
   }
-  CheckGridSizeOrThrow(width, height, At(path, 2), "height x width");
+  CheckGridSizeOrThrow(width, height, At(path, 2), "width x height");
   constexpr std::size_t kFirstRow = 4;
   const std::size_t rows_present = lines.size() - kFirstRow;
   if (rows_present < static_cast<std::size_t>(height)) {
@@ -184,9 +184,10 @@ PgmImage ParsePgm(std::string_view bytes, const std::string& path) {
     return *value;
   };
   const std::int64_t width = next_token("width");
+  const int size_line = line;
   const std::int64_t height = next_token("height");
   const std::int64_t max_value = next_token("maxval");
-  CheckGridSizeOrThrow(width, height, At(path, line), "width x height");
+  CheckGridSizeOrThrow(width, height, At(path, size_line), "width x height");
   if (max_value < 1 || max_value > 65535) {
     throw InputError(Problem{At(path, line), "maxval", std::to_string(max_value),
                              "must be in 1..65535"});
@@ -254,7 +255,7 @@ struct RosMapSpec {
 
 std::optional<double> ReadRosNumber(const YamlDocument& document, const YAML::Node& node,
                                     const std::string& field, ProblemList& problems) {
-  const auto value = node.IsScalar() ? ParseDouble(node.Scalar()) : std::optional<double>{};
+  const auto value = node.IsScalar() ? ParseYamlNumber(node.Scalar()) : std::optional<double>{};
   if (!value) {
     problems.Add(Locate(document.path, node), field, DescribeValue(node), "must be a number");
     return std::nullopt;

@@ -1,5 +1,6 @@
 #include "map/yaml_document.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "core/file_io.hpp"
@@ -81,6 +82,14 @@ YamlDocument ParseYamlText(const std::string& text, const std::string& path) {
 
 YamlDocument LoadYamlFile(const std::string& path) {
   return ParseYamlText(ReadFileOrThrow(path), path);
+}
+
+std::optional<double> ParseYamlNumber(const std::string& text) {
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::nan("");
+  if (text == ".inf" || text == "+.inf" || text == ".Inf" || text == "+.Inf") return INFINITY;
+  if (text == "-.inf" || text == "-.Inf") return -INFINITY;
+  return ParseDouble(text.size() > 1 && text[0] == '+' ? std::string_view(text).substr(1)
+                                                       : std::string_view(text));
 }
 
 void FindDuplicateKeys(const YamlDocument& document, ProblemList& problems) {

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
@@ -30,6 +31,10 @@ SourceLocation Locate(const std::string& path, const YAML::Node& node);
 /// The node's text when it is a scalar, else a short description ("a mapping", ...), for
 /// quoting the offending value in a message.
 std::string DescribeValue(const YAML::Node& node);
+
+/// A YAML scalar as a number: decimal and exponent forms plus YAML's .nan, .inf, -.inf
+/// (which callers then reject as non-finite with a precise message), or nullopt.
+std::optional<double> ParseYamlNumber(const std::string& text);
 
 /// Adds a problem for every key that appears twice in one mapping, at any depth.
 void FindDuplicateKeys(const YamlDocument& document, ProblemList& problems);

@@ -213,7 +213,7 @@ class MappingReader {
   }
 
   std::optional<double> ReadDouble(const std::string& key, const YAML::Node& node) {
-    const auto parsed = node.IsScalar() ? ParseYamlNumber(node.Scalar()) : std::nullopt;
+    const auto parsed = node.IsScalar() ? map::ParseYamlNumber(node.Scalar()) : std::nullopt;
     if (!parsed) {
       AddProblem(Join(prefix_, key), node, "must be a number");
     } else if (!std::isfinite(*parsed)) {
@@ -221,13 +221,6 @@ class MappingReader {
       return std::nullopt;
     }
     return parsed;
-  }
-
-  static std::optional<double> ParseYamlNumber(const std::string& text) {
-    if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::nan("");
-    if (text == ".inf" || text == "+.inf" || text == ".Inf" || text == "+.Inf") return INFINITY;
-    if (text == "-.inf" || text == "-.Inf") return -INFINITY;
-    return ParseDouble(text.size() > 1 && text[0] == '+' ? text.substr(1) : text);
   }
 
   template <typename ReadItem>

@@ -1,0 +1,156 @@
+// The `navbed validate` program end to end: every shipped file is accepted, and a catalogue
+// of bad files each gives exit code 2 and exactly one clear line naming the file, never a
+// crash or a hang (each run is under `timeout`, which would turn a hang into exit 124).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+RunResult RunNavbed(const std::string& arguments) {
+  const std::string command =
+      "timeout 60 '" + std::string(NAVBED_BINARY) + "' " + arguments + " 2>&1";
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+class ValidateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("navbed_cli_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& bytes) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+  fs::path dir_;
+};
+
+// Every scenario in scenarios/ and every map and .scen in assets/maps is accepted.
+TEST_F(ValidateCli, AcceptsEveryShippedFile) {
+  std::string files;
+  int count = 0;
+  for (const char* folder : {"/scenarios", "/assets/maps"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(std::string(NAVBED_SOURCE_DIR) + folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext == ".yaml" || ext == ".map" || ext == ".scen") {
+        files += " '" + entry.path().string() + "'";
+        ++count;
+      }
+    }
+  }
+  ASSERT_GE(count, 20);
+  const RunResult result = RunNavbed("validate" + files);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(static_cast<int>(std::count(result.output.begin(), result.output.end(), '\n')), count);
+  EXPECT_EQ(result.output.find("OK "), 0u) << result.output;
+}
+
+struct BadFile {
+  const char* name;      // written into a fresh folder
+  std::string contents;  // bytes of the file
+  const char* reason;    // a phrase the one-line message must contain
+  const char* named = nullptr;  // the file the message must name, when not this one
+};
+
+std::string Garbage(std::size_t n) {
+  std::mt19937 engine(1);
+  std::string bytes(n, '\0');
+  for (char& c : bytes) c = static_cast<char>(engine() & 0xff);
+  return bytes;
+}
+
+// Each bad file: exit 2, one line, the file named, the reason given; no crash, no hang.
+TEST_F(ValidateCli, RejectsEachBadFileWithOneClearLine) {
+  Write("ok.pgm", "P5\n2 2\n255\n\xff\xff\xff\xff");
+  Write("nonnumeric.pgm", "P5\nwide 2\n255\n");
+  Write("short.pgm", "P5\n8 8\n255\n\xff\xff");
+  const std::string scenario_tail = "start: {x_m: 0.5, y_m: 0.5}\ngoal: {x_m: 2.5, y_m: 0.5}\n";
+  const BadFile files[] = {
+      {"empty.yaml", "", "file is empty"},
+      {"garbage.yaml", Garbage(4096), "is not a text file"},
+      {"garbage.map", Garbage(4096), "is not a text file"},
+      {"garbage.scen", Garbage(512), "is not a text file"},
+      {"truncated.yaml", "map:\n  rows: |\n    ...\nstart: {x_m: 0.5, y_m: [0.5\n", "YAML syntax error"},
+      {"duplicate.yaml", "map: {rows: '...'}\nmap: {rows: '...'}\n" + scenario_tail, "duplicate key"},
+      {"header.map", "type hex\nheight 1\nwidth 1\nmap\n.\n", "must start with 'type octile'"},
+      {"short_row.map", "type octile\nheight 2\nwidth 3\nmap\n...\n..\n", "header's width 3"},
+      {"long_row.map", "type octile\nheight 2\nwidth 3\nmap\n...\n....\n", "header's width 3"},
+      {"height0.map", "type octile\nheight 0\nwidth 3\nmap\n", "must be at least 1"},
+      {"huge.map", "type octile\nheight 2\nwidth 100000000\nmap\n", "must be at most 16384"},
+      {"nonnumeric_pgm.yaml", "image: nonnumeric.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+       "must be a non-negative integer in the PGM header", "nonnumeric.pgm"},
+      {"short_pgm.yaml", "image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+       "the header says 8x8 pixels", "short.pgm"},
+      {"nan.yaml", "map: {rows: '...'}\nstart: {x_m: .nan, y_m: 0.5}\ngoal: {x_m: 2.5, y_m: 0.5}\n",
+       "start.x_m = .nan: must be a finite number"},
+      {"inf.yaml", "map: {rows: '...'}\nrobot: {max_speed_mps: .inf}\n" + scenario_tail,
+       "robot.max_speed_mps = .inf: must be a finite number"},
+      {"negative_resolution.yaml", "map: {rows: '...', resolution_m: -1}\n" + scenario_tail,
+       "map.resolution_m = -1: must be > 0"},
+      {"negative_resolution_ros.yaml", "image: ok.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n",
+       "resolution = -0.05: must be > 0"},
+      {"bad_version.scen", "version 9\n", "must start with 'version 1'"},
+      {"unknown.txt", "hello\n", "unknown file kind"},
+  };
+  for (const BadFile& file : files) {
+    const std::string path = Write(file.name, file.contents);
+    const RunResult result = RunNavbed("validate '" + path + "'");
+    EXPECT_EQ(result.exit_code, 2) << file.name << ": " << result.output;
+    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1)
+        << file.name << ": " << result.output;
+    const std::string named = file.named ? (dir_ / file.named).string() : path;
+    EXPECT_EQ(result.output.rfind(named, 0), 0u) << file.name << ": " << result.output;
+    EXPECT_NE(result.output.find(file.reason), std::string::npos)
+        << file.name << ": " << result.output;
+  }
+}
+
+// A missing file and a directory are named with their reason.
+TEST_F(ValidateCli, RejectsMissingFilesAndDirectories) {
+  const std::string missing = (dir_ / "missing.yaml").string();
+  RunResult result = RunNavbed("validate '" + missing + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.output, missing + ": cannot open: no such file\n");
+  fs::create_directories(dir_ / "folder.yaml");
+  result = RunNavbed("validate '" + (dir_ / "folder.yaml").string() + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.output, (dir_ / "folder.yaml").string() + ": is a directory, not a file\n");
+}
+
+// Usage errors exit 2; --help and --version exit 0.
+TEST(NavbedCli, UsageErrorsExitTwoAndHelpExitsZero) {
+  EXPECT_EQ(RunNavbed("").exit_code, 2);
+  EXPECT_EQ(RunNavbed("frobnicate").exit_code, 2);
+  EXPECT_EQ(RunNavbed("validate").exit_code, 2);
+  EXPECT_EQ(RunNavbed("--help").exit_code, 0);
+  const RunResult version = RunNavbed("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.output.rfind("navbed ", 0), 0u) << version.output;
+  EXPECT_NE(version.output.find("single precision"), std::string::npos) << version.output;
+}
+
+}  // namespace

@@ -1,0 +1,113 @@
+#include "map/distance_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "map/test_grids.hpp"
+
+namespace navbed::map {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Brute force, written from the geometry alone: the distance from point p to the nearest
+// blocked square, and (when the outside is blocked) to the grid's rectangle boundary.
+double BruteDistance(const OccupancyGrid& grid, const Vec2& p, bool outside_is_blocked) {
+  const double res = grid.resolution_m();
+  double best = kInf;
+  for (int j = 0; j < grid.height(); ++j) {
+    for (int i = 0; i < grid.width(); ++i) {
+      if (!grid.IsBlocked(Cell{i, j})) continue;
+      const Vec2 lo = grid.origin_m() + Vec2(i * res, j * res);
+      const Vec2 hi = lo + Vec2(res, res);
+      const double dx = std::max({lo.x() - p.x(), p.x() - hi.x(), 0.0});
+      const double dy = std::max({lo.y() - p.y(), p.y() - hi.y(), 0.0});
+      best = std::min(best, std::hypot(dx, dy));
+    }
+  }
+  if (outside_is_blocked) {
+    const Vec2 lo = grid.origin_m();
+    const Vec2 hi = lo + Vec2(grid.width() * res, grid.height() * res);
+    best = std::min({best, p.x() - lo.x(), hi.x() - p.x(), p.y() - lo.y(), hi.y() - p.y()});
+  }
+  return best;
+}
+
+// On 200 random grids up to 64x64, with random resolution, origin and density, the field
+// equals the brute-force distance at every cell centre to 1e-9, with the border open or closed.
+TEST(DistanceField, EqualsBruteForceOnRandomGrids) {
+  Rng rng(2024);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int width = static_cast<int>(rng.UniformInt(1, 64));
+    const int height = static_cast<int>(rng.UniformInt(1, 64));
+    const double density = rng.Uniform(0.0, 0.5) * (trial % 10 == 0 ? 0.0 : 1.0);
+    const OccupancyGrid grid = testing::RandomGrid(rng, width, height, density, rng.Uniform(0.05, 2.0));
+    for (const bool closed : {true, false}) {
+      const DistanceField field(grid, DistanceFieldOptions{closed});
+      for (int j = 0; j < height; ++j) {
+        for (int i = 0; i < width; ++i) {
+          const double expected = BruteDistance(grid, grid.CellCenter(Cell{i, j}), closed);
+          const double actual = field.Distance(Cell{i, j});
+          if (std::isinf(expected)) {
+            ASSERT_TRUE(std::isinf(actual)) << trial << " " << i << "," << j;
+          } else {
+            ASSERT_NEAR(actual, expected, 1e-9)
+                << "trial " << trial << " cell " << i << "," << j << " closed " << closed;
+          }
+        }
+      }
+    }
+  }
+}
+
+// Hand-checked values: half a cell next to a wall, and the corner distance sqrt(2)/2.
+TEST(DistanceField, KnownValuesNextToWallsAndCorners) {
+  const OccupancyGrid grid = testing::GridFromRows({".....", ".....", "..#..", ".....", "....."}, 0.1);
+  const DistanceField field(grid, DistanceFieldOptions{false});
+  EXPECT_DOUBLE_EQ(field.Distance(Cell{2, 2}), 0.0);
+  EXPECT_NEAR(field.Distance(Cell{3, 2}), 0.05, 1e-12);
+  EXPECT_NEAR(field.Distance(Cell{3, 3}), 0.1 * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(field.Distance(Cell{4, 0}), 0.1 * std::hypot(1.5, 1.5), 1e-12);
+  const DistanceField closed(grid);
+  EXPECT_NEAR(closed.Distance(Cell{4, 0}), 0.05, 1e-12);
+}
+
+// Inflation blocks exactly the cells whose centre lies closer than the radius to a blocked
+// square (brute force), on random grids and radii.
+TEST(Inflate, MatchesBruteForce) {
+  Rng rng(99);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int width = static_cast<int>(rng.UniformInt(1, 40));
+    const int height = static_cast<int>(rng.UniformInt(1, 40));
+    const OccupancyGrid grid = testing::RandomGrid(rng, width, height, rng.Uniform(0.0, 0.2), 0.25);
+    const double radius = rng.Uniform(0.0, 1.5);
+    const OccupancyGrid inflated = Inflate(grid, radius);
+    for (int j = 0; j < height; ++j) {
+      for (int i = 0; i < width; ++i) {
+        const Cell c{i, j};
+        const bool expected =
+            grid.IsBlocked(c) || BruteDistance(grid, grid.CellCenter(c), true) < radius;
+        ASSERT_EQ(inflated.IsBlocked(c), expected) << trial << " " << i << "," << j;
+      }
+    }
+  }
+}
+
+// PointClearance equals the brute force at random points, capped at the search radius.
+TEST(PointClearance, MatchesBruteForceAtRandomPoints) {
+  Rng rng(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const OccupancyGrid grid = testing::RandomGrid(rng, 30, 20, 0.1, 0.5);
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 p = grid.origin_m() + Vec2(rng.Uniform(0, 15), rng.Uniform(0, 10));
+      const double cap = rng.Uniform(0.1, 3.0);
+      ASSERT_NEAR(PointClearance(grid, p, cap), std::min(cap, BruteDistance(grid, p, true)), 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace navbed::map
