@@ -8,10 +8,14 @@ navbed_module(map
 navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
   DEPS navbed_map)
+navbed_module(planning
+  SOURCES planning/grid_search.cpp planning/planners.cpp
+  DEPS navbed_map)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp
   DEPS navbed_core PkgConfig::BULLET)
 
-add_executable(navbed cli/main.cpp cli/validate_command.cpp)
-target_link_libraries(navbed PRIVATE navbed_scenario navbed_sim CLI11::CLI11 navbed_options)
+add_executable(navbed cli/main.cpp cli/scen_command.cpp cli/validate_command.cpp)
+target_link_libraries(navbed PRIVATE navbed_scenario navbed_planning navbed_sim CLI11::CLI11
+                      nlohmann_json::nlohmann_json navbed_options)
 target_compile_definitions(navbed PRIVATE NAVBED_VERSION="${PROJECT_VERSION}")

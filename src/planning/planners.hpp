@@ -1,0 +1,55 @@
+#pragma once
+/// The grid planners by name (DESIGN.md "Planner names"), each a policy of GridSearch:
+///
+/// - `dijkstra`: priority g. Optimal.
+/// - `astar`: priority g + h with the octile distance, which is the exact cost on an empty
+///   8-connected grid, hence admissible and consistent: optimal, with fewer expansions than
+///   Manhattan would allow. (The paper mentions Manhattan because its grid is 4-way; on an
+///   8-connected grid Manhattan overestimates diagonal moves and loses optimality.)
+/// - `bfs`: greedy best-first, priority h: few expansions, paths not optimal (the paper's BFS).
+/// - `improved`: the paper's improved A* (section 3.3): five search directions and
+///   f = g + (1 + r/R) h; when the five-direction search finds no path it searches again with
+///   all eight directions and reports fallback = true. Not optimal (the weight exceeds 1).
+///   Its smoothing is a separate step (planning/smoothing, issue "Global planning").
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planning/grid_search.hpp"
+
+namespace navbed::planning {
+
+/// A planner that runs GridSearch under one fixed policy.
+class PolicyPlanner : public GlobalPlanner {
+ public:
+  PolicyPlanner(std::string name, SearchPolicy policy)
+      : name_(std::move(name)), policy_(policy) {}
+  std::string_view name() const override { return name_; }
+  PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request) override;
+
+ private:
+  std::string name_;
+  SearchPolicy policy_;
+  GridSearch search_;
+};
+
+/// The paper's improved A*: five directions with an eight-direction fallback.
+class ImprovedAStar : public GlobalPlanner {
+ public:
+  std::string_view name() const override { return "improved"; }
+  PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request) override;
+
+ private:
+  GridSearch search_;
+};
+
+/// The grid planners' names, in the paper's table order.
+const std::vector<std::string>& GridPlannerNames();
+
+/// A new planner by name, or nullptr for an unknown name.
+std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
+                                               Connectivity connectivity = Connectivity::kEight);
+
+}  // namespace navbed::planning
