@@ -27,3 +27,7 @@ navbed_test(cli_test
   DEPS navbed_core
   LABELS cli)
 add_dependencies(cli_test navbed)
+navbed_test(planning_test
+  SOURCES planning/planners_test.cpp
+  DEPS navbed_planning
+  LABELS planning)

@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "cli/scen_command.hpp"
 #include "cli/validate_command.hpp"
 #include "core/check.hpp"
 #include "core/geometry.hpp"  // Eigen, for its version macros
@@ -39,6 +40,19 @@ int Main(int argc, char** argv) {
   validate_command->add_option("--set", validate.overrides,
                                "Override a scenario key, e.g. --set robot.radius_m=0.3");
 
+  navbed::cli::ScenOptions scen;
+  CLI::App* scen_command =
+      app.add_subcommand("scen", "Run every line of a Moving AI .scen file through a planner");
+  scen_command->add_option("file", scen.scen_file, "Moving AI scenario file (.scen)")->required();
+  scen_command->add_option("--map", scen.map_file,
+                           "The .map (default: the path the lines name, else FILE without .scen)");
+  scen_command->add_option("--planner", scen.planner, "dijkstra | bfs | astar | improved")
+      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved"}))
+      ->capture_default_str();
+  scen_command->add_option("--format", scen.format, "jsonl (one object per line) or summary")
+      ->check(CLI::IsMember({"jsonl", "summary"}))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -46,6 +60,7 @@ int Main(int argc, char** argv) {
     return code == 0 ? 0 : kExitUsage;
   }
   if (validate_command->parsed()) return navbed::cli::RunValidate(validate);
+  if (scen_command->parsed()) return navbed::cli::RunScen(scen);
   return kExitUsage;
 }
 

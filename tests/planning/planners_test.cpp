@@ -1,0 +1,216 @@
+#include "planning/planners.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/rng.hpp"
+#include "map/map_io.hpp"
+#include "map/moving_ai_scen.hpp"
+#include "map/test_grids.hpp"
+
+namespace navbed::planning {
+namespace {
+
+using map::OccupancyGrid;
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+// An independent optimum: Bellman-Ford relaxation to a fixed point over the 8-connected grid
+// without corner cutting, written from the Moving AI rules rather than from GridSearch.
+double BruteForceOptimum(const OccupancyGrid& grid, Cell start, Cell goal) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(grid.cell_count(), inf);
+  cost[grid.Index(start)] = 0.0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int j = 0; j < grid.height(); ++j) {
+      for (int i = 0; i < grid.width(); ++i) {
+        const Cell c{i, j};
+        if (grid.IsBlocked(c) || cost[grid.Index(c)] == inf) continue;
+        for (int di = -1; di <= 1; ++di) {
+          for (int dj = -1; dj <= 1; ++dj) {
+            const Cell n{i + di, j + dj};
+            if ((di == 0 && dj == 0) || grid.IsBlocked(n)) continue;
+            if (di != 0 && dj != 0 &&
+                (grid.IsBlocked(Cell{i + di, j}) || grid.IsBlocked(Cell{i, j + dj}))) {
+              continue;
+            }
+            const double next = cost[grid.Index(c)] + (di != 0 && dj != 0 ? kSqrt2 : 1.0);
+            if (next < cost[grid.Index(n)] - 1e-12) {
+              cost[grid.Index(n)] = next;
+              changed = true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return cost[grid.Index(goal)];
+}
+
+// Every move of the path is legal: adjacent, onto free cells, no corner cutting.
+void ExpectLegalPath(const OccupancyGrid& grid, const PlanResult& result, Cell start, Cell goal) {
+  ASSERT_FALSE(result.cells.empty());
+  EXPECT_EQ(result.cells.front(), start);
+  EXPECT_EQ(result.cells.back(), goal);
+  for (std::size_t k = 0; k < result.cells.size(); ++k) {
+    const Cell c = result.cells[k];
+    ASSERT_TRUE(grid.InBounds(c));
+    ASSERT_TRUE(grid.IsFree(c));
+    if (k == 0) continue;
+    const Cell p = result.cells[k - 1];
+    const int di = c.i - p.i, dj = c.j - p.j;
+    ASSERT_TRUE(std::abs(di) <= 1 && std::abs(dj) <= 1 && (di != 0 || dj != 0));
+    if (di != 0 && dj != 0) {
+      ASSERT_TRUE(grid.IsFree(Cell{p.i + di, p.j}) && grid.IsFree(Cell{p.i, p.j + dj}))
+          << "corner cut at step " << k;
+    }
+  }
+  EXPECT_NEAR(result.length_cells, PathLengthCells(result.cells), 1e-12);
+}
+
+class PlannerConformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<GlobalPlanner> planner_ = MakeGridPlanner(GetParam());
+};
+
+// On random grids: a path exactly when the brute force finds one, legal, never shorter than
+// the optimum; and the same query twice (and on a fresh instance) gives the same cells.
+TEST_P(PlannerConformance, RandomGridsGiveLegalPathsNeverBelowOptimum) {
+  ASSERT_NE(planner_, nullptr);
+  Rng rng(11);
+  for (int trial = 0; trial < 300; ++trial) {
+    const OccupancyGrid grid = map::testing::RandomGrid(
+        rng, static_cast<int>(rng.UniformInt(2, 20)), static_cast<int>(rng.UniformInt(2, 20)),
+        rng.Uniform(0.0, 0.35), 1.0);
+    const Cell start{static_cast<int>(rng.UniformInt(0, grid.width() - 1)),
+                     static_cast<int>(rng.UniformInt(0, grid.height() - 1))};
+    const Cell goal{static_cast<int>(rng.UniformInt(0, grid.width() - 1)),
+                    static_cast<int>(rng.UniformInt(0, grid.height() - 1))};
+    const PlanResult result = planner_->Plan(grid, PlanRequest{start, goal, {}});
+    if (grid.IsBlocked(start)) {
+      EXPECT_EQ(result.status, PlanStatus::kStartBlocked);
+      continue;
+    }
+    if (grid.IsBlocked(goal)) {
+      EXPECT_EQ(result.status, PlanStatus::kGoalBlocked);
+      continue;
+    }
+    const double optimum = BruteForceOptimum(grid, start, goal);
+    if (std::isinf(optimum)) {
+      EXPECT_EQ(result.status, PlanStatus::kNoPath) << trial;
+      EXPECT_TRUE(result.cells.empty());
+      continue;
+    }
+    ASSERT_EQ(result.status, PlanStatus::kSuccess) << trial;
+    ExpectLegalPath(grid, result, start, goal);
+    EXPECT_GE(result.length_cells, optimum - 1e-9) << trial;
+    const PlanResult again = planner_->Plan(grid, PlanRequest{start, goal, {}});
+    EXPECT_EQ(again.cells, result.cells);
+    EXPECT_EQ(MakeGridPlanner(GetParam())->Plan(grid, PlanRequest{start, goal, {}}).cells,
+              result.cells);
+  }
+}
+
+// Start == goal, an enclosed goal, blocked and out-of-bounds endpoints, and a budget.
+TEST_P(PlannerConformance, EdgeCasesComeBackAsStatusValues) {
+  const OccupancyGrid grid = map::testing::GridFromRows({".......",
+                                                         "....###",
+                                                         "....#..",
+                                                         "....###",
+                                                         "......."});
+  const Cell open{0, 0}, enclosed{5, 2}, wall{4, 2};
+  PlanResult same = planner_->Plan(grid, PlanRequest{open, open, {}});
+  EXPECT_EQ(same.status, PlanStatus::kSuccess);
+  EXPECT_EQ(same.cells, std::vector<Cell>{open});
+  EXPECT_EQ(same.length_cells, 0.0);
+  EXPECT_EQ(planner_->Plan(grid, PlanRequest{open, enclosed, {}}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(planner_->Plan(grid, PlanRequest{wall, open, {}}).status, PlanStatus::kStartBlocked);
+  EXPECT_EQ(planner_->Plan(grid, PlanRequest{open, wall, {}}).status, PlanStatus::kGoalBlocked);
+  EXPECT_EQ(planner_->Plan(grid, PlanRequest{Cell{-1, 0}, open, {}}).status,
+            PlanStatus::kStartBlocked);
+  EXPECT_EQ(planner_->Plan(grid, PlanRequest{open, Cell{7, 0}, {}}).status,
+            PlanStatus::kGoalBlocked);
+  const PlanResult budget = planner_->Plan(grid, PlanRequest{open, Cell{6, 4}, PlanBudget{2, 0}});
+  EXPECT_EQ(budget.status, PlanStatus::kBudgetExhausted);
+  EXPECT_LE(budget.expanded, 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllGridPlanners, PlannerConformance,
+                         ::testing::ValuesIn(GridPlannerNames()));
+
+const std::string kMovingAi = std::string(NAVBED_SOURCE_DIR) + "/assets/maps/movingai/";
+
+// Runs `planner` on the .scen lines (every line, or every k-th for a seeded sample of
+// `sample` lines) and checks each length against the file's optimum.
+void CheckAgainstScen(const std::string& planner_name, const std::string& map_name,
+                      std::size_t sample, bool optimal) {
+  const std::string scen = kMovingAi + map_name + ".map.scen";
+  std::vector<map::ScenProblem> problems = map::LoadScen(scen);
+  const OccupancyGrid grid = map::LoadMovingAiMap(kMovingAi + map_name + ".map");
+  if (sample > 0 && sample < problems.size()) {
+    Rng rng = Rng::ForStream(1, map_name);
+    for (std::size_t k = 0; k < sample; ++k) {  // partial Fisher-Yates
+      std::swap(problems[k], problems[k + static_cast<std::size_t>(rng.UniformInt(
+                                               0, static_cast<std::int64_t>(problems.size() - k - 1)))]);
+    }
+    problems.resize(sample);
+  }
+  auto planner = MakeGridPlanner(planner_name);
+  for (const map::ScenProblem& problem : problems) {
+    const PlanResult result = planner->Plan(grid, PlanRequest{problem.start(), problem.goal(), {}});
+    ASSERT_EQ(result.status, PlanStatus::kSuccess) << map_name << ":" << problem.line;
+    const double relative = (result.length_cells - problem.optimal_length) / problem.optimal_length;
+    if (optimal) {
+      ASSERT_LE(std::abs(relative), 1e-5) << planner_name << " " << map_name << ":" << problem.line;
+    } else {
+      ASSERT_GE(relative, -1e-5) << planner_name << " " << map_name << ":" << problem.line;
+    }
+  }
+}
+
+// A* and Dijkstra equal the benchmark optimum on every line of the small maps and on 200
+// seeded lines of each 512x512 map; BFS and the improved A* are never below it.
+TEST(ScenOptima, OptimalPlannersMatchEveryBenchmarkLine) {
+  for (const char* planner : {"astar", "dijkstra"}) {
+    for (const char* map_name : {"random-32-32-10", "room-32-32-4", "maze-32-32-2", "arena",
+                                 "den312d"}) {
+      CheckAgainstScen(planner, map_name, 0, true);
+    }
+    for (const char* map_name : {"random512-10-0", "maze512-1-0", "8room_000"}) {
+      CheckAgainstScen(planner, map_name, 200, true);
+    }
+  }
+}
+
+TEST(ScenOptima, SuboptimalPlannersNeverBeatTheOptimum) {
+  for (const char* planner : {"bfs", "improved"}) {
+    for (const char* map_name : {"random-32-32-10", "room-32-32-4", "maze-32-32-2", "arena",
+                                 "den312d", "lak303d"}) {
+      CheckAgainstScen(planner, map_name, 0, false);
+    }
+  }
+}
+
+// A start inside a U whose opening faces away from the goal defeats the five directions
+// (no move away from the goal is ever allowed), so the improved A* falls back to eight.
+TEST(ImprovedAStar, FallsBackToEightDirectionsInAUTrap) {
+  const OccupancyGrid grid = map::testing::GridFromRows({".......",
+                                                         ".......",
+                                                         ".#####.",
+                                                         ".#...#.",
+                                                         ".#...#.",
+                                                         "......."});
+  ImprovedAStar planner;
+  const PlanResult trapped = planner.Plan(grid, PlanRequest{Cell{3, 1}, Cell{3, 5}, {}});
+  ASSERT_EQ(trapped.status, PlanStatus::kSuccess);
+  EXPECT_TRUE(trapped.fallback);
+  ExpectLegalPath(grid, trapped, Cell{3, 1}, Cell{3, 5});
+  const PlanResult open = planner.Plan(grid, PlanRequest{Cell{0, 0}, Cell{6, 5}, {}});
+  ASSERT_EQ(open.status, PlanStatus::kSuccess);
+  EXPECT_FALSE(open.fallback);
+}
+
+}  // namespace
+}  // namespace navbed::planning
