@@ -15,7 +15,8 @@ navbed_module(sim
   SOURCES sim/bullet_info.cpp
   DEPS navbed_core PkgConfig::BULLET)
 
-add_executable(navbed cli/main.cpp cli/scen_command.cpp cli/validate_command.cpp)
+add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/scen_command.cpp
+               cli/validate_command.cpp)
 target_link_libraries(navbed PRIVATE navbed_scenario navbed_planning navbed_sim CLI11::CLI11
                       nlohmann_json::nlohmann_json navbed_options)
 target_compile_definitions(navbed PRIVATE NAVBED_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "cli/plan_command.hpp"
 #include "cli/scen_command.hpp"
 #include "cli/validate_command.hpp"
 #include "core/check.hpp"
@@ -53,6 +54,21 @@ int Main(int argc, char** argv) {
       ->check(CLI::IsMember({"jsonl", "summary"}))
       ->capture_default_str();
 
+  navbed::cli::PlanOptions plan;
+  CLI::App* plan_command = app.add_subcommand(
+      "plan", "Plan on a scenario's known map (or a map with --from/--to) and compare planners");
+  plan_command->add_option("file", plan.file, "Scenario .yaml, or a .map / ROS .yaml map")
+      ->required();
+  plan_command->add_option("--from", plan.from, "Start cell X,Y in the map file's indexing");
+  plan_command->add_option("--to", plan.to, "Goal cell X,Y in the map file's indexing");
+  plan_command->add_option("--planner", plan.planner, "dijkstra | bfs | astar | improved | all")
+      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "all"}))
+      ->capture_default_str();
+  plan_command->add_option("--format", plan.format, "table (the paper's Table 1) or json")
+      ->check(CLI::IsMember({"table", "json"}))
+      ->capture_default_str();
+  plan_command->add_option("--set", plan.overrides, "Override a scenario key");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -61,6 +77,7 @@ int Main(int argc, char** argv) {
   }
   if (validate_command->parsed()) return navbed::cli::RunValidate(validate);
   if (scen_command->parsed()) return navbed::cli::RunScen(scen);
+  if (plan_command->parsed()) return navbed::cli::RunPlan(plan);
   return kExitUsage;
 }
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 namespace {
 
@@ -151,6 +152,47 @@ TEST(NavbedCli, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.output.rfind("navbed ", 0), 0u) << version.output;
   EXPECT_NE(version.output.find("single precision"), std::string::npos) << version.output;
+}
+
+}  // namespace
+
+namespace {
+
+// `navbed scen` keeps the DESIGN.md contract: one JSON object per .scen line, in order, with
+// index, found, length, optimal, expanded, time_us; A* lengths equal the file's optima.
+TEST(ScenCli, PrintsOneJsonLinePerScenarioLineWithTheOptimum) {
+  const std::string scen = std::string(NAVBED_SOURCE_DIR) + "/assets/maps/movingai/arena.map.scen";
+  const RunResult result = RunNavbed("scen '" + scen + "' --planner astar --format jsonl");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::istringstream lines(result.output);
+  int index = 0;
+  for (std::string line; std::getline(lines, line); ++index) {
+    ASSERT_EQ(line.rfind("{\"expanded\":", 0), 0u) << line;
+    ASSERT_NE(line.find("\"index\":" + std::to_string(index) + ","), std::string::npos) << line;
+    ASSERT_NE(line.find("\"found\":true"), std::string::npos) << line;
+    const auto field = [&](const std::string& name) {
+      const std::size_t at = line.find("\"" + name + "\":");
+      return std::stod(line.substr(at + name.size() + 3));
+    };
+    ASSERT_NEAR(field("length"), field("optimal"), 1e-5 * field("optimal")) << line;
+    ASSERT_GE(field("time_us"), 0.0);
+  }
+  EXPECT_EQ(index, 160);
+}
+
+// `navbed plan` on the paper's scenario prints one table row per planner, and rejects a map
+// file without --from/--to with exit 2.
+TEST(PlanCli, PrintsTheTableAndRejectsMissingEndpoints) {
+  const std::string root = NAVBED_SOURCE_DIR;
+  const RunResult table = RunNavbed("plan '" + root + "/scenarios/paper/static_20x20.yaml'");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_EQ(std::count(table.output.begin(), table.output.end(), '\n'), 5) << table.output;
+  for (const char* name : {"dijkstra", "bfs", "astar", "improved"}) {
+    EXPECT_NE(table.output.find(std::string("\n") + name + " "), std::string::npos) << name;
+  }
+  const RunResult missing = RunNavbed("plan '" + root + "/assets/maps/movingai/arena.map' --from 1,11");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("needs --from X,Y and --to X,Y"), std::string::npos);
 }
 
 }  // namespace
