@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace navbed {
 
@@ -23,6 +24,14 @@ void CheckRegularFileOrThrow(const std::string& path) {
   }
   if (!fs::is_regular_file(status)) {
     throw InputError(Problem{where, "", "", "is not a regular file"});
+  }
+}
+
+void CheckTextOrThrow(std::string_view bytes, const std::string& path) {
+  if (const auto offset = FindBinaryByte(bytes)) {
+    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "",
+                             "is not a text file (binary data at byte " +
+                                 std::to_string(*offset) + ")"});
   }
 }
 

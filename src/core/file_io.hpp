@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace navbed {
 
@@ -12,6 +13,10 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{256} << 20;
 
 /// Throws InputError naming `path` unless it exists and is a regular file.
 void CheckRegularFileOrThrow(const std::string& path);
+
+/// Throws InputError naming `path` when `bytes` hold a NUL or malformed UTF-8: the file is
+/// not text, and reading it as a map or scenario would only produce confusing messages.
+void CheckTextOrThrow(std::string_view bytes, const std::string& path);
 
 /// Returns the whole file as bytes. Throws InputError naming `path` when it is missing, is a
 /// directory or another non-regular file, cannot be read, or is larger than `max_bytes`.

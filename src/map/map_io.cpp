@@ -58,11 +58,7 @@ OccupancyGrid ParseRows(const std::vector<TextRow>& rows, double resolution_m) {
 
 OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
                                double resolution_m) {
-  if (const auto offset = FindBinaryByte(text)) {
-    throw InputError(Problem{At(path, 0), "", "",
-                             "is not a text file (binary data at byte " +
-                                 std::to_string(*offset) + ")"});
-  }
+  CheckTextOrThrow(text, path);
   const std::vector<std::string_view> lines = SplitLines(text);
   if (lines.empty()) throw InputError(Problem{At(path, 0), "", "", "file is empty"});
   auto header = [&](std::size_t index) -> std::vector<std::string_view> {

@@ -8,11 +8,7 @@
 namespace navbed::map {
 
 std::vector<ScenProblem> ParseScen(std::string_view text, const std::string& path) {
-  if (const auto offset = FindBinaryByte(text)) {
-    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "",
-                             "is not a text file (binary data at byte " +
-                                 std::to_string(*offset) + ")"});
-  }
+  CheckTextOrThrow(text, path);
   const std::vector<std::string_view> lines = SplitLines(text);
   const std::vector<std::string_view> version =
       lines.empty() ? std::vector<std::string_view>{} : SplitWhitespace(lines[0]);

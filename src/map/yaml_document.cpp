@@ -57,11 +57,7 @@ YamlDocument ParseYamlText(const std::string& text, const std::string& path) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(Problem{whole, "", "", "file is empty"});
   }
-  if (const auto offset = FindBinaryByte(text)) {
-    throw InputError(Problem{whole, "", "",
-                             "is not a text file (binary data at byte " +
-                                 std::to_string(*offset) + ")"});
-  }
+  CheckTextOrThrow(text, path);
   YamlDocument document{path, text, {}};
   try {
     document.root = YAML::Load(text);
