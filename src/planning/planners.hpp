@@ -48,7 +48,8 @@ class ImprovedAStar : public GlobalPlanner {
 /// The grid planners' names, in the paper's table order.
 const std::vector<std::string>& GridPlannerNames();
 
-/// A new planner by name, or nullptr for an unknown name.
+/// A new planner by name, or nullptr for an unknown name (and for improved with kFour: its
+/// five directions are defined on the eight-neighbourhood).
 std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
                                                Connectivity connectivity = Connectivity::kEight);
 

@@ -1,1 +1,1 @@
-
+# Benchmarks (Google Benchmark and plain timing harnesses) arrive with the issues that name figures.
