@@ -56,24 +56,20 @@ double PathLengthCells(const std::vector<Cell>& cells) {
 void GridSearch::Prepare(const map::OccupancyGrid& grid) {
   if (grid.cell_count() != cells_) {
     cells_ = grid.cell_count();
-    g_.assign(cells_, 0.0);
-    parent_.assign(cells_, -1);
-    seen_.assign(cells_, 0);
-    closed_.assign(cells_, 0);
+    nodes_.assign(cells_, Node{});
     generation_ = 0;
   }
   if (++generation_ == 0) {  // wrapped after 2^32 queries: clear the stamps once
-    std::fill(seen_.begin(), seen_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
+    std::fill(nodes_.begin(), nodes_.end(), Node{});
     generation_ = 1;
   }
   open_.clear();
 }
 
 bool GridSearch::Later(const OpenEntry& a, const OpenEntry& b) {
-  if (a.priority != b.priority) return a.priority > b.priority;
-  if (a.h != b.h) return a.h > b.h;
-  return a.sequence > b.sequence;
+  if (a.priority_key != b.priority_key) return a.priority_key > b.priority_key;
+  if (a.h_key != b.h_key) return a.h_key > b.h_key;
+  return a.index > b.index;
 }
 
 void GridSearch::Push(const OpenEntry& entry) {
@@ -111,35 +107,41 @@ PlanResult GridSearch::Search(const map::OccupancyGrid& grid, const PlanRequest&
     return eight ? Octile(di, dj) : static_cast<double>(std::abs(di) + std::abs(dj));
   };
   const double total_distance = std::hypot(goal.i - start.i, goal.j - start.j);
-  auto priority = [&](double g, double h, int i, int j) {
+  // Keys: priorities quantised to 2^-32 cells, so that equal costs summed in different orders
+  // (a + b*sqrt(2) in floating point) compare equal and fall through to the h tie-break.
+  auto entry = [&](double g, double h, int i, int j, std::size_t index) {
     double weight = policy.h_weight;
     if (policy.adaptive_h_weight && total_distance > 0.0) {
       weight = 1.0 + std::hypot(goal.i - i, goal.j - j) / total_distance;
     }
-    return policy.g_weight * g + weight * h;
+    const double priority = policy.g_weight * g + weight * h;
+    // Both are >= 0, so adding one half and truncating rounds to nearest (and avoids a libm
+    // call on the hot path).
+    return OpenEntry{static_cast<std::uint64_t>(priority * 4294967296.0 + 0.5),
+                     static_cast<std::uint32_t>(h * 256.0 + 0.5),
+                     static_cast<std::uint32_t>(index)};
   };
 
   const int width = grid.width();
   const auto& cells = grid.cells();
-  std::uint32_t sequence = 0;
   const auto start_index = static_cast<std::uint32_t>(grid.Index(start));
-  g_[start_index] = 0.0;
-  parent_[start_index] = -1;
-  seen_[start_index] = generation_;
+  nodes_[start_index] = Node{0.0, -1, generation_, 0};
   const double h0 = heuristic(start.i, start.j);
-  Push({priority(0.0, h0, start.i, start.j), h0, sequence++, start_index});
+  Push(entry(0.0, h0, start.i, start.j, start_index));
 
   const std::int64_t max_expansions = request.budget.max_expansions;
   const double max_time_s = request.budget.max_time_s;
   while (!open_.empty()) {
     const OpenEntry top = Pop();
-    if (closed_[top.index] == generation_) continue;  // a stale duplicate
-    closed_[top.index] = generation_;
+    Node& node = nodes_[top.index];
+    if (node.closed == generation_) continue;  // a stale duplicate
+    node.closed = generation_;
     ++result.expanded;
     const int i = static_cast<int>(top.index % static_cast<std::uint32_t>(width));
     const int j = static_cast<int>(top.index / static_cast<std::uint32_t>(width));
     if (i == goal.i && j == goal.j) {
-      for (std::int32_t at = static_cast<std::int32_t>(top.index); at >= 0; at = parent_[at]) {
+      for (std::int32_t at = static_cast<std::int32_t>(top.index); at >= 0;
+           at = nodes_[static_cast<std::size_t>(at)].parent) {
         result.cells.push_back(grid.CellAt(static_cast<std::size_t>(at)));
       }
       std::reverse(result.cells.begin(), result.cells.end());
@@ -161,7 +163,7 @@ PlanResult GridSearch::Search(const map::OccupancyGrid& grid, const PlanRequest&
       first = centre - 2;
       last = centre + 2;
     }
-    const double g = g_[top.index];
+    const double g = node.g;
     for (int m = first; m <= last; m += step) {
       const int move = (m % 8 + 8) % 8;
       const int ni = i + kMoveI[move], nj = j + kMoveJ[move];
@@ -173,14 +175,14 @@ PlanResult GridSearch::Search(const map::OccupancyGrid& grid, const PlanRequest&
                        cells[static_cast<std::size_t>(nj) * width + i])) {
         continue;  // no corner cutting
       }
-      if (closed_[next] == generation_) continue;
+      Node& neighbour = nodes_[next];
+      if (neighbour.closed == generation_) continue;
       const double next_g = g + (diagonal ? kSqrt2 : 1.0);
-      if (seen_[next] == generation_ && g_[next] <= next_g) continue;
-      seen_[next] = generation_;
-      g_[next] = next_g;
-      parent_[next] = static_cast<std::int32_t>(top.index);
-      const double h = heuristic(ni, nj);
-      Push({priority(next_g, h, ni, nj), h, sequence++, static_cast<std::uint32_t>(next)});
+      if (neighbour.seen == generation_ && neighbour.g <= next_g) continue;
+      neighbour.seen = generation_;
+      neighbour.g = next_g;
+      neighbour.parent = static_cast<std::int32_t>(top.index);
+      Push(entry(next_g, heuristic(ni, nj), ni, nj, next));
     }
   }
   return finish(PlanStatus::kNoPath);

@@ -6,7 +6,8 @@
 /// which of the neighbours a node may expand to (the improved A*'s five directions). Memory is
 /// reused across queries: the node arrays are sized once per grid size and invalidated by a
 /// generation stamp, so a query allocates nothing proportional to the map. Ties in priority
-/// are broken by smaller h, then by first insertion: deterministic, bit for bit.
+/// (quantised to 2^-32 cells so that equal sums compare equal) are broken by smaller h, then
+/// by smaller cell index: deterministic, bit for bit.
 
 #include <cstdint>
 #include <vector>
@@ -41,20 +42,23 @@ class GridSearch {
 
  private:
   struct OpenEntry {
-    double priority;
-    double h;
-    std::uint32_t sequence;
-    std::uint32_t index;
+    std::uint64_t priority_key;  // priority in units of 2^-32 cells
+    std::uint32_t h_key;         // h in units of 1/256 cell
+    std::uint32_t index;         // last tie-break: deterministic for a given grid
   };
   static bool Later(const OpenEntry& a, const OpenEntry& b);  // heap order: a after b
   void Prepare(const map::OccupancyGrid& grid);
   void Push(const OpenEntry& entry);
   OpenEntry Pop();
 
-  std::vector<double> g_;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> seen_;    // generation in which g_/parent_ were written
-  std::vector<std::uint32_t> closed_;  // generation in which the node was expanded
+  // Everything the search keeps per cell, together: one cache line touched per neighbour.
+  struct Node {
+    double g = 0.0;
+    std::int32_t parent = -1;
+    std::uint32_t seen = 0;    // generation in which g and parent were written
+    std::uint32_t closed = 0;  // generation in which the node was expanded
+  };
+  std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
   std::uint32_t generation_ = 0;
   std::size_t cells_ = 0;
