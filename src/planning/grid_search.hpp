@@ -1,14 +1,18 @@
 #pragma once
 /// GridSearch: the one best-first search engine behind every grid planner.
 ///
-/// A policy decides the order (the priority of a node from g, h and the query), the
-/// neighbourhood (8-connected without corner cutting, the Moving AI rule, or 4-connected) and
-/// which of the neighbours a node may expand to (the improved A*'s five directions). Memory is
-/// reused across queries: the node arrays are sized once per grid size and invalidated by a
-/// generation stamp, so a query allocates nothing proportional to the map. Ties in priority
-/// (quantised to 2^-32 cells so that equal sums compare equal) are broken by smaller h, then
-/// by smaller cell index: deterministic, bit for bit.
+/// A policy decides the order (the priority of a node from g, h and the query) and the
+/// heuristic; a successor generator decides which nodes an expansion reaches and at what cost
+/// (the 8- or 4-neighbourhood with no corner cutting, the improved A*'s five directions,
+/// jump points, any-angle parents). Memory is reused across queries: one node array is sized
+/// once per grid size and invalidated by a generation stamp, so a query allocates nothing
+/// proportional to the map. Priorities are quantised to 2^-32 cells so that equal sums compare
+/// equal; ties go to the smaller h, then to the smaller cell index: deterministic, bit for bit.
+/// Not thread-safe; one instance per thread.
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -17,8 +21,15 @@
 namespace navbed::planning {
 
 enum class Connectivity { kEight, kFour };
+enum class Heuristic { kOctile, kManhattan, kEuclidean };
 
-/// How a search orders and restricts its expansions.
+/// Octile distance between cells (the exact cost on an empty 8-connected grid).
+inline double OctileDistance(int di, int dj) {
+  const int a = std::abs(di), b = std::abs(dj);
+  return std::max(a, b) + (1.41421356237309504880 - 1.0) * std::min(a, b);
+}
+
+/// How a search orders its expansions.
 struct SearchPolicy {
   /// Weight of g in the priority (0 for greedy best-first, 1 otherwise).
   double g_weight = 1.0;
@@ -26,6 +37,7 @@ struct SearchPolicy {
   /// to the goal and R from the start to the goal (the paper's section 3.3.1).
   double h_weight = 1.0;
   bool adaptive_h_weight = false;
+  Heuristic heuristic = Heuristic::kOctile;
   Connectivity connectivity = Connectivity::kEight;
   /// The paper's five search directions: from each node, only the move whose direction is
   /// nearest the goal's and the moves within 90 degrees of it (45 and 90 either side).
@@ -33,12 +45,33 @@ struct SearchPolicy {
   bool five_directions = false;
 };
 
+/// The node being expanded, as a successor generator sees it.
+struct Expansion {
+  int i = 0, j = 0;
+  std::uint32_t index = 0;
+  std::int32_t parent = -1;  ///< -1 at the start
+  double g = 0.0;
+};
+
 class GridSearch {
  public:
-  /// Runs one query under `policy`. Octile heuristic for 8-connected, Manhattan for
-  /// 4-connected; lengths are the moves' true costs.
+  /// Runs one query over the plain neighbourhood of `policy` (8-connected without corner
+  /// cutting, or 4-connected; five directions when asked). Path moves are grid moves.
   PlanResult Search(const map::OccupancyGrid& grid, const PlanRequest& request,
                     const SearchPolicy& policy);
+
+  /// Runs one query with a custom successor generator, called as
+  /// `successors(expansion, relax)` for each expanded node; it calls
+  /// `relax(next_index, next_i, next_j, g, parent_index)` for each node it reaches. The result's
+  /// cells are the chain of parents (consecutive cells need not be adjacent) and its length is
+  /// the goal's g.
+  template <typename Successors>
+  PlanResult Run(const map::OccupancyGrid& grid, const PlanRequest& request,
+                 const SearchPolicy& policy, Successors&& successors);
+
+  /// During a Run: the g and parent of a node reached in this query.
+  double g(std::uint32_t index) const { return nodes_[index].g; }
+  std::int32_t parent(std::uint32_t index) const { return nodes_[index].parent; }
 
  private:
   struct OpenEntry {
@@ -46,11 +79,6 @@ class GridSearch {
     std::uint32_t h_key;         // h in units of 1/256 cell
     std::uint32_t index;         // last tie-break: deterministic for a given grid
   };
-  static bool Later(const OpenEntry& a, const OpenEntry& b);  // heap order: a after b
-  void Prepare(const map::OccupancyGrid& grid);
-  void Push(const OpenEntry& entry);
-  OpenEntry Pop();
-
   // Everything the search keeps per cell, together: one cache line touched per neighbour.
   struct Node {
     double g = 0.0;
@@ -58,10 +86,109 @@ class GridSearch {
     std::uint32_t seen = 0;    // generation in which g and parent were written
     std::uint32_t closed = 0;  // generation in which the node was expanded
   };
+  // Heap order: a comes out after b. A function object, not a function pointer, so that the
+  // heap algorithms inline it.
+  struct Later {
+    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+      if (a.priority_key != b.priority_key) return a.priority_key > b.priority_key;
+      if (a.h_key != b.h_key) return a.h_key > b.h_key;
+      return a.index > b.index;
+    }
+  };
+  void Prepare(const map::OccupancyGrid& grid);
+
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
   std::uint32_t generation_ = 0;
   std::size_t cells_ = 0;
 };
+
+template <typename Successors>
+PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& request,
+                           const SearchPolicy& policy_in, Successors&& successors) {
+  const SearchPolicy policy = policy_in;  // a local copy the optimiser can keep in registers
+  const auto started = std::chrono::steady_clock::now();
+  PlanResult result;
+  auto finish = [&](PlanStatus status) {
+    result.status = status;
+    result.time_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started)
+            .count();
+    return result;
+  };
+  const Cell start = request.start, goal = request.goal;
+  if (grid.IsBlocked(start)) return finish(PlanStatus::kStartBlocked);
+  if (grid.IsBlocked(goal)) return finish(PlanStatus::kGoalBlocked);
+  Prepare(grid);
+
+  auto heuristic = [&](int i, int j) {
+    const int di = goal.i - i, dj = goal.j - j;
+    switch (policy.heuristic) {
+      case Heuristic::kOctile: return OctileDistance(di, dj);
+      case Heuristic::kManhattan: return static_cast<double>(std::abs(di) + std::abs(dj));
+      case Heuristic::kEuclidean: break;
+    }
+    return std::sqrt(static_cast<double>(di) * di + static_cast<double>(dj) * dj);
+  };
+  const double total_distance = std::hypot(goal.i - start.i, goal.j - start.j);
+  auto push = [&](double g, int i, int j, std::uint32_t index) {
+    const double h = heuristic(i, j);
+    double weight = policy.h_weight;
+    if (policy.adaptive_h_weight && total_distance > 0.0) {
+      weight = 1.0 + std::hypot(goal.i - i, goal.j - j) / total_distance;
+    }
+    const double priority = policy.g_weight * g + weight * h;
+    // Both are >= 0, so adding one half and truncating rounds to nearest without a libm call.
+    open_.push_back(OpenEntry{static_cast<std::uint64_t>(priority * 4294967296.0 + 0.5),
+                              static_cast<std::uint32_t>(h * 256.0 + 0.5), index});
+    std::push_heap(open_.begin(), open_.end(), Later{});
+  };
+  auto relax = [&](std::size_t next, int ni, int nj, double next_g, std::int32_t parent) {
+    Node& node = nodes_[next];
+    if (node.closed == generation_) return;
+    if (node.seen == generation_ && node.g <= next_g) return;
+    node.seen = generation_;
+    node.g = next_g;
+    node.parent = parent;
+    push(next_g, ni, nj, static_cast<std::uint32_t>(next));
+  };
+
+  const auto width = static_cast<std::uint32_t>(grid.width());
+  const auto start_index = static_cast<std::uint32_t>(grid.Index(start));
+  nodes_[start_index] = Node{0.0, -1, generation_, 0};
+  push(0.0, start.i, start.j, start_index);
+  const std::int64_t max_expansions = request.budget.max_expansions;
+  const double max_time_s = request.budget.max_time_s;
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), Later{});
+    const std::uint32_t index = open_.back().index;
+    open_.pop_back();
+    Node& node = nodes_[index];
+    if (node.closed == generation_) continue;  // a stale duplicate
+    node.closed = generation_;
+    ++result.expanded;
+    const Expansion expansion{static_cast<int>(index % width), static_cast<int>(index / width),
+                              index, node.parent, node.g};
+    if (expansion.i == goal.i && expansion.j == goal.j) {
+      for (std::int32_t at = static_cast<std::int32_t>(index); at >= 0;
+           at = nodes_[static_cast<std::size_t>(at)].parent) {
+        result.cells.push_back(grid.CellAt(static_cast<std::size_t>(at)));
+      }
+      std::reverse(result.cells.begin(), result.cells.end());
+      result.length_cells = node.g;
+      return finish(PlanStatus::kSuccess);
+    }
+    if (max_expansions > 0 && result.expanded >= max_expansions) {
+      return finish(PlanStatus::kBudgetExhausted);
+    }
+    if (max_time_s > 0.0 && (result.expanded & 1023) == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >
+            max_time_s) {
+      return finish(PlanStatus::kBudgetExhausted);
+    }
+    successors(expansion, relax);
+  }
+  return finish(PlanStatus::kNoPath);
+}
 
 }  // namespace navbed::planning
