@@ -9,7 +9,7 @@ navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
   DEPS navbed_map)
 navbed_module(planning
-  SOURCES planning/grid_search.cpp planning/planners.cpp
+  SOURCES planning/grid_search.cpp planning/jump_point.cpp planning/planners.cpp
   DEPS navbed_map)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp

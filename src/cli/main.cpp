@@ -48,7 +48,7 @@ int Main(int argc, char** argv) {
   scen_command->add_option("--map", scen.map_file,
                            "The .map (default: the path the lines name, else FILE without .scen)");
   scen_command->add_option("--planner", scen.planner, "dijkstra | bfs | astar | improved")
-      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved"}))
+      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps"}))
       ->capture_default_str();
   scen_command->add_option("--format", scen.format, "jsonl (one object per line) or summary")
       ->check(CLI::IsMember({"jsonl", "summary"}))
@@ -62,7 +62,7 @@ int Main(int argc, char** argv) {
   plan_command->add_option("--from", plan.from, "Start cell X,Y in the map file's indexing");
   plan_command->add_option("--to", plan.to, "Goal cell X,Y in the map file's indexing");
   plan_command->add_option("--planner", plan.planner, "dijkstra | bfs | astar | improved | all")
-      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "all"}))
+      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps", "all"}))
       ->capture_default_str();
   plan_command->add_option("--format", plan.format, "table (the paper's Table 1) or json")
       ->check(CLI::IsMember({"table", "json"}))

@@ -1,5 +1,7 @@
 #include "planning/planners.hpp"
 
+#include "planning/jump_point.hpp"
+
 namespace navbed::planning {
 
 PlanResult PolicyPlanner::Plan(const map::OccupancyGrid& grid, const PlanRequest& request) {
@@ -27,7 +29,7 @@ PlanResult ImprovedAStar::Plan(const map::OccupancyGrid& grid, const PlanRequest
 }
 
 const std::vector<std::string>& GridPlannerNames() {
-  static const std::vector<std::string> names{"dijkstra", "bfs", "astar", "improved"};
+  static const std::vector<std::string> names{"dijkstra", "bfs", "astar", "improved", "jps"};
   return names;
 }
 
@@ -45,6 +47,9 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name, Connectivi
   }
   if (name == "improved" && connectivity == Connectivity::kEight) {
     return std::make_unique<ImprovedAStar>();
+  }
+  if (name == "jps" && connectivity == Connectivity::kEight) {
+    return std::make_unique<JumpPointSearch>();
   }
   return nullptr;
 }

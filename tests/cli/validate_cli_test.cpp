@@ -186,8 +186,8 @@ TEST(PlanCli, PrintsTheTableAndRejectsMissingEndpoints) {
   const std::string root = NAVBED_SOURCE_DIR;
   const RunResult table = RunNavbed("plan '" + root + "/scenarios/paper/static_20x20.yaml'");
   ASSERT_EQ(table.exit_code, 0) << table.output;
-  EXPECT_EQ(std::count(table.output.begin(), table.output.end(), '\n'), 5) << table.output;
-  for (const char* name : {"dijkstra", "bfs", "astar", "improved"}) {
+  EXPECT_EQ(std::count(table.output.begin(), table.output.end(), '\n'), 6) << table.output;
+  for (const char* name : {"dijkstra", "bfs", "astar", "improved", "jps"}) {
     EXPECT_NE(table.output.find(std::string("\n") + name + " "), std::string::npos) << name;
   }
   const RunResult missing = RunNavbed("plan '" + root + "/assets/maps/movingai/arena.map' --from 1,11");

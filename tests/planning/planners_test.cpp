@@ -170,10 +170,10 @@ void CheckAgainstScen(const std::string& planner_name, const std::string& map_na
   }
 }
 
-// A* and Dijkstra equal the benchmark optimum on every line of the small maps and on 200
+// A*, Dijkstra and JPS equal the benchmark optimum on every line of the small maps and on 200
 // seeded lines of each 512x512 map; BFS and the improved A* are never below it.
 TEST(ScenOptima, OptimalPlannersMatchEveryBenchmarkLine) {
-  for (const char* planner : {"astar", "dijkstra"}) {
+  for (const char* planner : {"astar", "dijkstra", "jps"}) {
     for (const char* map_name : {"random-32-32-10", "room-32-32-4", "maze-32-32-2", "arena",
                                  "den312d"}) {
       CheckAgainstScen(planner, map_name, 0, true);
