@@ -9,13 +9,15 @@ navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
   DEPS navbed_map)
 navbed_module(planning
-  SOURCES planning/grid_search.cpp planning/jump_point.cpp planning/planners.cpp
+  SOURCES planning/grid_search.cpp planning/jump_point.cpp planning/line_of_sight.cpp
+          planning/path_metrics.cpp planning/planners.cpp planning/smoothing.cpp
+          planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp
   DEPS navbed_core PkgConfig::BULLET)
 
-add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/scen_command.cpp
+add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/scen_command.cpp
                cli/validate_command.cpp)
 target_link_libraries(navbed PRIVATE navbed_scenario navbed_planning navbed_sim CLI11::CLI11
                       nlohmann_json::nlohmann_json navbed_options)

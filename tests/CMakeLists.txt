@@ -28,6 +28,6 @@ navbed_test(cli_test
   LABELS cli)
 add_dependencies(cli_test navbed)
 navbed_test(planning_test
-  SOURCES planning/planners_test.cpp
+  SOURCES planning/planners_test.cpp planning/smoothing_test.cpp
   DEPS navbed_planning
   LABELS planning)

@@ -47,11 +47,16 @@ int Main(int argc, char** argv) {
   scen_command->add_option("file", scen.scen_file, "Moving AI scenario file (.scen)")->required();
   scen_command->add_option("--map", scen.map_file,
                            "The .map (default: the path the lines name, else FILE without .scen)");
-  scen_command->add_option("--planner", scen.planner, "dijkstra | bfs | astar | improved")
-      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps"}))
+  scen_command->add_option("--planner", scen.planner, "dijkstra | bfs | astar | improved | jps | theta")
+      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps", "theta"}))
       ->capture_default_str();
   scen_command->add_option("--format", scen.format, "jsonl (one object per line) or summary")
       ->check(CLI::IsMember({"jsonl", "summary"}))
+      ->capture_default_str();
+  scen_command->add_flag("--smooth", scen.smooth, "Also smooth each path (adds smoothed_length)");
+  scen_command->add_option("--clearance", scen.clearance_m,
+                           "Smoothing safety distance in cells (Moving AI cells are 1 m)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 
   navbed::cli::PlanOptions plan;
@@ -61,13 +66,17 @@ int Main(int argc, char** argv) {
       ->required();
   plan_command->add_option("--from", plan.from, "Start cell X,Y in the map file's indexing");
   plan_command->add_option("--to", plan.to, "Goal cell X,Y in the map file's indexing");
-  plan_command->add_option("--planner", plan.planner, "dijkstra | bfs | astar | improved | all")
-      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps", "all"}))
+  plan_command->add_option("--planner", plan.planner, "dijkstra | bfs | astar | improved | jps | theta | all")
+      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps", "theta", "all"}))
       ->capture_default_str();
   plan_command->add_option("--format", plan.format, "table (the paper's Table 1) or json")
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
   plan_command->add_option("--set", plan.overrides, "Override a scenario key");
+  plan_command->add_option("--svg", plan.svg, "Write a figure like the paper's Figure 4 (SVG)");
+  plan_command->add_option("--clearance", plan.clearance_m,
+                           "Smoothing safety distance, m (default: robot radius + 0.1, or 0 on a map)")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);

@@ -1,5 +1,7 @@
 #include "cli/plan_command.hpp"
 
+#include "cli/plan_figure.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -10,7 +12,9 @@
 #include "core/text.hpp"
 #include "map/map_io.hpp"
 #include "map/yaml_document.hpp"
+#include "planning/path_metrics.hpp"
 #include "planning/planners.hpp"
+#include "planning/smoothing.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace navbed::cli {
@@ -19,7 +23,11 @@ namespace {
 struct Query {
   map::OccupancyGrid grid;
   Cell start, goal;
+  double safety_distance_m = 0.0;  // for smoothing: the robot's radius + margin, or --clearance
 };
+
+/// Margin added to a scenario robot's radius for the smoothing's safety distance, m.
+constexpr double kSafetyMarginM = 0.1;
 
 Cell ParseFileCell(const std::string& text, const char* flag, const map::OccupancyGrid& grid,
                    bool rows_from_top) {
@@ -61,20 +69,24 @@ Query LoadQuery(const PlanOptions& options) {
   // Validation guarantees both points lie on free cells of the known map.
   const Cell start = *loaded.grid.CellContaining(Vec2(s.start.x_m, s.start.y_m));
   const Cell goal = *loaded.grid.CellContaining(Vec2(s.goal.x_m, s.goal.y_m));
-  return Query{std::move(loaded.grid), start, goal};
+  return Query{std::move(loaded.grid), start, goal, s.robot.radius_m + kSafetyMarginM};
 }
 
 }  // namespace
 
 int RunPlan(const PlanOptions& options) {
-  const Query query = LoadQuery(options);
+  Query query = LoadQuery(options);
+  if (options.clearance_m >= 0.0) query.safety_distance_m = options.clearance_m;
+  planning::SmoothingConfig smoothing;
+  smoothing.safety_distance_m = query.safety_distance_m;
   std::vector<std::string> names = planning::GridPlannerNames();
   if (options.planner != "all") names = {options.planner};
   const double res = query.grid.resolution_m();
   if (options.format == "table") {
-    std::printf("%-10s %14s %12s %10s %9s\n", "planner", "length_m", "time_ms", "expanded",
-                "fallback");
+    std::printf("%-9s %10s %9s %9s %11s %6s %12s %12s %9s\n", "planner", "length_m", "time_ms",
+                "expanded", "smoothed_m", "bends", "turning_deg", "min_clear_m", "fallback");
   }
+  std::vector<FigurePath> figure;
   for (const std::string& name : names) {
     auto planner = planning::MakeGridPlanner(name);
     if (!planner) {
@@ -86,10 +98,21 @@ int RunPlan(const PlanOptions& options) {
     const planning::PlanResult result =
         planner->Plan(query.grid, planning::PlanRequest{query.start, query.goal, {}});
     const bool found = result.status == planning::PlanStatus::kSuccess;
+    const planning::SmoothPath smoothed =
+        found ? planning::SmoothCells(query.grid, result.cells, smoothing) : planning::SmoothPath{};
+    const planning::PathMetrics metrics =
+        planning::MeasurePath(query.grid, smoothed, 0.25 * res);
+    if (!options.svg.empty() && found) {
+      FigurePath entry{name, {}, smoothed};
+      for (const Cell& cell : result.cells) entry.raw_m.push_back(query.grid.CellCenter(cell));
+      figure.push_back(std::move(entry));
+    }
     if (options.format == "table") {
-      std::printf("%-10s %14.4f %12.4f %10lld %9s\n", name.c_str(),
+      std::printf("%-9s %10.4f %9.4f %9lld %11.4f %6d %12.1f %12.3f %9s\n", name.c_str(),
                   found ? result.length_cells * res : 0.0, result.time_us / 1000.0,
-                  static_cast<long long>(result.expanded), result.fallback ? "yes" : "no");
+                  static_cast<long long>(result.expanded), metrics.length_m, metrics.bends,
+                  metrics.total_turning_rad * 180.0 / 3.14159265358979323846,
+                  metrics.min_clearance_m, result.fallback ? "yes" : "no");
     } else {
       nlohmann::json line = {{"planner", name},
                              {"status", std::string(planning::ToString(result.status))},
@@ -98,10 +121,19 @@ int RunPlan(const PlanOptions& options) {
                              {"length_m", result.length_cells * res},
                              {"expanded", result.expanded},
                              {"time_us", result.time_us},
-                             {"fallback", result.fallback}};
+                             {"fallback", result.fallback},
+                             {"smoothed_length", metrics.length_m / res},
+                             {"smoothed_length_m", metrics.length_m},
+                             {"bends", metrics.bends},
+                             {"total_turning_rad", metrics.total_turning_rad},
+                             {"max_arc_curvature_per_m", metrics.max_arc_curvature_per_m},
+                             {"min_clearance_m", metrics.min_clearance_m},
+                             {"mean_clearance_m", metrics.mean_clearance_m},
+                             {"safety_distance_m", query.safety_distance_m}};
       std::cout << line.dump() << '\n';
     }
   }
+  if (!options.svg.empty()) WritePlanFigure(options.svg, query.grid, query.start, query.goal, figure);
   return 0;
 }
 

@@ -4,7 +4,9 @@
 /// goal cells from its start and goal points) or on a map file (cells in the file's own
 /// indexing: Moving AI x, y with y from the top). Prints the paper's Table 1 columns (path
 /// length in m, computing time in ms, expanded nodes) per planner, or one JSON object per
-/// planner with the `navbed scen` fields. Smoothing columns arrive with the smoother.
+/// planner with the `navbed scen` fields, and for each path smoothed by the paper's steps
+/// (safety distance: the robot's radius + 0.1 m, or --clearance) its length, bends, total
+/// turning and minimum clearance.
 
 #include <string>
 #include <vector>
@@ -17,6 +19,8 @@ struct PlanOptions {
   std::string to;
   std::string planner = "all";
   std::string format = "table";
+  std::string svg;            ///< write the paper-style figure here when not empty
+  double clearance_m = -1.0;  ///< smoothing safety distance, m; < 0: the default above
   std::vector<std::string> overrides;
 };
 

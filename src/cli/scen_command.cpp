@@ -10,6 +10,7 @@
 #include "map/map_io.hpp"
 #include "map/moving_ai_scen.hpp"
 #include "planning/planners.hpp"
+#include "planning/smoothing.hpp"
 
 namespace navbed::cli {
 
@@ -47,6 +48,12 @@ int RunScen(const ScenOptions& options) {
                              {"expanded", result.expanded},
                              {"time_us", result.time_us}};
       if (result.fallback) line["fallback"] = true;
+      if (options.smooth) {
+        planning::SmoothingConfig config;
+        config.safety_distance_m = options.clearance_m;
+        line["smoothed_length"] =
+            found ? planning::SmoothCells(grid, result.cells, config).length_m() : 0.0;
+      }
       std::cout << line.dump() << '\n';
     }
   }

@@ -13,6 +13,8 @@ struct ScenOptions {
   std::string map_file;   ///< empty: found as DESIGN.md says
   std::string planner = "astar";
   std::string format = "jsonl";
+  bool smooth = false;       ///< add "smoothed_length" (cells) after the paper's smoothing
+  double clearance_m = 0.0;  ///< smoothing safety distance, in cells (the maps' 1 m cells)
 };
 
 int RunScen(const ScenOptions& options);

@@ -45,6 +45,8 @@ struct PlanResult {
   std::int64_t expanded = 0;      ///< nodes expanded (over every pass when fallback)
   double time_us = 0.0;           ///< wall time of the query, microseconds
   bool fallback = false;          ///< improved A*: the 5-direction pass failed, 8 were used
+  /// The cells are corners joined by clear straight segments (Theta*), not grid moves.
+  bool any_angle = false;
 };
 
 /// Searches a grid from request.start to request.goal within request.budget.

@@ -1,6 +1,7 @@
 #include "planning/planners.hpp"
 
 #include "planning/jump_point.hpp"
+#include "planning/theta_star.hpp"
 
 namespace navbed::planning {
 
@@ -29,7 +30,8 @@ PlanResult ImprovedAStar::Plan(const map::OccupancyGrid& grid, const PlanRequest
 }
 
 const std::vector<std::string>& GridPlannerNames() {
-  static const std::vector<std::string> names{"dijkstra", "bfs", "astar", "improved", "jps"};
+  static const std::vector<std::string> names{"dijkstra", "bfs", "astar", "improved", "jps",
+                                              "theta"};
   return names;
 }
 
@@ -48,6 +50,7 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name, Connectivi
   if (name == "improved" && connectivity == Connectivity::kEight) {
     return std::make_unique<ImprovedAStar>();
   }
+  if (name == "theta" && connectivity == Connectivity::kEight) return std::make_unique<ThetaStar>();
   if (name == "jps" && connectivity == Connectivity::kEight) {
     return std::make_unique<JumpPointSearch>();
   }

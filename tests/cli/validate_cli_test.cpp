@@ -184,12 +184,21 @@ TEST(ScenCli, PrintsOneJsonLinePerScenarioLineWithTheOptimum) {
 // file without --from/--to with exit 2.
 TEST(PlanCli, PrintsTheTableAndRejectsMissingEndpoints) {
   const std::string root = NAVBED_SOURCE_DIR;
-  const RunResult table = RunNavbed("plan '" + root + "/scenarios/paper/static_20x20.yaml'");
+  const std::string svg = (fs::temp_directory_path() / ("navbed_plan_" + std::to_string(getpid()) + ".svg")).string();
+  const RunResult table =
+      RunNavbed("plan '" + root + "/scenarios/paper/static_20x20.yaml' --svg '" + svg + "'");
   ASSERT_EQ(table.exit_code, 0) << table.output;
-  EXPECT_EQ(std::count(table.output.begin(), table.output.end(), '\n'), 6) << table.output;
-  for (const char* name : {"dijkstra", "bfs", "astar", "improved", "jps"}) {
+  const char* const names[] = {"dijkstra", "bfs", "astar", "improved", "jps", "theta"};
+  EXPECT_EQ(std::count(table.output.begin(), table.output.end(), '\n'), 1 + std::size(names))
+      << table.output;
+  std::ifstream figure(svg);
+  const std::string text((std::istreambuf_iterator<char>(figure)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("<svg ", 0), 0u);
+  for (const char* name : names) {
     EXPECT_NE(table.output.find(std::string("\n") + name + " "), std::string::npos) << name;
+    EXPECT_NE(text.find(std::string(">") + name + "</text>"), std::string::npos) << name;
   }
+  fs::remove(svg);
   const RunResult missing = RunNavbed("plan '" + root + "/assets/maps/movingai/arena.map' --from 1,11");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.output.find("needs --from X,Y and --to X,Y"), std::string::npos);

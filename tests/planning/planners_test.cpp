@@ -9,6 +9,7 @@
 #include "map/map_io.hpp"
 #include "map/moving_ai_scen.hpp"
 #include "map/test_grids.hpp"
+#include "planning/line_of_sight.hpp"
 
 namespace navbed::planning {
 namespace {
@@ -49,11 +50,22 @@ double BruteForceOptimum(const OccupancyGrid& grid, Cell start, Cell goal) {
   return cost[grid.Index(goal)];
 }
 
-// Every move of the path is legal: adjacent, onto free cells, no corner cutting.
+// Every move of the path is legal: adjacent, onto free cells, no corner cutting; or, for an
+// any-angle path, every segment has line of sight and the length is their Euclidean sum.
 void ExpectLegalPath(const OccupancyGrid& grid, const PlanResult& result, Cell start, Cell goal) {
   ASSERT_FALSE(result.cells.empty());
   EXPECT_EQ(result.cells.front(), start);
   EXPECT_EQ(result.cells.back(), goal);
+  if (result.any_angle) {
+    double length = 0.0;
+    for (std::size_t k = 1; k < result.cells.size(); ++k) {
+      const Cell a = result.cells[k - 1], b = result.cells[k];
+      ASSERT_TRUE(LineOfSight(grid, a, b)) << "segment " << k;
+      length += std::hypot(b.i - a.i, b.j - a.j);
+    }
+    EXPECT_NEAR(result.length_cells, length, 1e-9);
+    return;
+  }
   for (std::size_t k = 0; k < result.cells.size(); ++k) {
     const Cell c = result.cells[k];
     ASSERT_TRUE(grid.InBounds(c));
@@ -105,7 +117,14 @@ TEST_P(PlannerConformance, RandomGridsGiveLegalPathsNeverBelowOptimum) {
     }
     ASSERT_EQ(result.status, PlanStatus::kSuccess) << trial;
     ExpectLegalPath(grid, result, start, goal);
-    EXPECT_GE(result.length_cells, optimum - 1e-9) << trial;
+    if (result.any_angle) {
+      // Any-angle: never longer than the 8-connected optimum, never shorter than the straight
+      // line (the tighter lower bound is checked in AnyAngleBounds below).
+      EXPECT_LE(result.length_cells, optimum + 1e-9) << trial;
+      EXPECT_GE(result.length_cells, std::hypot(goal.i - start.i, goal.j - start.j) - 1e-9);
+    } else {
+      EXPECT_GE(result.length_cells, optimum - 1e-9) << trial;
+    }
     const PlanResult again = planner_->Plan(grid, PlanRequest{start, goal, {}});
     EXPECT_EQ(again.cells, result.cells);
     EXPECT_EQ(MakeGridPlanner(GetParam())->Plan(grid, PlanRequest{start, goal, {}}).cells,

@@ -1,0 +1,120 @@
+#include "planning/line_of_sight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/check.hpp"
+
+namespace navbed::planning {
+
+bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b) {
+  if (grid.IsBlocked(a) || grid.IsBlocked(b)) return false;
+  // Doubled coordinates: centres are odd, grid lines even, so every crossing is exact.
+  const std::int64_t x0 = 2 * a.i + 1, y0 = 2 * a.j + 1;
+  const std::int64_t dx = 2 * (b.i - a.i), dy = 2 * (b.j - a.j);
+  const int step_i = (dx > 0) - (dx < 0), step_j = (dy > 0) - (dy < 0);
+  const std::int64_t adx = std::abs(dx), ady = std::abs(dy);
+  Cell c = a;
+  while (c != b) {
+    // Distances (along each axis, doubled units) from the start to the next grid lines.
+    const std::int64_t next_x = step_i > 0 ? 2 * (c.i + 1) - x0 : x0 - 2 * c.i;
+    const std::int64_t next_y = step_j > 0 ? 2 * (c.j + 1) - y0 : y0 - 2 * c.j;
+    // Compare the parameters t = next_x / adx and next_y / ady without dividing.
+    const std::int64_t tx = step_i == 0 ? -1 : next_x * ady;
+    const std::int64_t ty = step_j == 0 ? -1 : next_y * adx;
+    if (step_j == 0 || (step_i != 0 && tx < ty)) {
+      c.i += step_i;
+    } else if (step_i == 0 || ty < tx) {
+      c.j += step_j;
+    } else {
+      // Through a grid vertex: the two cells beside it must not both be blocked.
+      if (grid.IsBlocked(Cell{c.i + step_i, c.j}) && grid.IsBlocked(Cell{c.i, c.j + step_j})) {
+        return false;
+      }
+      c.i += step_i;
+      c.j += step_j;
+    }
+    if (grid.IsBlocked(c)) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Distance from point p to segment a-b.
+double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length_sq = ab.squaredNorm();
+  const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Whether segment a-b meets the closed box [lo, hi] (Liang-Barsky clipping).
+bool SegmentMeetsBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0.0) {
+      if (a[axis] < lo[axis] || a[axis] > hi[axis]) return false;
+      continue;
+    }
+    double ta = (lo[axis] - a[axis]) / d[axis], tb = (hi[axis] - a[axis]) / d[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Distance between segment a-b and the box [lo, hi]: 0 when they meet, else attained at an
+// endpoint of the segment or a corner of the box (both are convex).
+double SegmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+  if (SegmentMeetsBox(a, b, lo, hi)) return 0.0;
+  auto point_box = [&](const Vec2& p) {
+    const double ex = std::max({lo.x() - p.x(), p.x() - hi.x(), 0.0});
+    const double ey = std::max({lo.y() - p.y(), p.y() - hi.y(), 0.0});
+    return std::hypot(ex, ey);
+  };
+  double best = std::min(point_box(a), point_box(b));
+  const Vec2 corners[4] = {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())};
+  for (const Vec2& corner : corners) best = std::min(best, PointSegmentDistance(corner, a, b));
+  return best;
+}
+
+}  // namespace
+
+double SegmentClearance(const map::OccupancyGrid& grid, const Vec2& p_m, const Vec2& q_m,
+                        double cap_m) {
+  NAVBED_CHECK(p_m.allFinite() && q_m.allFinite() && cap_m >= 0.0, cap_m);
+  const double res = grid.resolution_m();
+  const Vec2 p = (p_m - grid.origin_m()) / res, q = (q_m - grid.origin_m()) / res;  // cells
+  const double reach = cap_m / res + 1.0;
+  const int j_lo = static_cast<int>(std::floor(std::min(p.y(), q.y()) - reach));
+  const int j_hi = static_cast<int>(std::floor(std::max(p.y(), q.y()) + reach));
+  double best = cap_m / res;
+  for (int j = j_lo; j <= j_hi; ++j) {
+    // The part of the segment within `reach` of this row's band, as an x interval.
+    double x_lo = std::min(p.x(), q.x()), x_hi = std::max(p.x(), q.x());
+    if (q.y() != p.y()) {
+      const double t_a = (j - reach - p.y()) / (q.y() - p.y());
+      const double t_b = (j + 1 + reach - p.y()) / (q.y() - p.y());
+      const double t0 = std::clamp(std::min(t_a, t_b), 0.0, 1.0);
+      const double t1 = std::clamp(std::max(t_a, t_b), 0.0, 1.0);
+      const double xa = p.x() + t0 * (q.x() - p.x()), xb = p.x() + t1 * (q.x() - p.x());
+      x_lo = std::min(xa, xb);
+      x_hi = std::max(xa, xb);
+    }
+    const int i_lo = static_cast<int>(std::floor(x_lo - reach));
+    const int i_hi = static_cast<int>(std::floor(x_hi + reach));
+    for (int i = i_lo; i <= i_hi; ++i) {
+      if (!grid.IsBlocked(Cell{i, j})) continue;
+      best = std::min(best, SegmentBoxDistance(p, q, Vec2(i, j), Vec2(i + 1, j + 1)));
+      if (best == 0.0) return 0.0;
+    }
+  }
+  return std::min(cap_m, best * res);
+}
+
+}  // namespace navbed::planning

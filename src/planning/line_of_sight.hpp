@@ -1,0 +1,22 @@
+#pragma once
+/// Line of sight and segment clearance on an occupancy grid (DESIGN.md "Conventions").
+///
+/// A segment is clear when it touches the interior of no blocked cell and does not pass
+/// between two blocked cells that touch at a corner. Cells outside the grid are blocked.
+
+#include "core/geometry.hpp"
+#include "map/occupancy_grid.hpp"
+
+namespace navbed::planning {
+
+/// Line of sight between the centres of cells a and b, exact (integer arithmetic on the
+/// half-cell lattice). O(|a - b|) cells visited.
+bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b);
+
+/// The smallest distance from the segment p-q (world frame, m) to a blocked cell or the
+/// outside of the grid, capped at `cap_m`; 0 when the segment enters a blocked cell. Exact
+/// (segment-to-square distances over the cells within cap_m of the segment).
+double SegmentClearance(const map::OccupancyGrid& grid, const Vec2& p_m, const Vec2& q_m,
+                        double cap_m);
+
+}  // namespace navbed::planning

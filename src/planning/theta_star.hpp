@@ -1,0 +1,23 @@
+#pragma once
+/// Theta* (Nash, Daniel, Koenig and Felner 2007): any-angle A* on the grid.
+///
+/// Like A* over the 8-neighbourhood without corner cutting, except that a neighbour reached
+/// from node s takes s's parent as its own when the two see each other (line_of_sight.hpp),
+/// with the straight-line cost. The heuristic is Euclidean (octile would overestimate). The
+/// result's cells are the path's corners, joined by clear segments (any_angle = true); its
+/// length is Euclidean, in cells. Not guaranteed to be the true shortest any-angle path.
+
+#include "planning/grid_search.hpp"
+
+namespace navbed::planning {
+
+class ThetaStar : public GlobalPlanner {
+ public:
+  std::string_view name() const override { return "theta"; }
+  PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request) override;
+
+ private:
+  GridSearch search_;
+};
+
+}  // namespace navbed::planning

@@ -1,0 +1,273 @@
+#include "planning/smoothing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "core/rng.hpp"
+#include "map/test_grids.hpp"
+#include "planning/line_of_sight.hpp"
+#include "planning/path_metrics.hpp"
+#include "planning/planners.hpp"
+
+namespace navbed::planning {
+namespace {
+
+using map::OccupancyGrid;
+
+// --- Independent geometry, written from DESIGN.md's definitions. ---------------------------
+
+// Does segment a-b (cell units) meet the open interior of the unit square at (i, j)?
+bool MeetsOpenSquare(const Vec2& a, const Vec2& b, int i, int j) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a, lo(i, j), hi(i + 1, j + 1);
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0.0) {
+      if (!(a[axis] > lo[axis] && a[axis] < hi[axis])) return false;
+      continue;
+    }
+    double ta = (lo[axis] - a[axis]) / d[axis], tb = (hi[axis] - a[axis]) / d[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t1 - t0 > 1e-12;
+}
+
+// DESIGN.md's rule by brute force: no blocked interior touched, and at every grid vertex the
+// segment passes through, not both diagonal neighbours blocked.
+bool BruteLineOfSight(const OccupancyGrid& grid, Cell a, Cell b) {
+  if (grid.IsBlocked(a) || grid.IsBlocked(b)) return false;
+  const Vec2 p(a.i + 0.5, a.j + 0.5), q(b.i + 0.5, b.j + 0.5);
+  for (int j = -1; j <= grid.height(); ++j) {
+    for (int i = -1; i <= grid.width(); ++i) {
+      if (grid.IsBlocked(Cell{i, j}) && MeetsOpenSquare(p, q, i, j)) return false;
+    }
+  }
+  const int sx = (b.i > a.i) - (b.i < a.i), sy = (b.j > a.j) - (b.j < a.j);
+  if (sx == 0 || sy == 0) return true;
+  for (int vy = 0; vy <= grid.height(); ++vy) {
+    for (int vx = 0; vx <= grid.width(); ++vx) {
+      const Vec2 v(vx, vy);
+      const Vec2 d = q - p, e = v - p;
+      if (std::abs(d.x() * e.y() - d.y() * e.x()) > 1e-12) continue;
+      const double t = e.dot(d) / d.squaredNorm();
+      if (t <= 0.0 || t >= 1.0) continue;
+      const Cell before{vx + (sx > 0 ? -1 : 0), vy + (sy > 0 ? -1 : 0)};
+      const Cell after{vx + (sx > 0 ? 0 : -1), vy + (sy > 0 ? 0 : -1)};
+      if (grid.IsBlocked(Cell{after.i, before.j}) && grid.IsBlocked(Cell{before.i, after.j})) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Clearance of a segment by dense sampling and exact point-to-square distances (m).
+double SampledClearance(const OccupancyGrid& grid, const Vec2& p, const Vec2& q, int samples) {
+  double best = std::numeric_limits<double>::infinity();
+  const double res = grid.resolution_m();
+  for (int k = 0; k <= samples; ++k) {
+    const Vec2 x = (p + (q - p) * (double(k) / samples) - grid.origin_m()) / res;
+    for (int j = -1; j <= grid.height(); ++j) {
+      for (int i = -1; i <= grid.width(); ++i) {
+        if (!grid.IsBlocked(Cell{i, j})) continue;
+        const double dx = std::max({i - x.x(), x.x() - (i + 1), 0.0});
+        const double dy = std::max({j - x.y(), x.y() - (j + 1), 0.0});
+        best = std::min(best, res * std::hypot(dx, dy));
+      }
+    }
+  }
+  return best;
+}
+
+// The true any-angle optimum's lower bound: Dijkstra over the visibility graph of the start,
+// the goal and every corner of every blocked cell, where an edge may touch but not enter a
+// blocked square (so this admits at least every path navbed's planners could return).
+double VisibilityGraphOptimum(const OccupancyGrid& grid, Cell start, Cell goal) {
+  std::vector<Vec2> nodes{Vec2(start.i + 0.5, start.j + 0.5), Vec2(goal.i + 0.5, goal.j + 0.5)};
+  for (int j = 0; j < grid.height(); ++j) {
+    for (int i = 0; i < grid.width(); ++i) {
+      if (!grid.IsBlocked(Cell{i, j})) continue;
+      for (int c = 0; c < 4; ++c) nodes.emplace_back(i + (c & 1), j + (c >> 1));
+    }
+  }
+  auto visible = [&](const Vec2& a, const Vec2& b) {
+    for (int j = -1; j <= grid.height(); ++j) {
+      for (int i = -1; i <= grid.width(); ++i) {
+        if (grid.IsBlocked(Cell{i, j}) && MeetsOpenSquare(a, b, i, j)) return false;
+      }
+    }
+    return true;
+  };
+  std::vector<double> cost(nodes.size(), std::numeric_limits<double>::infinity());
+  std::vector<bool> done(nodes.size(), false);
+  cost[0] = 0.0;
+  for (std::size_t round = 0; round < nodes.size(); ++round) {
+    std::size_t u = nodes.size();
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      if (!done[k] && (u == nodes.size() || cost[k] < cost[u])) u = k;
+    }
+    if (u == nodes.size() || std::isinf(cost[u])) break;
+    done[u] = true;
+    if (u == 1) break;
+    for (std::size_t v = 0; v < nodes.size(); ++v) {
+      if (done[v]) continue;
+      const double next = cost[u] + (nodes[v] - nodes[u]).norm();
+      if (next < cost[v] && visible(nodes[u], nodes[v])) cost[v] = next;
+    }
+  }
+  return cost[1];
+}
+
+// --- Tests. ----------------------------------------------------------------------------------
+
+// LineOfSight agrees with the brute-force reading of DESIGN.md's rule on random grids.
+TEST(LineOfSight, MatchesBruteForceOnRandomGrids) {
+  Rng rng(3);
+  for (int trial = 0; trial < 60; ++trial) {
+    const OccupancyGrid grid = map::testing::RandomGrid(rng, 12, 10, rng.Uniform(0.05, 0.4), 1.0);
+    for (int k = 0; k < 40; ++k) {
+      const Cell a{static_cast<int>(rng.UniformInt(0, 11)), static_cast<int>(rng.UniformInt(0, 9))};
+      const Cell b{static_cast<int>(rng.UniformInt(0, 11)), static_cast<int>(rng.UniformInt(0, 9))};
+      ASSERT_EQ(LineOfSight(grid, a, b), BruteLineOfSight(grid, a, b))
+          << trial << " (" << a.i << "," << a.j << ")-(" << b.i << "," << b.j << ")";
+    }
+  }
+}
+
+// Two blocked cells touching at a corner block a diagonal through that corner; one does not.
+TEST(LineOfSight, CornerRule) {
+  const OccupancyGrid both = map::testing::GridFromRows({"#.", ".#"});
+  EXPECT_FALSE(LineOfSight(both, Cell{0, 0}, Cell{1, 1}));
+  const OccupancyGrid one = map::testing::GridFromRows({"#.", ".."});
+  EXPECT_TRUE(LineOfSight(one, Cell{0, 0}, Cell{1, 1}));
+}
+
+// SegmentClearance equals dense sampling to within the sampling error.
+TEST(SegmentClearance, MatchesSampledDistances) {
+  Rng rng(8);
+  for (int trial = 0; trial < 40; ++trial) {
+    const OccupancyGrid grid = map::testing::RandomGrid(rng, 10, 8, 0.15, 0.5);
+    const Vec2 p = grid.origin_m() + Vec2(rng.Uniform(0, 5), rng.Uniform(0, 4));
+    const Vec2 q = grid.origin_m() + Vec2(rng.Uniform(0, 5), rng.Uniform(0, 4));
+    const int samples = 2000;
+    const double sampled = std::min(1.0, SampledClearance(grid, p, q, samples));
+    const double exact = SegmentClearance(grid, p, q, 1.0);
+    EXPECT_LE(exact, sampled + 1e-12) << trial;
+    EXPECT_GE(exact, sampled - (q - p).norm() / samples) << trial;
+  }
+}
+
+// DropCollinear keeps the ends and the turning cells only.
+TEST(DropCollinear, KeepsEndsAndInflections) {
+  const std::vector<Cell> cells{{0, 0}, {1, 0}, {2, 0}, {3, 1}, {4, 2}, {4, 3}, {4, 4}};
+  const std::vector<Cell> expected{{0, 0}, {2, 0}, {4, 2}, {4, 4}};
+  EXPECT_EQ(DropCollinear(cells), expected);
+}
+
+// An L-shaped corner in free space becomes a quarter arc tangent to both legs, of the
+// maximum radius, and the length is the two legs less 2R plus the quarter circle.
+TEST(FitArcs, QuarterArcAtARightAngle) {
+  OccupancyGrid grid(20, 20, 1.0);
+  SmoothingConfig config;
+  config.safety_distance_m = 0.2;
+  config.max_arc_radius_m = 2.0;
+  const SmoothPath path = FitArcs(grid, {Vec2(5, 5), Vec2(15, 5), Vec2(15, 15)}, config);
+  ASSERT_EQ(path.pieces.size(), 3u);
+  const PathPiece& arc = path.pieces[1];
+  EXPECT_EQ(arc.kind, PathPiece::Kind::kArc);
+  EXPECT_NEAR(arc.radius_m, 2.0, 1e-12);
+  EXPECT_NEAR((arc.start_m - Vec2(13, 5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((arc.end_m - Vec2(15, 7)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((arc.centre_m - Vec2(13, 7)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(path.length_m(), 20.0 - 4.0 + 3.14159265358979323846, 1e-9);
+  const PathMetrics metrics = MeasurePath(grid, path, 0.05);
+  EXPECT_EQ(metrics.bends, 1);
+  EXPECT_EQ(metrics.sharp_corners, 0);
+  EXPECT_NEAR(metrics.total_turning_rad, 3.14159265358979323846 / 2, 1e-9);
+  EXPECT_NEAR(metrics.max_arc_curvature_per_m, 0.5, 1e-12);
+  EXPECT_NEAR(metrics.min_clearance_m, 5.0, 1e-9);  // capped at 5 m, never closer here
+}
+
+// An obstacle inside the bend limits the arc radius so that the clearance holds.
+TEST(FitArcs, ObstacleInsideTheBendShrinksTheRadius) {
+  OccupancyGrid grid(20, 20, 1.0);
+  // Inside the corner at (15.5, 5.5), 0.5 m from both legs: the 2 m arc would pass through it.
+  grid.SetBlocked(Cell{14, 6}, true);
+  SmoothingConfig config;
+  config.safety_distance_m = 0.3;
+  const SmoothPath path = FitArcs(grid, {Vec2(5.5, 5.5), Vec2(15.5, 5.5), Vec2(15.5, 15.5)}, config);
+  const PathMetrics metrics = MeasurePath(grid, path, 0.01);
+  EXPECT_GE(metrics.min_clearance_m, 0.3 - 1e-9);
+  ASSERT_EQ(path.pieces.size(), 3u);
+  EXPECT_LT(path.pieces[1].radius_m, 2.0);
+}
+
+// Smoothed paths of every planner on random grids: never shorter than the true any-angle
+// optimum, never longer than the raw path, every segment at least the safety distance from
+// obstacles unless it is an unchanged raw segment; smoothing A*'s optimal path never gives
+// more than the 8-connected optimum. Theta*'s raw path obeys the same lower bound.
+TEST(Smoothing, BoundsOnRandomGrids) {
+  Rng rng(21);
+  SmoothingConfig config;
+  config.safety_distance_m = 0.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const OccupancyGrid grid = map::testing::RandomGrid(rng, 10, 10, 0.2, 1.0);
+    const Cell start{0, 0}, goal{9, 9};
+    if (grid.IsBlocked(start) || grid.IsBlocked(goal)) continue;
+    const auto astar = MakeGridPlanner("astar")->Plan(grid, PlanRequest{start, goal, {}});
+    if (astar.status != PlanStatus::kSuccess) continue;
+    const double lower = VisibilityGraphOptimum(grid, start, goal);
+    for (const std::string& name : GridPlannerNames()) {
+      const auto raw = MakeGridPlanner(name)->Plan(grid, PlanRequest{start, goal, {}});
+      ASSERT_EQ(raw.status, PlanStatus::kSuccess);
+      EXPECT_GE(raw.length_cells, lower - 1e-9) << name << " " << trial;
+      const SmoothPath smoothed = SmoothCells(grid, raw.cells, config);
+      EXPECT_GE(smoothed.length_m(), lower - 1e-9) << name << " " << trial;
+      EXPECT_LE(smoothed.length_m(), raw.length_cells + 1e-9) << name << " " << trial;
+      for (const PathPiece& piece : smoothed.pieces) {
+        if (piece.kind != PathPiece::Kind::kLine || piece.length_m() <= 1e-9) continue;
+        if (raw.any_angle) {
+          // Theta*'s own segments may graze a corner (DESIGN.md's rule allows it) and are
+          // kept when no shortcut is clear; no segment may enter a blocked cell.
+          for (int j = -1; j <= grid.height(); ++j) {
+            for (int i = -1; i <= grid.width(); ++i) {
+              ASSERT_FALSE(grid.IsBlocked(Cell{i, j}) &&
+                           MeetsOpenSquare(piece.start_m - grid.origin_m(),
+                                           piece.end_m - grid.origin_m(), i, j));  // res 1 m
+            }
+          }
+        } else {
+          EXPECT_GT(SegmentClearance(grid, piece.start_m, piece.end_m, 1.0), 0.0) << name;
+        }
+      }
+      if (name == "astar") {
+        EXPECT_LE(smoothed.length_m(), astar.length_cells + 1e-9);
+      }
+    }
+  }
+}
+
+// With a safety distance, every shortcut keeps it: on the paper's kind of map, the smoothed
+// A* path never comes closer than the safety distance (its raw grid segments are 0.5 m from
+// the walls, farther than 0.3 m, so nothing is kept unchanged below it).
+TEST(Smoothing, KeepsTheSafetyDistance) {
+  Rng rng(5);
+  SmoothingConfig config;
+  config.safety_distance_m = 0.3;
+  for (int trial = 0; trial < 30; ++trial) {
+    const OccupancyGrid grid = map::testing::RandomGrid(rng, 20, 20, 0.25, 1.0);
+    const Cell start{0, 0}, goal{19, 19};
+    if (grid.IsBlocked(start) || grid.IsBlocked(goal)) continue;
+    const auto raw = MakeGridPlanner("astar")->Plan(grid, PlanRequest{start, goal, {}});
+    if (raw.status != PlanStatus::kSuccess) continue;
+    const PathMetrics metrics = MeasurePath(grid, SmoothCells(grid, raw.cells, config), 0.01);
+    EXPECT_GE(metrics.min_clearance_m, 0.3 - 1e-9) << trial;
+  }
+}
+
+}  // namespace
+}  // namespace navbed::planning
