@@ -53,6 +53,11 @@ struct Expansion {
   double g = 0.0;
 };
 
+/// The default of GridSearch::Run's `settle`: leaves the expansion as it is.
+struct NoSettle {
+  void operator()(Expansion&) const {}
+};
+
 class GridSearch {
  public:
   /// Runs one query over the plain neighbourhood of `policy` (8-connected without corner
@@ -65,13 +70,17 @@ class GridSearch {
   /// `relax(next_index, next_i, next_j, g, parent_index)` for each node it reaches. The result's
   /// cells are the chain of parents (consecutive cells need not be adjacent) and its length is
   /// the goal's g.
-  template <typename Successors>
+  /// `settle(expansion)`, when given, runs as each node is taken off the open list, before the
+  /// goal test, and may change the expansion's g and parent (Lazy Theta* does).
+  template <typename Successors, typename Settle = NoSettle>
   PlanResult Run(const map::OccupancyGrid& grid, const PlanRequest& request,
-                 const SearchPolicy& policy, Successors&& successors);
+                 const SearchPolicy& policy, Successors&& successors, Settle settle = {});
 
-  /// During a Run: the g and parent of a node reached in this query.
+  /// During a Run: the g and parent of a node reached in this query, and whether it has been
+  /// expanded.
   double g(std::uint32_t index) const { return nodes_[index].g; }
   std::int32_t parent(std::uint32_t index) const { return nodes_[index].parent; }
+  bool closed(std::uint32_t index) const { return nodes_[index].closed == generation_; }
 
  private:
   struct OpenEntry {
@@ -103,9 +112,10 @@ class GridSearch {
   std::size_t cells_ = 0;
 };
 
-template <typename Successors>
+template <typename Successors, typename Settle>
 PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& request,
-                           const SearchPolicy& policy_in, Successors&& successors) {
+                           const SearchPolicy& policy_in, Successors&& successors,
+                           Settle settle) {
   const SearchPolicy policy = policy_in;  // a local copy the optimiser can keep in registers
   const auto started = std::chrono::steady_clock::now();
   PlanResult result;
@@ -167,8 +177,11 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
     if (node.closed == generation_) continue;  // a stale duplicate
     node.closed = generation_;
     ++result.expanded;
-    const Expansion expansion{static_cast<int>(index % width), static_cast<int>(index / width),
-                              index, node.parent, node.g};
+    Expansion expansion{static_cast<int>(index % width), static_cast<int>(index / width), index,
+                        node.parent, node.g};
+    settle(expansion);
+    node.g = expansion.g;
+    node.parent = expansion.parent;
     if (expansion.i == goal.i && expansion.j == goal.j) {
       for (std::int32_t at = static_cast<std::int32_t>(index); at >= 0;
            at = nodes_[static_cast<std::size_t>(at)].parent) {

@@ -1,5 +1,7 @@
 #include "planning/theta_star.hpp"
 
+#include <limits>
+
 #include "planning/line_of_sight.hpp"
 
 namespace navbed::planning {
@@ -8,33 +10,54 @@ PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& re
   constexpr double kSqrt2 = 1.41421356237309504880;
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* cells = grid.cells().data();
-  auto successors = [&](const Expansion& at, auto& relax) {
-    const Cell parent = at.parent >= 0 ? grid.CellAt(static_cast<std::size_t>(at.parent)) : Cell{};
-    const double parent_g = at.parent >= 0 ? search_.g(static_cast<std::uint32_t>(at.parent)) : 0.0;
+  const auto start_index = static_cast<std::int32_t>(
+      grid.InBounds(request.start) ? grid.Index(request.start) : 0);
+  // Calls visit(next_index, ni, nj, step_cost) for each legal grid move from (i, j).
+  auto for_each_move = [&](int i, int j, auto&& visit) {
     for (int di = -1; di <= 1; ++di) {
       for (int dj = -1; dj <= 1; ++dj) {
         if (di == 0 && dj == 0) continue;
-        const int ni = at.i + di, nj = at.j + dj;
+        const int ni = i + di, nj = j + dj;
         if (ni < 0 || nj < 0 || ni >= width || nj >= height) continue;
         const std::size_t next = static_cast<std::size_t>(nj) * width + ni;
         if (cells[next]) continue;
         const bool diagonal = di != 0 && dj != 0;
-        if (diagonal && (cells[static_cast<std::size_t>(at.j) * width + ni] ||
-                         cells[static_cast<std::size_t>(nj) * width + at.i])) {
+        if (diagonal && (cells[static_cast<std::size_t>(j) * width + ni] ||
+                         cells[static_cast<std::size_t>(nj) * width + i])) {
           continue;  // the grid move itself may not cut corners
         }
-        if (at.parent >= 0 && LineOfSight(grid, parent, Cell{ni, nj})) {
-          relax(next, ni, nj, parent_g + std::hypot(ni - parent.i, nj - parent.j), at.parent);
-        } else {
-          relax(next, ni, nj, at.g + (diagonal ? kSqrt2 : 1.0),
-                static_cast<std::int32_t>(at.index));
-        }
+        visit(next, ni, nj, diagonal ? kSqrt2 : 1.0);
       }
     }
   };
+  // Lazy Theta*: assume the parent's parent is visible when a node is reached, and check the
+  // one line of sight when the node is expanded, falling back to its best expanded neighbour.
+  auto settle = [&](Expansion& at) {
+    if (at.parent < 0) return;
+    const Cell parent = grid.CellAt(static_cast<std::size_t>(at.parent));
+    if (LineOfSight(grid, parent, Cell{at.i, at.j})) return;
+    double best = std::numeric_limits<double>::infinity();
+    for_each_move(at.i, at.j, [&](std::size_t next, int, int, double cost) {
+      const auto n = static_cast<std::uint32_t>(next);
+      if (search_.closed(n) && search_.g(n) + cost < best) {
+        best = search_.g(n) + cost;
+        at.parent = static_cast<std::int32_t>(n);
+      }
+    });
+    at.g = best;
+  };
+  auto successors = [&](const Expansion& at, auto& relax) {
+    // The start is its own parent; every other node has one.
+    const std::int32_t through = at.parent >= 0 ? at.parent : start_index;
+    const Cell via = grid.CellAt(static_cast<std::size_t>(through));
+    const double via_g = at.parent >= 0 ? search_.g(static_cast<std::uint32_t>(through)) : 0.0;
+    for_each_move(at.i, at.j, [&](std::size_t next, int ni, int nj, double) {
+      relax(next, ni, nj, via_g + std::hypot(ni - via.i, nj - via.j), through);
+    });
+  };
   SearchPolicy policy;
   policy.heuristic = Heuristic::kEuclidean;
-  PlanResult result = search_.Run(grid, request, policy, successors);
+  PlanResult result = search_.Run(grid, request, policy, successors, settle);
   result.any_angle = true;
   return result;
 }

@@ -1,9 +1,11 @@
 #pragma once
-/// Theta* (Nash, Daniel, Koenig and Felner 2007): any-angle A* on the grid.
+/// Lazy Theta* (Nash, Koenig and Tovey 2010): any-angle A* on the grid.
 ///
 /// Like A* over the 8-neighbourhood without corner cutting, except that a neighbour reached
-/// from node s takes s's parent as its own when the two see each other (line_of_sight.hpp),
-/// with the straight-line cost. The heuristic is Euclidean (octile would overestimate). The
+/// from node s takes s's parent as its own, with the straight-line cost, and the line of sight
+/// (line_of_sight.hpp) is checked once, when the neighbour is expanded; if it fails, the node
+/// takes its best expanded grid neighbour as parent instead. One check per expansion, not
+/// eight, for paths as short as Theta*'s in practice. The heuristic is Euclidean (octile would overestimate). The
 /// result's cells are the path's corners, joined by clear segments (any_angle = true); its
 /// length is Euclidean, in cells. Not guaranteed to be the true shortest any-angle path.
 

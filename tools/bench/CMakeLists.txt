@@ -1,1 +1,9 @@
-# Benchmarks (Google Benchmark and plain timing harnesses) arrive with the issues that name figures.
+# Benchmarks: plain timing harnesses that compare alternatives in one run and print figures
+# (never asserted: timing belongs here, not in tests). Run them through the scripts beside
+# this file, which build Release first.
+add_executable(planning_bench planning_bench.cpp)
+target_link_libraries(planning_bench PRIVATE navbed_planning navbed_options)
+target_compile_definitions(planning_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(paper_table_bench paper_table_bench.cpp)
+target_link_libraries(paper_table_bench PRIVATE navbed_planning navbed_options)
