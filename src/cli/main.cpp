@@ -73,6 +73,9 @@ int Main(int argc, char** argv) {
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
   plan_command->add_option("--set", plan.overrides, "Override a scenario key");
+  plan_command->add_option("--connectivity", plan.connectivity,
+                           "8 (default, Moving AI rules) or 4 (dijkstra, bfs, astar only)")
+      ->check(CLI::IsMember({4, 8}));
   plan_command->add_option("--svg", plan.svg, "Write a figure like the paper's Figure 4 (SVG)");
   plan_command->add_option("--clearance", plan.clearance_m,
                            "Smoothing safety distance, m (default: robot radius + 0.1, or 0 on a map)")

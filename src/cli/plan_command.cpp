@@ -87,11 +87,17 @@ int RunPlan(const PlanOptions& options) {
                 "expanded", "smoothed_m", "bends", "turning_deg", "min_clear_m", "fallback");
   }
   std::vector<FigurePath> figure;
+  // The 8-connected optimum, for the ratio of any-angle and smoothed paths to it.
+  const planning::PlanResult optimum = planning::MakeGridPlanner("astar")->Plan(
+      query.grid, planning::PlanRequest{query.start, query.goal, {}});
   for (const std::string& name : names) {
-    auto planner = planning::MakeGridPlanner(name);
+    const auto connectivity = options.connectivity == 4 ? planning::Connectivity::kFour
+                                                        : planning::Connectivity::kEight;
+    auto planner = planning::MakeGridPlanner(name, connectivity);
     if (!planner) {
+      if (options.planner == "all") continue;  // eight-direction planners under --connectivity 4
       throw InputError(Problem{SourceLocation{"--planner", 0, 0}, "", name,
-                               "unknown planner (known: dijkstra bfs astar improved, or all)"});
+                               "is not available with --connectivity 4 (only dijkstra, bfs, astar)"});
     }
     // Plan twice and report the second: the first query sizes the planner's node arrays.
     planner->Plan(query.grid, planning::PlanRequest{query.start, query.goal, {}});
@@ -130,6 +136,10 @@ int RunPlan(const PlanOptions& options) {
                              {"min_clearance_m", metrics.min_clearance_m},
                              {"mean_clearance_m", metrics.mean_clearance_m},
                              {"safety_distance_m", query.safety_distance_m}};
+      if (found && optimum.length_cells > 0.0) {
+        line["length_ratio_to_8_connected_optimum"] = result.length_cells / optimum.length_cells;
+        line["smoothed_ratio_to_8_connected_optimum"] = metrics.length_m / res / optimum.length_cells;
+      }
       std::cout << line.dump() << '\n';
     }
   }

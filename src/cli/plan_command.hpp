@@ -19,6 +19,7 @@ struct PlanOptions {
   std::string to;
   std::string planner = "all";
   std::string format = "table";
+  int connectivity = 8;       ///< 8 (Moving AI) or 4 (the paper's four-way grid)
   std::string svg;            ///< write the paper-style figure here when not empty
   double clearance_m = -1.0;  ///< smoothing safety distance, m; < 0: the default above
   std::vector<std::string> overrides;
