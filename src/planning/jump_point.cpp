@@ -1,8 +1,64 @@
 #include "planning/jump_point.hpp"
 
+#include <chrono>
+#include <cstring>
 #include <optional>
 
 namespace navbed::planning {
+
+void JumpPointSearch::BitLines::Build(int line_count, int line_length, const std::uint8_t* cells,
+                                      bool rows) {
+  lines = line_count;
+  length = line_length;
+  words = (line_length + 63) / 64;
+  // Bits past the end of a line are set: the outside is blocked.
+  bits.assign(static_cast<std::size_t>(lines) * words, 0);
+  for (int l = 0; l < lines; ++l) {
+    std::uint64_t* line = bits.data() + static_cast<std::size_t>(l) * words;
+    for (int p = 0; p < words * 64; ++p) {
+      const bool blocked =
+          p >= length ||
+          cells[rows ? static_cast<std::size_t>(l) * length + p
+                     : static_cast<std::size_t>(p) * lines + l] != 0;
+      if (blocked) line[p / 64] |= std::uint64_t{1} << (p % 64);
+    }
+  }
+}
+
+std::optional<int> JumpPointSearch::BitLines::Scan(int l, int pos, int dir, int goal_pos) const {
+  const std::uint64_t* centre = Line(l);
+  const std::uint64_t* below = Line(l - 1);
+  const std::uint64_t* above = Line(l + 1);
+  auto word = [](const std::uint64_t* line, int w) { return line ? line[w] : ~std::uint64_t{0}; };
+  // A side cell is forced when it is free and the side cell one step back is blocked; the
+  // step back from the first cell of a line is outside, hence blocked.
+  auto forced = [&](const std::uint64_t* side, int w) {
+    const std::uint64_t s = word(side, w);
+    if (dir > 0) {
+      const std::uint64_t carry = w == 0 ? 1 : word(side, w - 1) >> 63;
+      return ~s & ((s << 1) | carry);
+    }
+    const std::uint64_t carry = w + 1 == words ? 1 : word(side, w + 1) & 1;
+    return ~s & ((s >> 1) | (carry << 63));
+  };
+  const int first = pos / 64;
+  for (int w = first; w >= 0 && w < words; w += dir) {
+    std::uint64_t stops = centre[w] | forced(below, w) | forced(above, w);
+    if (goal_pos >= 0 && goal_pos / 64 == w) stops |= std::uint64_t{1} << (goal_pos % 64);
+    if (w == first) {
+      const int bit = pos % 64;
+      stops &= dir > 0 ? (~std::uint64_t{0} << bit)
+                       : (bit == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (bit + 1)) - 1);
+    }
+    if (stops == 0) continue;
+    const int k = w * 64 + (dir > 0 ? __builtin_ctzll(stops) : 63 - __builtin_clzll(stops));
+    if (k == goal_pos) return k;                              // the goal is free
+    if ((centre[w] >> (k % 64)) & 1) return std::nullopt;     // a wall before any jump point
+    return k;                                                 // a forced neighbour
+  }
+  return std::nullopt;  // ran off the grid
+}
+
 namespace {
 
 int Sign(int v) { return (v > 0) - (v < 0); }
@@ -10,8 +66,16 @@ int Sign(int v) { return (v > 0) - (v < 0); }
 /// Scans from (i, j) in direction (di, dj) (the first cell of the jump); returns the jump point.
 class Jumper {
  public:
-  Jumper(const map::OccupancyGrid& grid, Cell goal)
-      : cells_(grid.cells().data()), width_(grid.width()), height_(grid.height()), goal_(goal) {}
+  /// With `rows` and `columns` (bit lines of the grid), straight scans test 64 cells a word;
+  /// without, one cell at a time (the reference the bit scans are tested against).
+  Jumper(const map::OccupancyGrid& grid, Cell goal, const JumpPointSearch::BitLines* rows,
+         const JumpPointSearch::BitLines* columns)
+      : cells_(grid.cells().data()),
+        width_(grid.width()),
+        height_(grid.height()),
+        goal_(goal),
+        rows_(rows),
+        columns_(columns) {}
 
   bool Blocked(int i, int j) const {
     return i < 0 || j < 0 || i >= width_ || j >= height_ ||
@@ -25,6 +89,15 @@ class Jumper {
 
  private:
   std::optional<Cell> JumpStraight(int i, int j, int di, int dj) const {
+    if (rows_ != nullptr) {
+      if (Blocked(i, j)) return std::nullopt;
+      if (di != 0) {
+        const auto k = rows_->Scan(j, i, di, goal_.j == j ? goal_.i : -1);
+        return k ? std::optional<Cell>(Cell{*k, j}) : std::nullopt;
+      }
+      const auto k = columns_->Scan(i, j, dj, goal_.i == i ? goal_.j : -1);
+      return k ? std::optional<Cell>(Cell{i, *k}) : std::nullopt;
+    }
     while (!Blocked(i, j)) {
       if (i == goal_.i && j == goal_.j) return Cell{i, j};
       if (di != 0) {
@@ -57,12 +130,29 @@ class Jumper {
   const std::uint8_t* cells_;
   int width_, height_;
   Cell goal_;
+  const JumpPointSearch::BitLines* rows_;
+  const JumpPointSearch::BitLines* columns_;
 };
 
 }  // namespace
 
 PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanRequest& request) {
-  const Jumper jumper(grid, request.goal);
+  const auto started = std::chrono::steady_clock::now();
+  if (bit_scans_) {
+    // Rebuild the bit lines only when the grid differs from the one they were built from.
+    const std::vector<std::uint8_t>& cells = grid.cells();
+    if (built_width_ != grid.width() || built_height_ != grid.height() ||
+        built_cells_.size() != cells.size() ||
+        std::memcmp(built_cells_.data(), cells.data(), cells.size()) != 0) {
+      built_cells_ = cells;
+      built_width_ = grid.width();
+      built_height_ = grid.height();
+      rows_.Build(grid.height(), grid.width(), cells.data(), true);
+      columns_.Build(grid.width(), grid.height(), cells.data(), false);
+    }
+  }
+  const Jumper jumper(grid, request.goal, bit_scans_ ? &rows_ : nullptr,
+                      bit_scans_ ? &columns_ : nullptr);
   const int width = grid.width();
   auto successors = [&](const Expansion& at, auto& relax) {
     int directions[8][2];
@@ -118,6 +208,9 @@ PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanReque
     }
   };
   PlanResult result = search_.Run(grid, request, SearchPolicy{}, successors);
+  // The reported time includes the check (and any rebuild) of the bit lines.
+  result.time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
   // Fill in the straight and diagonal runs between jump points.
   if (result.cells.size() > 1) {
     std::vector<Cell> full{result.cells.front()};

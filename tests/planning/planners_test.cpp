@@ -9,6 +9,7 @@
 #include "map/map_io.hpp"
 #include "map/moving_ai_scen.hpp"
 #include "map/test_grids.hpp"
+#include "planning/jump_point.hpp"
 #include "planning/line_of_sight.hpp"
 
 namespace navbed::planning {
@@ -229,6 +230,41 @@ TEST(ImprovedAStar, FallsBackToEightDirectionsInAUTrap) {
   const PlanResult open = planner.Plan(grid, PlanRequest{Cell{0, 0}, Cell{6, 5}, {}});
   ASSERT_EQ(open.status, PlanStatus::kSuccess);
   EXPECT_FALSE(open.fallback);
+}
+
+// JPS's 64-cells-a-word scans give the same paths and expansions as cell-by-cell scans, on
+// random grids (odd widths exercise the padding bits) and on a benchmark map, and the bit
+// lines follow the grid when it changes between queries.
+TEST(JumpPointSearch, BitScansMatchCellScans) {
+  Rng rng(17);
+  JumpPointSearch bits(true), cells(false);
+  for (int trial = 0; trial < 300; ++trial) {
+    const OccupancyGrid grid = map::testing::RandomGrid(
+        rng, static_cast<int>(rng.UniformInt(1, 150)), static_cast<int>(rng.UniformInt(1, 150)),
+        rng.Uniform(0.0, 0.4), 1.0);
+    for (int k = 0; k < 5; ++k) {
+      const PlanRequest request{
+          Cell{static_cast<int>(rng.UniformInt(0, grid.width() - 1)),
+               static_cast<int>(rng.UniformInt(0, grid.height() - 1))},
+          Cell{static_cast<int>(rng.UniformInt(0, grid.width() - 1)),
+               static_cast<int>(rng.UniformInt(0, grid.height() - 1))},
+          {}};
+      const PlanResult a = bits.Plan(grid, request), b = cells.Plan(grid, request);
+      ASSERT_EQ(a.status, b.status) << trial;
+      ASSERT_EQ(a.cells, b.cells) << trial;
+      ASSERT_EQ(a.expanded, b.expanded) << trial;
+    }
+  }
+  OccupancyGrid changing = map::LoadMovingAiMap(kMovingAi + "den312d.map");
+  const PlanRequest request{Cell{5, 5}, Cell{40, 70}, {}};
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(bits.Plan(changing, request).cells, cells.Plan(changing, request).cells);
+    for (int n = 0; n < 200; ++n) {  // change the same grid object in place
+      const Cell c{static_cast<int>(rng.UniformInt(0, changing.width() - 1)),
+                   static_cast<int>(rng.UniformInt(0, changing.height() - 1))};
+      if (c != request.start && c != request.goal) changing.SetBlocked(c, !changing.IsBlocked(c));
+    }
+  }
 }
 
 }  // namespace
