@@ -70,15 +70,18 @@ PlanResult GridSearch::Search(const map::OccupancyGrid& grid, const PlanRequest&
       first = centre - 2;
       last = centre + 2;
     }
+    // Away from the border no neighbour can be outside the grid: skip the bounds tests.
+    const bool interior = at.i > 0 && at.j > 0 && at.i + 1 < width && at.j + 1 < height;
+    const std::size_t here = at.index;
     for (int m = first; m <= last; m += step) {
-      const int move = (m % 8 + 8) % 8;
+      const int move = m & 7;  // m may run from -2 to 9 with five directions
       const int ni = at.i + kMoveI[move], nj = at.j + kMoveJ[move];
-      if (ni < 0 || nj < 0 || ni >= width || nj >= height) continue;
-      const std::size_t next = static_cast<std::size_t>(nj) * width + ni;
+      if (!interior && (ni < 0 || nj < 0 || ni >= width || nj >= height)) continue;
+      const std::size_t next = here + static_cast<std::ptrdiff_t>(kMoveJ[move]) * width + kMoveI[move];
       if (cells[next]) continue;
-      const bool diagonal = (move % 2) != 0;
-      if (diagonal && (cells[static_cast<std::size_t>(at.j) * width + ni] ||
-                       cells[static_cast<std::size_t>(nj) * width + at.i])) {
+      const bool diagonal = (move & 1) != 0;
+      if (diagonal && (cells[here + kMoveI[move]] ||
+                       cells[here + static_cast<std::ptrdiff_t>(kMoveJ[move]) * width])) {
         continue;  // no corner cutting
       }
       relax(next, ni, nj, at.g + (diagonal ? kSqrt2 : 1.0), static_cast<std::int32_t>(at.index));

@@ -94,6 +94,7 @@ class GridSearch {
     std::int32_t parent = -1;
     std::uint32_t seen = 0;    // generation in which g and parent were written
     std::uint32_t closed = 0;  // generation in which the node was expanded
+    std::uint32_t slot = 0;    // position in open_ while open (seen and not closed)
   };
   // Heap order: a comes out after b. A function object, not a function pointer, so that the
   // heap algorithms inline it.
@@ -105,6 +106,14 @@ class GridSearch {
     }
   };
   void Prepare(const map::OccupancyGrid& grid);
+  // The open list is a binary min-heap with decrease-key: each open node is in it once, and
+  // its Node::slot follows it, so there are no stale duplicates to pop.
+  void SiftUp(std::size_t slot);
+  void SiftDown(std::size_t slot);
+  void Place(std::size_t slot, const OpenEntry& entry) {
+    open_[slot] = entry;
+    nodes_[entry.index].slot = static_cast<std::uint32_t>(slot);
+  }
 
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
@@ -141,7 +150,7 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
     return std::sqrt(static_cast<double>(di) * di + static_cast<double>(dj) * dj);
   };
   const double total_distance = std::hypot(goal.i - start.i, goal.j - start.j);
-  auto push = [&](double g, int i, int j, std::uint32_t index) {
+  auto make_entry = [&](double g, int i, int j, std::uint32_t index) {
     const double h = heuristic(i, j);
     double weight = policy.h_weight;
     if (policy.adaptive_h_weight && total_distance > 0.0) {
@@ -149,32 +158,47 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
     }
     const double priority = policy.g_weight * g + weight * h;
     // Both are >= 0, so adding one half and truncating rounds to nearest without a libm call.
-    open_.push_back(OpenEntry{static_cast<std::uint64_t>(priority * 4294967296.0 + 0.5),
-                              static_cast<std::uint32_t>(h * 256.0 + 0.5), index});
-    std::push_heap(open_.begin(), open_.end(), Later{});
+    return OpenEntry{static_cast<std::uint64_t>(priority * 4294967296.0 + 0.5),
+                     static_cast<std::uint32_t>(h * 256.0 + 0.5), index};
+  };
+  auto push = [&](const OpenEntry& entry) {
+    open_.push_back(entry);
+    Place(open_.size() - 1, entry);
+    SiftUp(open_.size() - 1);
   };
   auto relax = [&](std::size_t next, int ni, int nj, double next_g, std::int32_t parent) {
     Node& node = nodes_[next];
     if (node.closed == generation_) return;
-    if (node.seen == generation_ && node.g <= next_g) return;
+    const bool open = node.seen == generation_;
+    if (open && node.g <= next_g) return;
     node.seen = generation_;
     node.g = next_g;
     node.parent = parent;
-    push(next_g, ni, nj, static_cast<std::uint32_t>(next));
+    const OpenEntry entry = make_entry(next_g, ni, nj, static_cast<std::uint32_t>(next));
+    if (open) {  // a lower g: the key can only fall, so the entry moves up
+      Place(node.slot, entry);
+      SiftUp(node.slot);
+    } else {
+      push(entry);
+    }
   };
 
   const auto width = static_cast<std::uint32_t>(grid.width());
   const auto start_index = static_cast<std::uint32_t>(grid.Index(start));
-  nodes_[start_index] = Node{0.0, -1, generation_, 0};
-  push(0.0, start.i, start.j, start_index);
+  nodes_[start_index] = Node{0.0, -1, generation_, 0, 0};
+  push(make_entry(0.0, start.i, start.j, start_index));
   const std::int64_t max_expansions = request.budget.max_expansions;
   const double max_time_s = request.budget.max_time_s;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), Later{});
-    const std::uint32_t index = open_.back().index;
-    open_.pop_back();
+    const std::uint32_t index = open_.front().index;
+    if (open_.size() > 1) {
+      Place(0, open_.back());
+      open_.pop_back();
+      SiftDown(0);
+    } else {
+      open_.pop_back();
+    }
     Node& node = nodes_[index];
-    if (node.closed == generation_) continue;  // a stale duplicate
     node.closed = generation_;
     ++result.expanded;
     Expansion expansion{static_cast<int>(index % width), static_cast<int>(index / width), index,
@@ -202,6 +226,31 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
     successors(expansion, relax);
   }
   return finish(PlanStatus::kNoPath);
+}
+
+inline void GridSearch::SiftUp(std::size_t slot) {
+  const OpenEntry entry = open_[slot];
+  while (slot > 0) {
+    const std::size_t parent = (slot - 1) / 2;
+    if (!Later{}(open_[parent], entry)) break;
+    Place(slot, open_[parent]);
+    slot = parent;
+  }
+  Place(slot, entry);
+}
+
+inline void GridSearch::SiftDown(std::size_t slot) {
+  const OpenEntry entry = open_[slot];
+  const std::size_t size = open_.size();
+  while (true) {
+    std::size_t child = 2 * slot + 1;
+    if (child >= size) break;
+    if (child + 1 < size && Later{}(open_[child], open_[child + 1])) ++child;
+    if (!Later{}(entry, open_[child])) break;
+    Place(slot, open_[child]);
+    slot = child;
+  }
+  Place(slot, entry);
 }
 
 }  // namespace navbed::planning
