@@ -3,7 +3,7 @@ navbed_module(core
   DEPS Eigen3::Eigen)
 navbed_module(map
   SOURCES map/connectivity.cpp map/distance_field.cpp map/map_io.cpp map/moving_ai_scen.cpp
-          map/occupancy_grid.cpp map/yaml_document.cpp
+          map/occupancy_grid.cpp map/rectangles.cpp map/yaml_document.cpp
   DEPS navbed_core yaml-cpp)
 navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
@@ -14,8 +14,8 @@ navbed_module(planning
           planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(sim
-  SOURCES sim/bullet_info.cpp
-  DEPS navbed_core PkgConfig::BULLET)
+  SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/wheel_motors.cpp
+  DEPS navbed_map PkgConfig::BULLET)
 
 add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/scen_command.cpp
                cli/validate_command.cpp)

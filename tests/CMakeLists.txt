@@ -18,6 +18,7 @@ navbed_test(core_test
   DEPS navbed_core)
 navbed_test(map_test
   SOURCES map/distance_field_test.cpp map/map_io_test.cpp map/moving_ai_scen_test.cpp
+          map/rectangles_test.cpp
   DEPS navbed_map)
 navbed_test(scenario_test
   SOURCES scenario/scenario_io_test.cpp
@@ -31,3 +32,7 @@ navbed_test(planning_test
   SOURCES planning/planners_test.cpp planning/smoothing_test.cpp
   DEPS navbed_planning
   LABELS planning)
+navbed_test(sim_test
+  SOURCES sim/grid_lidar_test.cpp sim/wheel_motors_test.cpp
+  DEPS navbed_sim
+  LABELS sim)

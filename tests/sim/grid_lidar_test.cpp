@@ -1,0 +1,71 @@
+#include "sim/grid_lidar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/angles.hpp"
+#include "core/rng.hpp"
+
+namespace navbed::sim {
+namespace {
+
+// A wall along a known line: every beam that hits it reads the analytic range within 1e-6 m.
+TEST(CastRay, WallAtAKnownDistanceGivesTheAnalyticRange) {
+  map::OccupancyGrid grid(100, 100, 0.05);  // 5 m x 5 m
+  for (int j = 0; j < 100; ++j) grid.SetBlocked(Cell{80, j}, true);  // wall face at x = 4.0 m
+  const Vec2 origin(1.234, 2.5);
+  for (int k = -60; k <= 60; ++k) {
+    const double angle = DegToRad(k);
+    const double expected = (4.0 - origin.x()) / std::cos(angle);
+    const double range = CastRay(grid, origin, angle, 10.0);
+    if (expected < 10.0 && std::abs(origin.y() + expected * std::sin(angle) - 2.5) < 2.49) {
+      EXPECT_NEAR(range, expected, 1e-6) << k;
+    }
+  }
+}
+
+// The border is closed: a ray in an empty grid stops at the edge; the range cap applies.
+TEST(CastRay, StopsAtTheBorderAndAtTheMaximumRange) {
+  const map::OccupancyGrid grid(10, 10, 1.0);
+  EXPECT_NEAR(CastRay(grid, Vec2(2.5, 5.0), 0.0, 20.0), 7.5, 1e-12);
+  EXPECT_NEAR(CastRay(grid, Vec2(2.5, 5.0), kPi, 20.0), 2.5, 1e-12);
+  EXPECT_NEAR(CastRay(grid, Vec2(2.5, 5.0), 0.0, 3.0), 3.0, 1e-12);
+  EXPECT_NEAR(CastRay(grid, Vec2(5.0, 5.0), kPi / 4, 20.0), 5.0 * std::sqrt(2.0), 1e-9);
+}
+
+// Circles and boxes: the analytic distances, from outside and from inside.
+TEST(CastRay, CirclesAndBoxes) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  const std::vector<CircleShape> circles{{Vec2(10.0, 5.0), 1.0}};
+  EXPECT_NEAR(CastRay(grid, Vec2(2.0, 5.0), 0.0, 20.0, circles), 7.0, 1e-12);
+  EXPECT_NEAR(CastRay(grid, Vec2(10.0, 5.0), 0.0, 20.0, circles), 0.0, 1e-12);
+  const std::vector<BoxShape> boxes{{Vec2(10.0, 10.0), Vec2(1.0, 0.5), kPi / 2}};  // rotated
+  EXPECT_NEAR(CastRay(grid, Vec2(2.0, 10.0), 0.0, 20.0, {}, boxes), 7.5, 1e-12);
+  EXPECT_NEAR(CastRay(grid, Vec2(10.0, 2.0), kPi / 2, 20.0, {}, boxes), 7.0, 1e-12);
+}
+
+// Random rays on a random grid agree with a fine brute-force march (1e-4 m steps).
+TEST(CastRay, MatchesFineMarchingOnRandomGrids) {
+  Rng rng(4);
+  map::OccupancyGrid grid(30, 30, 0.1);
+  for (int j = 0; j < 30; ++j) {
+    for (int i = 0; i < 30; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(0.1));
+  }
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 origin(rng.Uniform(0.1, 2.9), rng.Uniform(0.1, 2.9));
+    if (grid.IsBlocked(*grid.CellContaining(origin))) continue;
+    const double angle = rng.Uniform(-kPi, kPi);
+    const Vec2 d(std::cos(angle), std::sin(angle));
+    double t = 0.0;
+    while (t < 5.0) {
+      const auto cell = grid.CellContaining(origin + t * d);
+      if (!cell || grid.IsBlocked(*cell)) break;
+      t += 1e-4;
+    }
+    EXPECT_NEAR(CastRay(grid, origin, angle, 5.0), std::min(t, 5.0), 1.5e-4) << k;
+  }
+}
+
+}  // namespace
+}  // namespace navbed::sim
