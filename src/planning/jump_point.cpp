@@ -68,18 +68,14 @@ class Jumper {
  public:
   /// With `rows` and `columns` (bit lines of the grid), straight scans test 64 cells a word;
   /// without, one cell at a time (the reference the bit scans are tested against).
-  Jumper(const map::OccupancyGrid& grid, Cell goal, const JumpPointSearch::BitLines* rows,
-         const JumpPointSearch::BitLines* columns)
-      : cells_(grid.cells().data()),
-        width_(grid.width()),
-        height_(grid.height()),
-        goal_(goal),
-        rows_(rows),
-        columns_(columns) {}
+  /// `padded` is the grid with a ring of blocked cells around it, (width + 2) cells a row, so
+  /// that a lookup one cell outside the grid needs no bounds test.
+  Jumper(const map::OccupancyGrid& grid, const std::uint8_t* padded, Cell goal,
+         const JumpPointSearch::BitLines* rows, const JumpPointSearch::BitLines* columns)
+      : padded_(padded), stride_(grid.width() + 2), goal_(goal), rows_(rows), columns_(columns) {}
 
   bool Blocked(int i, int j) const {
-    return i < 0 || j < 0 || i >= width_ || j >= height_ ||
-           cells_[static_cast<std::size_t>(j) * width_ + i] != 0;
+    return padded_[static_cast<std::ptrdiff_t>(j + 1) * stride_ + (i + 1)] != 0;
   }
 
   std::optional<Cell> Jump(int i, int j, int di, int dj) const {
@@ -127,8 +123,8 @@ class Jumper {
     return std::nullopt;
   }
 
-  const std::uint8_t* cells_;
-  int width_, height_;
+  const std::uint8_t* padded_;
+  std::ptrdiff_t stride_;
   Cell goal_;
   const JumpPointSearch::BitLines* rows_;
   const JumpPointSearch::BitLines* columns_;
@@ -138,22 +134,25 @@ class Jumper {
 
 PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanRequest& request) {
   const auto started = std::chrono::steady_clock::now();
-  if (bit_scans_) {
-    // Rebuild the bit lines only when the grid differs from the one they were built from.
-    const std::vector<std::uint8_t>& cells = grid.cells();
-    if (built_width_ != grid.width() || built_height_ != grid.height() ||
-        built_cells_.size() != cells.size() ||
-        std::memcmp(built_cells_.data(), cells.data(), cells.size()) != 0) {
-      built_cells_ = cells;
-      built_width_ = grid.width();
-      built_height_ = grid.height();
-      rows_.Build(grid.height(), grid.width(), cells.data(), true);
-      columns_.Build(grid.width(), grid.height(), cells.data(), false);
+  // Rebuild the padded copy and the bit lines only when the grid differs from the one they
+  // were built from.
+  const std::vector<std::uint8_t>& cells = grid.cells();
+  const int width = grid.width(), height = grid.height();
+  if (built_width_ != width || built_height_ != height || built_cells_.size() != cells.size() ||
+      std::memcmp(built_cells_.data(), cells.data(), cells.size()) != 0) {
+    built_cells_ = cells;
+    built_width_ = width;
+    built_height_ = height;
+    padded_.assign(static_cast<std::size_t>(width + 2) * (height + 2), 1);
+    for (int j = 0; j < height; ++j) {
+      std::memcpy(padded_.data() + static_cast<std::size_t>(j + 1) * (width + 2) + 1,
+                  cells.data() + static_cast<std::size_t>(j) * width, static_cast<std::size_t>(width));
     }
+    rows_.Build(height, width, cells.data(), true);
+    columns_.Build(width, height, cells.data(), false);
   }
-  const Jumper jumper(grid, request.goal, bit_scans_ ? &rows_ : nullptr,
+  const Jumper jumper(grid, padded_.data(), request.goal, bit_scans_ ? &rows_ : nullptr,
                       bit_scans_ ? &columns_ : nullptr);
-  const int width = grid.width();
   auto successors = [&](const Expansion& at, auto& relax) {
     int directions[8][2];
     int count = 0;

@@ -17,8 +17,9 @@
 namespace navbed::planning {
 
 /// Straight scans test 64 cells per machine word on bit-packed rows and columns of the grid,
-/// built on the first query and rebuilt only when the grid's cells change (checked with one
-/// memcmp per query, a few microseconds on a 512x512 map).
+/// and single cells are looked up in a copy padded with a ring of blocked cells (no bounds
+/// tests); both are built on the first query and rebuilt only when the grid's cells change
+/// (checked with one memcmp per query, a few microseconds on a 512x512 map).
 class JumpPointSearch : public GlobalPlanner {
  public:
   /// `bit_scans` false scans one cell at a time: slower, kept as the reference in tests.
@@ -45,6 +46,7 @@ class JumpPointSearch : public GlobalPlanner {
   bool bit_scans_;
   GridSearch search_;
   BitLines rows_, columns_;
+  std::vector<std::uint8_t> padded_;  // the grid inside a ring of blocked cells
   std::vector<std::uint8_t> built_cells_;
   int built_width_ = -1, built_height_ = -1;
 };
