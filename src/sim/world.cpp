@@ -1,0 +1,255 @@
+#include "sim/world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "core/check.hpp"
+#include "map/distance_field.hpp"
+#include "map/rectangles.hpp"
+
+namespace navbed::sim {
+namespace {
+
+// Appends an axis-aligned box from (x0, y0, 0) to (x1, y1, height) to the triangle arrays:
+// its top and four sides (the floor side is never touched by a planar robot).
+void AppendBox(std::vector<btScalar>& vertices, std::vector<int>& indices, double x0, double y0,
+               double x1, double y1, double height) {
+  const int base = static_cast<int>(vertices.size() / 3);
+  const double xs[2] = {x0, x1}, ys[2] = {y0, y1}, zs[2] = {0.0, height};
+  for (int z = 0; z < 2; ++z) {
+    for (int corner = 0; corner < 4; ++corner) {
+      const int xi = (corner == 1 || corner == 2) ? 1 : 0, yi = corner >= 2 ? 1 : 0;
+      vertices.push_back(static_cast<btScalar>(xs[xi]));
+      vertices.push_back(static_cast<btScalar>(ys[yi]));
+      vertices.push_back(static_cast<btScalar>(zs[z]));
+    }
+  }
+  // Corners counter-clockwise: 0 (x0, y0), 1 (x1, y0), 2 (x1, y1), 3 (x0, y1); +4 on top.
+  const int faces[5][4] = {{4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (const auto& face : faces) {
+    const int tri[6] = {face[0], face[1], face[2], face[0], face[2], face[3]};
+    for (int v : tri) indices.push_back(base + v);
+  }
+}
+
+}  // namespace
+
+struct World::Impl {
+  const map::OccupancyGrid& grid;
+  WorldConfig config;
+  RobotSpec robot_spec;
+  double dt_s;
+  std::int64_t steps = 0;
+  WheelMotors motors;
+
+  // Bullet, in construction order (destroyed in reverse).
+  btDefaultCollisionConfiguration collision_configuration;
+  btCollisionDispatcher dispatcher{&collision_configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_configuration};
+
+  std::vector<btScalar> mesh_vertices;
+  std::vector<int> mesh_indices;
+  std::size_t rectangles = 0;
+  std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
+  std::unique_ptr<btRigidBody> mesh_body;
+
+  std::unique_ptr<btCylinderShapeZ> robot_shape;
+  std::unique_ptr<btDefaultMotionState> robot_motion;
+  std::unique_ptr<btRigidBody> robot_body;
+
+  std::vector<CollisionEvent> collisions;
+  std::set<const btCollisionObject*> touching;  // bodies in contact after the last step
+  btVector3 commanded_velocity{0, 0, 0};        // the wheels' velocity, before the solver
+  // A contact begins at distance <= 0 and lasts while the distance stays within this, so a
+  // robot resting against a wall (distance flickering around 0) is one collision, not many.
+  static constexpr btScalar kReleaseDistanceM = 0.002;
+  double clearance_m = 0.0;
+
+  Impl(const map::OccupancyGrid& grid_in, const WorldConfig& config_in, const RobotSpec& spec)
+      : grid(grid_in), config(config_in), robot_spec(spec), dt_s(1.0 / config_in.physics_hz),
+        motors(spec.motors) {
+    world.setGravity(btVector3(0, 0, 0));
+    BuildStaticMesh();
+    BuildRobot();
+    UpdateClearance();
+  }
+
+  ~Impl() {
+    world.removeRigidBody(robot_body.get());
+    if (mesh_body) world.removeRigidBody(mesh_body.get());
+  }
+
+  void BuildStaticMesh() {
+    const double res = grid.resolution_m();
+    const Vec2 origin = grid.origin_m();
+    const double height = config.obstacle_height_m;
+    for (const map::CellRect& r : map::MergeBlockedCells(grid)) {
+      AppendBox(mesh_vertices, mesh_indices, origin.x() + r.i0 * res, origin.y() + r.j0 * res,
+                origin.x() + r.i1 * res, origin.y() + r.j1 * res, height);
+      ++rectangles;
+    }
+    // The closed border: four walls just outside the map.
+    const double w = grid.width() * res, h = grid.height() * res, t = std::max(res, 0.5);
+    const double x0 = origin.x(), y0 = origin.y();
+    AppendBox(mesh_vertices, mesh_indices, x0 - t, y0 - t, x0 + w + t, y0, height);
+    AppendBox(mesh_vertices, mesh_indices, x0 - t, y0 + h, x0 + w + t, y0 + h + t, height);
+    AppendBox(mesh_vertices, mesh_indices, x0 - t, y0, x0, y0 + h, height);
+    AppendBox(mesh_vertices, mesh_indices, x0 + w, y0, x0 + w + t, y0 + h, height);
+    mesh_arrays = std::make_unique<btTriangleIndexVertexArray>(
+        static_cast<int>(mesh_indices.size() / 3), mesh_indices.data(),
+        static_cast<int>(3 * sizeof(int)), static_cast<int>(mesh_vertices.size() / 3),
+        mesh_vertices.data(), static_cast<int>(3 * sizeof(btScalar)));
+    mesh_shape = std::make_unique<btBvhTriangleMeshShape>(mesh_arrays.get(), true);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, mesh_shape.get());
+    info.m_friction = 0.0;
+    mesh_body = std::make_unique<btRigidBody>(info);
+    world.addRigidBody(mesh_body.get());
+  }
+
+  void BuildRobot() {
+    const double r = robot_spec.radius_m, h = robot_spec.height_m;
+    robot_shape = std::make_unique<btCylinderShapeZ>(btVector3(r, r, h / 2));
+    btTransform start;
+    start.setIdentity();
+    start.setOrigin(btVector3(robot_spec.start.p_m.x(), robot_spec.start.p_m.y(), h / 2));
+    start.setRotation(btQuaternion(btVector3(0, 0, 1), robot_spec.start.yaw_rad));
+    robot_motion = std::make_unique<btDefaultMotionState>(start);
+    const btScalar mass = 10.0;
+    btVector3 inertia(0, 0, 0);
+    robot_shape->calculateLocalInertia(mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, robot_motion.get(), robot_shape.get(), inertia);
+    info.m_friction = 0.0;
+    info.m_restitution = 0.0;
+    robot_body = std::make_unique<btRigidBody>(info);
+    robot_body->setLinearFactor(btVector3(1, 1, 0));
+    robot_body->setAngularFactor(btVector3(0, 0, 1));
+    robot_body->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(robot_body.get());
+  }
+
+  void Step() {
+    ++steps;
+    const double now = steps * dt_s;
+    motors.Step(now, dt_s);
+    const Twist2 twist = TwistFromWheels(robot_spec.geometry, motors.left_radps(), motors.right_radps());
+    const double yaw = Yaw();
+    commanded_velocity = btVector3(twist.v_mps * std::cos(yaw), twist.v_mps * std::sin(yaw), 0);
+    robot_body->setLinearVelocity(commanded_velocity);
+    robot_body->setAngularVelocity(btVector3(0, 0, twist.w_radps));
+    world.stepSimulation(static_cast<btScalar>(dt_s), 0, static_cast<btScalar>(dt_s));
+    MonitorContacts(now);
+    UpdateClearance();
+  }
+
+  double Yaw() const {
+    const btTransform& t = robot_body->getWorldTransform();
+    btScalar roll, pitch, yaw;
+    t.getRotation().getEulerZYX(yaw, pitch, roll);
+    return yaw;
+  }
+
+  void MonitorContacts(double now) {
+    std::set<const btCollisionObject*> touching_now;
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+      btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      const bool robot_is_a = manifold->getBody0() == robot_body.get();
+      if (!robot_is_a && manifold->getBody1() != robot_body.get()) continue;
+      const btCollisionObject* other = robot_is_a ? manifold->getBody1() : manifold->getBody0();
+      const btManifoldPoint* deepest = nullptr;
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& point = manifold->getContactPoint(p);
+        if (!deepest || point.getDistance() < deepest->getDistance()) deepest = &point;
+      }
+      if (deepest == nullptr) continue;
+      const bool was_touching = touching.count(other) != 0;
+      if (deepest->getDistance() > (was_touching ? kReleaseDistanceM : btScalar(0))) continue;
+      touching_now.insert(other);
+      if (was_touching) continue;  // a contact that began earlier
+      CollisionEvent event;
+      event.time_s = now;
+      event.static_obstacle = other == mesh_body.get();
+      const btVector3 on_robot = robot_is_a ? deepest->getPositionWorldOnA() : deepest->getPositionWorldOnB();
+      event.point_m = Vec2(on_robot.x(), on_robot.y());
+      event.penetration_m = -deepest->getDistance();
+      // The normal points from B to A; turn it to point from the robot into the other body.
+      btVector3 into_other = deepest->m_normalWorldOnB * (robot_is_a ? -1 : 1);
+      into_other.setZ(0);
+      event.approach_speed_mps =
+          into_other.length2() > 0 ? commanded_velocity.dot(into_other.normalized()) : 0.0;
+      event.robot_at_fault = event.approach_speed_mps > 1e-6;
+      collisions.push_back(event);
+    }
+    touching.swap(touching_now);
+  }
+
+  void UpdateClearance() {
+    const Pose2 pose = Pose();
+    // The exact distance from the centre to the nearest blocked square, searched only as far
+    // as needed: within the distance field's value at the cell plus half a cell diagonal.
+    const double res = grid.resolution_m();
+    double search = 2.0;
+    if (const auto cell = grid.CellContaining(pose.p_m)) {
+      search = std::min(search, field.Distance(*cell) + res);
+    }
+    clearance_m = map::PointClearance(grid, pose.p_m, search) - robot_spec.radius_m;
+  }
+
+  Pose2 Pose() const {
+    const btVector3& p = robot_body->getWorldTransform().getOrigin();
+    return Pose2{Vec2(p.x(), p.y()), Yaw()};
+  }
+
+  map::DistanceField field{grid};
+};
+
+World::World(const map::OccupancyGrid& grid, const WorldConfig& config, const RobotSpec& robot)
+    : impl_(std::make_unique<Impl>(grid, config, robot)) {
+  NAVBED_CHECK(config.physics_hz > 0 && config.obstacle_height_m > 0 && robot.radius_m > 0 &&
+                   robot.height_m > 0,
+               config.physics_hz, config.obstacle_height_m, robot.radius_m, robot.height_m);
+}
+
+World::~World() = default;
+
+void World::CommandWheels(double left_radps, double right_radps) {
+  impl_->motors.Command(time_s(), left_radps, right_radps);
+}
+void World::Step() { impl_->Step(); }
+double World::time_s() const { return impl_->steps * impl_->dt_s; }
+std::int64_t World::steps() const { return impl_->steps; }
+Pose2 World::robot_pose() const { return impl_->Pose(); }
+Twist2 World::robot_twist() const {
+  const btVector3 v = impl_->robot_body->getLinearVelocity();
+  const double yaw = impl_->Yaw();
+  return Twist2{v.x() * std::cos(yaw) + v.y() * std::sin(yaw),
+                impl_->robot_body->getAngularVelocity().z()};
+}
+const WheelMotors& World::motors() const { return impl_->motors; }
+const std::vector<CollisionEvent>& World::collisions() const { return impl_->collisions; }
+double World::robot_clearance_m() const { return impl_->clearance_m; }
+std::size_t World::static_rectangles() const { return impl_->rectangles; }
+
+std::uint64_t World::StateHash() const {
+  const btTransform& t = impl_->robot_body->getWorldTransform();
+  const btVector3 v = impl_->robot_body->getLinearVelocity();
+  const btVector3 w = impl_->robot_body->getAngularVelocity();
+  const btQuaternion q = t.getRotation();
+  const btScalar values[] = {t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z(),
+                             q.x(), q.y(), q.z(), q.w(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values);
+  for (std::size_t k = 0; k < sizeof values; ++k) {
+    hash ^= bytes[k];
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+}  // namespace navbed::sim

@@ -1,0 +1,82 @@
+#pragma once
+/// World: the Bullet physics world of one episode (the only place Bullet lives, behind a
+/// pimpl).
+///
+/// The known map's blocked cells are one static btBvhTriangleMeshShape built from greedily
+/// merged rectangles (map/rectangles.hpp) through btTriangleIndexVertexArray over the world's
+/// own arrays, with closed walls around the map's border; obstacles are `obstacle_height_m`
+/// tall. The robot is a cylinder moving in the plane (linear factor (1, 1, 0), angular factor
+/// (0, 0, 1)); before every physics step its velocity is set to the twist its two wheel motors
+/// produce (sim/wheel_motors.hpp), and Bullet's contact solver keeps it out of the walls.
+/// Fixed step 1 / physics_hz, sim time only, no wall clock: the same inputs give the same
+/// states bit for bit. After every step a contact monitor records each new collision and the
+/// robot's clearance. Not thread-safe; one World per thread (worlds are independent).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "map/occupancy_grid.hpp"
+#include "sim/wheel_motors.hpp"
+
+namespace navbed::sim {
+
+struct WorldConfig {
+  double physics_hz = 240.0;        ///< fixed step rate, > 0
+  double obstacle_height_m = 0.5;   ///< height of the static obstacles and border walls, > 0
+};
+
+struct RobotSpec {
+  double radius_m = 0.2;            ///< cylinder radius, > 0
+  double height_m = 0.3;            ///< cylinder height, > 0
+  DiffDriveGeometry geometry;
+  WheelMotorConfig motors;
+  Pose2 start;                      ///< initial pose in the world frame
+};
+
+/// One collision: the first physics step of a contact between the robot and another body.
+struct CollisionEvent {
+  double time_s = 0.0;
+  bool static_obstacle = true;      ///< the map's mesh or border; false: a moving body
+  int other_index = -1;             ///< the moving body's index, -1 for static
+  Vec2 point_m = Vec2::Zero();      ///< contact point on the robot, world frame
+  double penetration_m = 0.0;       ///< >= 0
+  double approach_speed_mps = 0.0;  ///< robot's velocity into the obstacle along the normal
+  bool robot_at_fault = true;       ///< the robot moved into the obstacle (not hit while still)
+};
+
+class World {
+ public:
+  World(const map::OccupancyGrid& grid, const WorldConfig& config, const RobotSpec& robot);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// New wheel-speed targets for the motors, issued now (sim time).
+  void CommandWheels(double left_radps, double right_radps);
+  /// Advances one physics step: motors, robot velocity, Bullet, contact monitor.
+  void Step();
+
+  double time_s() const;
+  std::int64_t steps() const;
+  /// Ground truth from Bullet.
+  Pose2 robot_pose() const;
+  Twist2 robot_twist() const;
+  const WheelMotors& motors() const;
+  /// Every collision so far, in order.
+  const std::vector<CollisionEvent>& collisions() const;
+  /// Distance from the robot's surface to the nearest static obstacle after the last step, m
+  /// (negative when overlapping), exact to floating point.
+  double robot_clearance_m() const;
+  /// Number of rectangles in the static mesh (for benchmarks and tests).
+  std::size_t static_rectangles() const;
+  /// FNV-1a over the bits of the robot's pose and velocity: equal hashes, equal states.
+  std::uint64_t StateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace navbed::sim

@@ -1,0 +1,127 @@
+#include "sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "core/angles.hpp"
+
+namespace navbed::sim {
+namespace {
+
+constexpr double kHz = 240.0, kDt = 1.0 / kHz;
+
+RobotSpec Robot(Pose2 start) {
+  RobotSpec spec;
+  spec.radius_m = 0.2;
+  spec.geometry = DiffDriveGeometry{0.05, 0.3};
+  spec.motors = WheelMotorConfig{20.0, 20.0, 0.0, 0.0};  // 1 m/s, 1 m/s^2 at r = 0.05 m
+  spec.start = start;
+  return spec;
+}
+
+// From rest with targets for 1 m/s, the speed ramps at exactly the limit and the position
+// matches the integral of that piecewise-constant speed (computed here from the motor rule,
+// not by the world) within 1 mm after 5 s; the heading does not drift.
+TEST(World, StraightDriveFollowsTheKinematicIntegral) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(2.0, 10.0), 0.0}));
+  world.CommandWheels(20.0, 20.0);
+  double expected_x = 2.0;
+  for (int step = 1; step <= 5 * 240; ++step) {
+    world.Step();
+    const double v = std::min(1.0, step * kDt * 1.0);
+    expected_x += v * kDt;
+    ASSERT_NEAR(world.robot_twist().v_mps, v, 1e-5) << step;
+  }
+  EXPECT_NEAR(world.robot_pose().p_m.x(), expected_x, 1e-3);
+  EXPECT_NEAR(world.robot_pose().p_m.y(), 10.0, 1e-4);
+  EXPECT_NEAR(world.robot_pose().yaw_rad, 0.0, 1e-4);
+  EXPECT_TRUE(world.collisions().empty());
+}
+
+// An arc and a turn in place: the yaw matches the integral of the wheels' yaw rate within
+// 1e-3 rad, and the position that of the unicycle model within 1 mm.
+TEST(World, ArcsAndTurnsInPlaceFollowTheKinematics) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  for (const auto& [left, right] : {std::pair{6.0, 10.0}, std::pair{-5.0, 5.0}}) {
+    World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(10.0, 10.0), 0.3}));
+    world.CommandWheels(left, right);
+    WheelMotors reference(WheelMotorConfig{20.0, 20.0, 0.0, 0.0});
+    reference.Command(0.0, left, right);
+    Vec2 p(10.0, 10.0);
+    double yaw = 0.3;
+    for (int step = 1; step <= 3 * 240; ++step) {
+      world.Step();
+      reference.Step(step * kDt, kDt);
+      const Twist2 twist = TwistFromWheels(DiffDriveGeometry{0.05, 0.3}, reference.left_radps(),
+                                           reference.right_radps());
+      p += twist.v_mps * kDt * Vec2(std::cos(yaw), std::sin(yaw));
+      yaw += twist.w_radps * kDt;
+    }
+    EXPECT_NEAR(AngleDifference(world.robot_pose().yaw_rad, yaw), 0.0, 1e-3) << left;
+    EXPECT_NEAR((world.robot_pose().p_m - p).norm(), 0.0, 1e-3) << left;
+  }
+}
+
+// Driving into a wall at 0.5 m/s: a collision within two physics steps of geometric contact,
+// penetration under 5 mm, the robot stops at the wall, and the robot is at fault.
+TEST(World, DrivingIntoAWallIsRecordedAndStops) {
+  map::OccupancyGrid grid(20, 20, 1.0);
+  for (int j = 0; j < 20; ++j) grid.SetBlocked(Cell{10, j}, true);  // wall face at x = 10 m
+  World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(8.0, 10.5), 0.0}));
+  world.CommandWheels(10.0, 10.0);  // 0.5 m/s
+  double contact_time = -1.0;
+  for (int step = 1; step <= 10 * 240; ++step) {
+    world.Step();
+    if (contact_time < 0 && world.robot_pose().p_m.x() + 0.2 >= 10.0) contact_time = world.time_s();
+    ASSERT_LT(world.robot_pose().p_m.x() + 0.2, 10.0 + 0.005) << "passed into the wall";
+  }
+  ASSERT_FALSE(world.collisions().empty());
+  const CollisionEvent& event = world.collisions().front();
+  // Within two physics steps of geometric contact (robot surface reaching x = 10 m).
+  EXPECT_GE(event.time_s, contact_time - 1e-9);
+  EXPECT_LE(event.time_s, contact_time + 2 * kDt + 1e-9);
+  EXPECT_TRUE(event.static_obstacle);
+  EXPECT_LT(event.penetration_m, 0.005);
+  EXPECT_TRUE(event.robot_at_fault);
+  EXPECT_GT(event.approach_speed_mps, 0.4);
+  EXPECT_NEAR(world.robot_pose().p_m.x(), 9.8, 0.005);
+  EXPECT_EQ(world.collisions().size(), 1u);  // one contact, held: one event
+}
+
+// The clearance is the distance to the nearest wall less the radius.
+TEST(World, ClearanceIsTheDistanceToTheNearestWallLessTheRadius) {
+  map::OccupancyGrid grid(20, 20, 1.0);
+  grid.SetBlocked(Cell{12, 10}, true);
+  const World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(10.0, 10.5), 0.0}));
+  EXPECT_NEAR(world.robot_clearance_m(), 2.0 - 0.2, 1e-9);
+  EXPECT_GT(world.static_rectangles(), 0u);
+}
+
+// The same commands give the same state bit for bit, with or without other worlds stepping
+// in other threads at the same time.
+TEST(World, DeterministicAcrossRunsAndThreads) {
+  map::OccupancyGrid grid(30, 30, 0.5);
+  for (int k = 5; k < 25; ++k) grid.SetBlocked(Cell{k, 15}, true);
+  auto run = [&grid] {
+    World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(3.0, 3.0), 0.7}));
+    for (int step = 0; step < 10 * 240; ++step) {
+      if (step % 24 == 0) world.CommandWheels(10.0 + (step / 24) % 7, 12.0 - (step / 24) % 5);
+      world.Step();
+    }
+    return world.StateHash();
+  };
+  const std::uint64_t alone = run();
+  EXPECT_EQ(run(), alone);
+  std::uint64_t in_threads[2] = {0, 0};
+  std::thread a([&] { in_threads[0] = run(); }), b([&] { in_threads[1] = run(); });
+  a.join();
+  b.join();
+  EXPECT_EQ(in_threads[0], alone);
+  EXPECT_EQ(in_threads[1], alone);
+}
+
+}  // namespace
+}  // namespace navbed::sim
