@@ -70,6 +70,8 @@ struct World::Impl {
   // A contact begins at distance <= 0 and lasts while the distance stays within this, so a
   // robot resting against a wall (distance flickering around 0) is one collision, not many.
   static constexpr btScalar kReleaseDistanceM = 0.002;
+  // The clearance is exact up to this far beyond the robot's radius (see UpdateClearance).
+  static constexpr double kExactClearanceMarginM = 0.5;
   double clearance_m = 0.0;
 
   Impl(const map::OccupancyGrid& grid_in, const WorldConfig& config_in, const RobotSpec& spec)
@@ -191,14 +193,23 @@ struct World::Impl {
 
   void UpdateClearance() {
     const Pose2 pose = Pose();
-    // The exact distance from the centre to the nearest blocked square, searched only as far
-    // as needed: within the distance field's value at the cell plus half a cell diagonal.
-    const double res = grid.resolution_m();
-    double search = 2.0;
-    if (const auto cell = grid.CellContaining(pose.p_m)) {
-      search = std::min(search, field.Distance(*cell) + res);
+    const auto cell = grid.CellContaining(pose.p_m);
+    if (!cell) {  // outside the map: inside the closed border's walls
+      clearance_m = -robot_spec.radius_m;
+      return;
     }
-    clearance_m = map::PointClearance(grid, pose.p_m, search) - robot_spec.radius_m;
+    // Near obstacles (where it matters) the exact distance to the nearest blocked square,
+    // searched no farther than the distance field's value at the cell plus half a cell
+    // diagonal; farther away, that value less the offset from the cell's centre, a lower
+    // bound within one cell diagonal of the truth, at no search cost.
+    const double res = grid.resolution_m();
+    const double at_centre = field.Distance(*cell);
+    const double offset = (pose.p_m - grid.CellCenter(*cell)).norm();
+    const double exact_within = robot_spec.radius_m + kExactClearanceMarginM;
+    const double distance = at_centre - offset > exact_within
+                                ? at_centre - offset
+                                : map::PointClearance(grid, pose.p_m, at_centre + res);
+    clearance_m = distance - robot_spec.radius_m;
   }
 
   Pose2 Pose() const {

@@ -67,7 +67,8 @@ class World {
   /// Every collision so far, in order.
   const std::vector<CollisionEvent>& collisions() const;
   /// Distance from the robot's surface to the nearest static obstacle after the last step, m
-  /// (negative when overlapping), exact to floating point.
+  /// (negative when overlapping): exact up to 0.5 m; beyond that a lower bound within one cell
+  /// diagonal of the truth (cheap where nothing is near).
   double robot_clearance_m() const;
   /// Number of rectangles in the static mesh (for benchmarks and tests).
   std::size_t static_rectangles() const;

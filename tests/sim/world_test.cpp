@@ -91,13 +91,17 @@ TEST(World, DrivingIntoAWallIsRecordedAndStops) {
   EXPECT_EQ(world.collisions().size(), 1u);  // one contact, held: one event
 }
 
-// The clearance is the distance to the nearest wall less the radius.
+// Near a wall the clearance is the distance to it less the radius, exactly; far from every
+// wall it is a lower bound within one cell diagonal.
 TEST(World, ClearanceIsTheDistanceToTheNearestWallLessTheRadius) {
   map::OccupancyGrid grid(20, 20, 1.0);
-  grid.SetBlocked(Cell{12, 10}, true);
-  const World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(10.0, 10.5), 0.0}));
-  EXPECT_NEAR(world.robot_clearance_m(), 2.0 - 0.2, 1e-9);
-  EXPECT_GT(world.static_rectangles(), 0u);
+  grid.SetBlocked(Cell{12, 10}, true);  // its face at x = 12 m
+  const World near(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(11.3, 10.5), 0.0}));
+  EXPECT_NEAR(near.robot_clearance_m(), 0.7 - 0.2, 1e-6);  // Bullet keeps poses in float
+  const World far(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(10.0, 10.5), 0.0}));
+  EXPECT_LE(far.robot_clearance_m(), 2.0 - 0.2 + 1e-9);
+  EXPECT_GE(far.robot_clearance_m(), 2.0 - 0.2 - std::sqrt(2.0));
+  EXPECT_GT(near.static_rectangles(), 0u);
 }
 
 // The same commands give the same state bit for bit, with or without other worlds stepping

@@ -7,3 +7,7 @@ target_compile_definitions(planning_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_S
 
 add_executable(paper_table_bench paper_table_bench.cpp)
 target_link_libraries(paper_table_bench PRIVATE navbed_planning navbed_options)
+
+add_executable(world_bench world_bench.cpp)
+target_link_libraries(world_bench PRIVATE navbed_sim navbed_scenario navbed_options)
+target_compile_definitions(world_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
