@@ -64,6 +64,14 @@ struct World::Impl {
   std::unique_ptr<btDefaultMotionState> robot_motion;
   std::unique_ptr<btRigidBody> robot_body;
 
+  struct MovingBody {
+    MovingBodySpec spec;
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btDefaultMotionState> motion_state;
+    std::unique_ptr<btRigidBody> body;
+  };
+  std::vector<std::unique_ptr<MovingBody>> moving;
+
   std::vector<CollisionEvent> collisions;
   std::set<const btCollisionObject*> touching;  // bodies in contact after the last step
   btVector3 commanded_velocity{0, 0, 0};        // the wheels' velocity, before the solver
@@ -84,6 +92,7 @@ struct World::Impl {
   }
 
   ~Impl() {
+    for (const auto& m : moving) world.removeRigidBody(m->body.get());
     world.removeRigidBody(robot_body.get());
     if (mesh_body) world.removeRigidBody(mesh_body.get());
   }
@@ -136,9 +145,41 @@ struct World::Impl {
     world.addRigidBody(robot_body.get());
   }
 
+  int AddMovingBody(const MovingBodySpec& spec) {
+    auto m = std::make_unique<MovingBody>(MovingBody{spec, nullptr, nullptr, nullptr});
+    const double half_height = spec.height_m / 2;
+    if (spec.box) {
+      m->shape = std::make_unique<btBoxShape>(btVector3(spec.radius_m, spec.radius_m, half_height));
+    } else {
+      m->shape = std::make_unique<btCylinderShapeZ>(btVector3(spec.radius_m, spec.radius_m, half_height));
+    }
+    m->motion_state = std::make_unique<btDefaultMotionState>(MovingTransform(*m));
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, m->motion_state.get(), m->shape.get());
+    info.m_friction = 0.0;
+    m->body = std::make_unique<btRigidBody>(info);
+    m->body->setCollisionFlags(m->body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    m->body->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(m->body.get());
+    moving.push_back(std::move(m));
+    UpdateClearance();
+    return static_cast<int>(moving.size()) - 1;
+  }
+
+  static btTransform MovingTransform(const MovingBody& m) {
+    btTransform t;
+    t.setIdentity();
+    const Vec2 p = m.spec.motion.position_m();
+    t.setOrigin(btVector3(p.x(), p.y(), m.spec.height_m / 2));
+    return t;
+  }
+
   void Step() {
     ++steps;
     const double now = steps * dt_s;
+    for (const auto& m : moving) {  // kinematic bodies: Bullet reads the motion state
+      m->spec.motion.Advance(dt_s);
+      m->motion_state->setWorldTransform(MovingTransform(*m));
+    }
     motors.Step(now, dt_s);
     const Twist2 twist = TwistFromWheels(robot_spec.geometry, motors.left_radps(), motors.right_radps());
     const double yaw = Yaw();
@@ -177,6 +218,9 @@ struct World::Impl {
       CollisionEvent event;
       event.time_s = now;
       event.static_obstacle = other == mesh_body.get();
+      for (std::size_t k = 0; k < moving.size(); ++k) {
+        if (moving[k]->body.get() == other) event.other_index = static_cast<int>(k);
+      }
       const btVector3 on_robot = robot_is_a ? deepest->getPositionWorldOnA() : deepest->getPositionWorldOnB();
       event.point_m = Vec2(on_robot.x(), on_robot.y());
       event.penetration_m = -deepest->getDistance();
@@ -209,7 +253,20 @@ struct World::Impl {
     const double distance = at_centre - offset > exact_within
                                 ? at_centre - offset
                                 : map::PointClearance(grid, pose.p_m, at_centre + res);
-    clearance_m = distance - robot_spec.radius_m;
+    double nearest = distance;
+    for (const auto& m : moving) {
+      const Vec2 from_body = pose.p_m - m->spec.motion.position_m();
+      double gap;
+      if (m->spec.box) {  // axis-aligned square box
+        const double dx = std::max(std::abs(from_body.x()) - m->spec.radius_m, 0.0);
+        const double dy = std::max(std::abs(from_body.y()) - m->spec.radius_m, 0.0);
+        gap = std::hypot(dx, dy);
+      } else {
+        gap = from_body.norm() - m->spec.radius_m;
+      }
+      nearest = std::min(nearest, gap);
+    }
+    clearance_m = nearest - robot_spec.radius_m;
   }
 
   Pose2 Pose() const {
@@ -244,6 +301,21 @@ Twist2 World::robot_twist() const {
 }
 const WheelMotors& World::motors() const { return impl_->motors; }
 const std::vector<CollisionEvent>& World::collisions() const { return impl_->collisions; }
+
+int World::AddMovingBody(const MovingBodySpec& spec) {
+  NAVBED_CHECK(impl_->steps == 0 && spec.radius_m > 0 && spec.height_m > 0, impl_->steps,
+               spec.radius_m, spec.height_m);
+  return impl_->AddMovingBody(spec);
+}
+
+std::vector<MovingBodyState> World::moving_bodies() const {
+  std::vector<MovingBodyState> states;
+  for (const auto& m : impl_->moving) {
+    states.push_back(MovingBodyState{m->spec.motion.position_m(), m->spec.motion.velocity_mps(),
+                                     m->spec.radius_m, m->spec.box});
+  }
+  return states;
+}
 double World::robot_clearance_m() const { return impl_->clearance_m; }
 std::size_t World::static_rectangles() const { return impl_->rectangles; }
 
@@ -255,10 +327,17 @@ std::uint64_t World::StateHash() const {
   const btScalar values[] = {t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z(),
                              q.x(), q.y(), q.z(), q.w(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
   std::uint64_t hash = 0xcbf29ce484222325ULL;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(values);
-  for (std::size_t k = 0; k < sizeof values; ++k) {
-    hash ^= bytes[k];
-    hash *= 0x100000001b3ULL;
+  auto mix = [&hash](const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) {
+      hash ^= bytes[k];
+      hash *= 0x100000001b3ULL;
+    }
+  };
+  mix(values, sizeof values);
+  for (const auto& m : impl_->moving) {
+    const Vec2 p = m->spec.motion.position_m();
+    mix(p.data(), 2 * sizeof(double));
   }
   return hash;
 }

@@ -18,6 +18,7 @@
 
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
+#include "sim/motion.hpp"
 #include "sim/wheel_motors.hpp"
 
 namespace navbed::sim {
@@ -46,12 +47,33 @@ struct CollisionEvent {
   bool robot_at_fault = true;       ///< the robot moved into the obstacle (not hit while still)
 };
 
+/// A moving obstacle: a kinematic cylinder (or square box of half side `radius_m`) that
+/// follows its motion model exactly and pushes whatever it meets.
+struct MovingBodySpec {
+  bool box = false;
+  double radius_m = 0.3;   ///< cylinder radius or half the box's side, > 0
+  double height_m = 0.5;   ///< > 0
+  WaypointMotion motion;
+};
+
+/// Where a moving body is after the last step.
+struct MovingBodyState {
+  Vec2 position_m = Vec2::Zero();
+  Vec2 velocity_mps = Vec2::Zero();
+  double radius_m = 0.0;
+  bool box = false;
+};
+
 class World {
  public:
   World(const map::OccupancyGrid& grid, const WorldConfig& config, const RobotSpec& robot);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+
+  /// Adds a moving obstacle (before the first Step); returns its index.
+  int AddMovingBody(const MovingBodySpec& spec);
+  std::vector<MovingBodyState> moving_bodies() const;
 
   /// New wheel-speed targets for the motors, issued now (sim time).
   void CommandWheels(double left_radps, double right_radps);
@@ -66,7 +88,8 @@ class World {
   const WheelMotors& motors() const;
   /// Every collision so far, in order.
   const std::vector<CollisionEvent>& collisions() const;
-  /// Distance from the robot's surface to the nearest static obstacle after the last step, m
+  /// Distance from the robot's surface to the nearest obstacle, static or moving, after the
+  /// last step, m
   /// (negative when overlapping): exact up to 0.5 m; beyond that a lower bound within one cell
   /// diagonal of the truth (cheap where nothing is near).
   double robot_clearance_m() const;

@@ -104,13 +104,16 @@ TEST(World, ClearanceIsTheDistanceToTheNearestWallLessTheRadius) {
   EXPECT_GT(near.static_rectangles(), 0u);
 }
 
-// The same commands give the same state bit for bit, with or without other worlds stepping
-// in other threads at the same time.
+// The same commands give the same state bit for bit (robot and a moving body that crosses
+// its way), with or without other worlds stepping in other threads at the same time.
 TEST(World, DeterministicAcrossRunsAndThreads) {
   map::OccupancyGrid grid(30, 30, 0.5);
   for (int k = 5; k < 25; ++k) grid.SetBlocked(Cell{k, 15}, true);
   auto run = [&grid] {
     World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(3.0, 3.0), 0.7}));
+    world.AddMovingBody(MovingBodySpec{false, 0.3, 0.5,
+                                       WaypointMotion({Vec2(2.0, 5.0), Vec2(12.0, 5.0)}, 0.7,
+                                                      WaypointMotion::Loop::kPingPong)});
     for (int step = 0; step < 10 * 240; ++step) {
       if (step % 24 == 0) world.CommandWheels(10.0 + (step / 24) % 7, 12.0 - (step / 24) % 5);
       world.Step();
@@ -125,6 +128,46 @@ TEST(World, DeterministicAcrossRunsAndThreads) {
   b.join();
   EXPECT_EQ(in_threads[0], alone);
   EXPECT_EQ(in_threads[1], alone);
+}
+
+}  // namespace
+}  // namespace navbed::sim
+
+namespace navbed::sim {
+namespace {
+
+// Waypoints are visited in order at the set speed; pingpong turns back at the end.
+TEST(WaypointMotion, VisitsPointsInOrderAtTheSpeed) {
+  WaypointMotion motion({Vec2(0, 0), Vec2(2, 0), Vec2(2, 1)}, 0.5, WaypointMotion::Loop::kPingPong);
+  for (int step = 1; step <= 240 * 4; ++step) motion.Advance(kDt);  // 2 m: the second point
+  EXPECT_NEAR((motion.position_m() - Vec2(2, 0)).norm(), 0.0, 1e-9);
+  for (int step = 1; step <= 240 * 2; ++step) motion.Advance(kDt);  // 1 m more: the third
+  EXPECT_NEAR((motion.position_m() - Vec2(2, 1)).norm(), 0.0, 1e-9);
+  motion.Advance(kDt);  // and back towards the second
+  EXPECT_NEAR(motion.velocity_mps().y(), -0.5, 1e-9);
+  WaypointMotion once({Vec2(0, 0), Vec2(1, 0)}, 1.0, WaypointMotion::Loop::kOnce);
+  for (int step = 0; step < 480; ++step) once.Advance(kDt);
+  EXPECT_EQ(once.position_m(), Vec2(1, 0));
+  EXPECT_EQ(once.velocity_mps(), Vec2(0, 0));
+}
+
+// A moving obstacle that drives into a stopped robot: the collision names the body and the
+// robot is not at fault.
+TEST(World, MovingBodyHittingAStoppedRobotIsNotTheRobotsFault) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(10.0, 10.0), 0.0}));
+  const int index = world.AddMovingBody(
+      MovingBodySpec{false, 0.3, 0.5,
+                     WaypointMotion({Vec2(6.0, 10.0), Vec2(14.0, 10.0)}, 0.5,
+                                    WaypointMotion::Loop::kOnce)});
+  for (int step = 0; step < 240 * 10 && world.collisions().empty(); ++step) world.Step();
+  ASSERT_FALSE(world.collisions().empty());
+  const CollisionEvent& event = world.collisions().front();
+  EXPECT_FALSE(event.static_obstacle);
+  EXPECT_EQ(event.other_index, index);
+  EXPECT_FALSE(event.robot_at_fault);
+  // Contact when the centres are 0.5 m apart: the body has moved 3.5 m at 0.5 m/s.
+  EXPECT_NEAR(event.time_s, 7.0, 3 * kDt);
 }
 
 }  // namespace
