@@ -14,7 +14,7 @@ navbed_module(planning
           planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(sim
-  SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/motion.cpp sim/wheel_motors.cpp
+  SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp sim/wheel_motors.cpp
           sim/world.cpp
   DEPS navbed_map PkgConfig::BULLET)
 

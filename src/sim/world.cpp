@@ -319,6 +319,50 @@ std::vector<MovingBodyState> World::moving_bodies() const {
 double World::robot_clearance_m() const { return impl_->clearance_m; }
 std::size_t World::static_rectangles() const { return impl_->rectangles; }
 
+LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) const {
+  std::vector<CircleShape> circles;
+  std::vector<BoxShape> boxes;
+  for (const MovingBodyState& body : moving_bodies()) {
+    if (body.box) {
+      boxes.push_back(BoxShape{body.position_m, Vec2(body.radius_m, body.radius_m), 0.0});
+    } else {
+      circles.push_back(CircleShape{body.position_m, body.radius_m});
+    }
+  }
+  return sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng);
+}
+
+LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_height_m) const {
+  LidarScan scan;
+  scan.time_s = time_s();
+  scan.pose = robot_pose();
+  scan.max_range_m = config.max_range_m;
+  scan.angles_rad = BeamAngles(config);
+  std::vector<const btCollisionObject*> targets{impl_->mesh_body.get()};
+  for (const auto& m : impl_->moving) targets.push_back(m->body.get());
+  const btVector3 from(scan.pose.p_m.x(), scan.pose.p_m.y(), lidar_height_m);
+  btTransform from_transform, to_transform;
+  from_transform.setIdentity();
+  from_transform.setOrigin(from);
+  to_transform.setIdentity();
+  for (const double angle : scan.angles_rad) {
+    const double heading = scan.pose.yaw_rad + angle;
+    const btVector3 to = from + btVector3(std::cos(heading), std::sin(heading), 0) * config.max_range_m;
+    to_transform.setOrigin(to);
+    double range = config.max_range_m;
+    for (const btCollisionObject* target : targets) {
+      btCollisionWorld::ClosestRayResultCallback hit(from, to);
+      btCollisionWorld::rayTestSingle(from_transform, to_transform,
+                                      const_cast<btCollisionObject*>(target),
+                                      target->getCollisionShape(), target->getWorldTransform(), hit);
+      if (hit.hasHit()) range = std::min(range, static_cast<double>(hit.m_closestHitFraction) * config.max_range_m);
+    }
+    scan.ranges_m.push_back(range);
+  }
+  ApplySensorModel(config, scan.ranges_m, rng);
+  return scan;
+}
+
 std::uint64_t World::StateHash() const {
   const btTransform& t = impl_->robot_body->getWorldTransform();
   const btVector3 v = impl_->robot_body->getLinearVelocity();

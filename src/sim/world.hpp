@@ -18,6 +18,7 @@
 
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
+#include "sim/lidar.hpp"
 #include "sim/motion.hpp"
 #include "sim/wheel_motors.hpp"
 
@@ -74,6 +75,14 @@ class World {
   /// Adds a moving obstacle (before the first Step); returns its index.
   int AddMovingBody(const MovingBodySpec& spec);
   std::vector<MovingBodyState> moving_bodies() const;
+
+  /// A lidar scan from the robot's pose with the `grid` backend: the known grid and every
+  /// moving body, never the robot. Noise and dropouts from `rng` (the lidar's own stream).
+  LidarScan ScanGrid(const LidarConfig& config, Rng& rng) const;
+  /// The same scan with the `bullet` backend: rays (at `lidar_height_m`) through the static
+  /// mesh and the moving bodies' shapes with btCollisionWorld::rayTestSingle, which, unlike
+  /// world->rayTest, is safe to call from several threads on different worlds.
+  LidarScan ScanBullet(const LidarConfig& config, Rng& rng, double lidar_height_m = 0.2) const;
 
   /// New wheel-speed targets for the motors, issued now (sim time).
   void CommandWheels(double left_radps, double right_radps);

@@ -1,0 +1,52 @@
+#include "sim/lidar.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.hpp"
+
+namespace navbed::sim {
+
+std::vector<double> BeamAngles(const LidarConfig& config) {
+  std::vector<double> angles(static_cast<std::size_t>(config.beams));
+  const bool full_circle = config.fov_rad >= 2 * kPi - 1e-12;
+  const double step = config.beams == 1 ? 0.0
+                      : full_circle    ? config.fov_rad / config.beams
+                                       : config.fov_rad / (config.beams - 1);
+  for (int b = 0; b < config.beams; ++b) {
+    angles[static_cast<std::size_t>(b)] = config.beams == 1 ? 0.0 : -config.fov_rad / 2 + b * step;
+  }
+  return angles;
+}
+
+void ApplySensorModel(const LidarConfig& config, std::vector<double>& ranges_m, Rng& rng) {
+  for (double& range : ranges_m) {
+    // Draw in a fixed order per beam whatever the settings, so turning one fault on does
+    // not shift the random numbers another fault sees.
+    const double noise = rng.Normal(0.0, 1.0);
+    const bool dropped = rng.Uniform01() < config.dropout_probability;
+    if (range >= config.max_range_m) continue;  // nothing hit: no noise on "no return"
+    range += config.noise_std_m * noise;
+    if (dropped || range < config.min_range_m) range = config.max_range_m;
+    range = std::clamp(range, 0.0, config.max_range_m);
+  }
+}
+
+LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
+                   double time_s, const std::vector<CircleShape>& circles,
+                   const std::vector<BoxShape>& boxes, Rng& rng) {
+  LidarScan scan;
+  scan.time_s = time_s;
+  scan.pose = pose;
+  scan.max_range_m = config.max_range_m;
+  scan.angles_rad = BeamAngles(config);
+  scan.ranges_m.reserve(scan.angles_rad.size());
+  for (const double angle : scan.angles_rad) {
+    scan.ranges_m.push_back(
+        CastRay(grid, pose.p_m, pose.yaw_rad + angle, config.max_range_m, circles, boxes));
+  }
+  ApplySensorModel(config, scan.ranges_m, rng);
+  return scan;
+}
+
+}  // namespace navbed::sim

@@ -1,0 +1,50 @@
+#pragma once
+/// A planar 2-D lidar: `beams` rays evenly over `fov_rad` centred on the robot's heading, at
+/// `rate_hz`, with Gaussian range noise and dropouts drawn from the lidar's own seeded stream
+/// (so adding noise changes nothing else in the episode). It sees the static grid and the
+/// moving bodies, never the robot itself (the robot is not among the shapes it is given).
+///
+/// Backends: `grid` (exact ray marching plus analytic circles and boxes, sim/grid_lidar.hpp;
+/// the default) and `bullet` (rays through the collision world, World::CastRayBullet, for
+/// arbitrary shapes). Both take the same noise.
+
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/rng.hpp"
+#include "map/occupancy_grid.hpp"
+#include "sim/grid_lidar.hpp"
+
+namespace navbed::sim {
+
+struct LidarConfig {
+  int beams = 360;              ///< rays per scan, >= 1
+  double fov_rad = 6.283185307179586;  ///< field of view, (0, 2 pi]; 2 pi: all around
+  double min_range_m = 0.0;     ///< returns closer than this read as max range, >= 0
+  double max_range_m = 6.0;     ///< > min_range
+  double rate_hz = 10.0;        ///< scans per second, > 0
+  double noise_std_m = 0.0;     ///< Gaussian range noise, >= 0
+  double dropout_probability = 0.0;  ///< chance a beam returns max range, in [0, 1]
+};
+
+struct LidarScan {
+  double time_s = 0.0;
+  Pose2 pose;                       ///< sensor pose in the world frame when taken
+  std::vector<double> angles_rad;   ///< beam angles relative to the heading
+  std::vector<double> ranges_m;     ///< max_range_m when nothing was hit (or dropped out)
+  double max_range_m = 0.0;
+};
+
+/// The beam angles of a config, relative to the heading: evenly spaced, the first at
+/// -fov/2; a full circle does not repeat its first beam at +pi.
+std::vector<double> BeamAngles(const LidarConfig& config);
+
+/// One scan with the grid backend: true ranges, then noise and dropouts from `rng`.
+LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
+                   double time_s, const std::vector<CircleShape>& circles,
+                   const std::vector<BoxShape>& boxes, Rng& rng);
+
+/// Applies the config's noise, dropout and minimum range to true ranges (in place).
+void ApplySensorModel(const LidarConfig& config, std::vector<double>& ranges_m, Rng& rng);
+
+}  // namespace navbed::sim

@@ -1,0 +1,99 @@
+#include "sim/lidar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.hpp"
+#include "map/distance_field.hpp"
+#include "map/map_io.hpp"
+#include "sim/world.hpp"
+
+namespace navbed::sim {
+namespace {
+
+RobotSpec RobotAt(Pose2 start) {
+  RobotSpec spec;
+  spec.start = start;
+  return spec;
+}
+
+// The grid and Bullet backends agree within 1 cm on at least 99% of beams over random free
+// poses on a Moving AI map (Bullet is single precision, so grazing beams may differ more).
+TEST(Lidar, GridAndBulletBackendsAgree) {
+  const map::OccupancyGrid grid = map::LoadMovingAiMap(std::string(NAVBED_SOURCE_DIR) +
+                                                       "/assets/maps/movingai/den312d.map");
+  Rng poses(9), noise_a(1), noise_b(1);
+  LidarConfig config;  // no noise
+  int beams = 0, agree = 0;
+  for (int k = 0; k < 40; ++k) {
+    Vec2 p;
+    do {
+      p = Vec2(poses.Uniform(0, grid.width()), poses.Uniform(0, grid.height()));
+    } while (map::PointClearance(grid, p, 0.3) < 0.3);
+    const World world(grid, WorldConfig{}, RobotAt(Pose2{p, poses.Uniform(-3, 3)}));
+    const LidarScan a = world.ScanGrid(config, noise_a), b = world.ScanBullet(config, noise_b);
+    ASSERT_EQ(a.ranges_m.size(), b.ranges_m.size());
+    for (std::size_t n = 0; n < a.ranges_m.size(); ++n) {
+      ++beams;
+      agree += std::abs(a.ranges_m[n] - b.ranges_m[n]) <= 0.01;
+    }
+  }
+  EXPECT_GE(agree, 0.99 * beams) << agree << " of " << beams;
+}
+
+// Range noise has the configured standard deviation over 10,000 beams (within 3%), zero mean.
+TEST(Lidar, NoiseHasTheConfiguredStandardDeviation) {
+  map::OccupancyGrid grid(40, 40, 0.25);  // 10 m square, robot in the middle: all beams hit
+  LidarConfig config;
+  config.beams = 1000;
+  config.max_range_m = 20.0;
+  config.noise_std_m = 0.05;
+  const World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(5.0, 5.0), 0.0}));
+  Rng rng = Rng::ForStream(3, "lidar");
+  LidarConfig exact = config;
+  exact.noise_std_m = 0.0;
+  Rng unused(0);
+  const LidarScan truth = world.ScanGrid(exact, unused);
+  double sum = 0, sum_sq = 0;
+  for (int scan = 0; scan < 10; ++scan) {
+    const LidarScan noisy = world.ScanGrid(config, rng);
+    for (std::size_t n = 0; n < noisy.ranges_m.size(); ++n) {
+      const double error = noisy.ranges_m[n] - truth.ranges_m[n];
+      sum += error;
+      sum_sq += error * error;
+    }
+  }
+  const double mean = sum / 10000, sd = std::sqrt(sum_sq / 10000 - mean * mean);
+  EXPECT_NEAR(sd, 0.05, 0.05 * 0.03);
+  EXPECT_NEAR(mean, 0.0, 5 * 0.05 / 100);
+}
+
+// The robot never sees itself: an empty map gives the walls' distances, not its own radius;
+// a moving body in front is seen; dropouts read max range.
+TEST(Lidar, SeesMovingBodiesButNeverTheRobot) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(10.0, 10.0), 0.0}));
+  world.AddMovingBody(MovingBodySpec{false, 0.5, 0.5,
+                                     WaypointMotion({Vec2(13.0, 10.0), Vec2(13.0, 12.0)}, 0.1,
+                                                    WaypointMotion::Loop::kOnce)});
+  LidarConfig config;
+  config.beams = 4;  // 0, 90, 180, 270 degrees relative to the heading... from -180
+  config.max_range_m = 20.0;
+  Rng rng(0);
+  for (const LidarScan& scan : {world.ScanGrid(config, rng), world.ScanBullet(config, rng)}) {
+    ASSERT_EQ(scan.angles_rad.size(), 4u);
+    EXPECT_NEAR(scan.angles_rad[0], -kPi, 1e-12);
+    EXPECT_NEAR(scan.ranges_m[0], 10.0, 1e-3);  // behind: the border wall at x = 0
+    EXPECT_NEAR(scan.ranges_m[1], 10.0, 1e-3);  // right: y = 0
+    EXPECT_NEAR(scan.ranges_m[2], 2.5, 1e-3);   // ahead: the body's surface at x = 12.5
+    EXPECT_NEAR(scan.ranges_m[3], 10.0, 1e-3);  // left: y = 20
+  }
+  config.dropout_probability = 1.0;
+  const LidarScan dropped = world.ScanGrid(config, rng);
+  for (double range : dropped.ranges_m) EXPECT_EQ(range, 20.0);
+}
+
+}  // namespace
+}  // namespace navbed::sim
