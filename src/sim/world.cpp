@@ -66,6 +66,7 @@ struct World::Impl {
 
   struct MovingBody {
     MovingBodySpec spec;
+    bool present = true;  // false until an `appear` obstacle appears
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btDefaultMotionState> motion_state;
     std::unique_ptr<btRigidBody> body;
@@ -92,7 +93,9 @@ struct World::Impl {
   }
 
   ~Impl() {
-    for (const auto& m : moving) world.removeRigidBody(m->body.get());
+    for (const auto& m : moving) {
+      if (m->present) world.removeRigidBody(m->body.get());
+    }
     world.removeRigidBody(robot_body.get());
     if (mesh_body) world.removeRigidBody(mesh_body.get());
   }
@@ -146,7 +149,8 @@ struct World::Impl {
   }
 
   int AddMovingBody(const MovingBodySpec& spec) {
-    auto m = std::make_unique<MovingBody>(MovingBody{spec, nullptr, nullptr, nullptr});
+    auto m = std::make_unique<MovingBody>(MovingBody{spec, true, nullptr, nullptr, nullptr});
+    m->present = !spec.appear_at_s && !spec.appear_within_m;
     const double half_height = spec.height_m / 2;
     if (spec.box) {
       m->shape = std::make_unique<btBoxShape>(btVector3(spec.radius_m, spec.radius_m, half_height));
@@ -159,7 +163,7 @@ struct World::Impl {
     m->body = std::make_unique<btRigidBody>(info);
     m->body->setCollisionFlags(m->body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
     m->body->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(m->body.get());
+    if (m->present) world.addRigidBody(m->body.get());
     moving.push_back(std::move(m));
     UpdateClearance();
     return static_cast<int>(moving.size()) - 1;
@@ -176,8 +180,18 @@ struct World::Impl {
   void Step() {
     ++steps;
     const double now = steps * dt_s;
-    for (const auto& m : moving) {  // kinematic bodies: Bullet reads the motion state
-      m->spec.motion.Advance(dt_s);
+    const Vec2 robot_at = Pose().p_m;
+    for (const auto& m : moving) {
+      if (!m->present) {
+        const bool time_up = m->spec.appear_at_s && now >= *m->spec.appear_at_s;
+        const bool near = m->spec.appear_within_m &&
+                          (robot_at - m->spec.motion.position_m()).norm() <= *m->spec.appear_within_m;
+        if (!time_up && !near) continue;
+        m->present = true;
+        world.addRigidBody(m->body.get());
+      }
+      // Kinematic bodies: Bullet reads the motion state.
+      m->spec.motion.Advance(dt_s, MotionContext{&grid, m->spec.radius_m});
       m->motion_state->setWorldTransform(MovingTransform(*m));
     }
     motors.Step(now, dt_s);
@@ -255,6 +269,7 @@ struct World::Impl {
                                 : map::PointClearance(grid, pose.p_m, at_centre + res);
     double nearest = distance;
     for (const auto& m : moving) {
+      if (!m->present) continue;
       const Vec2 from_body = pose.p_m - m->spec.motion.position_m();
       double gap;
       if (m->spec.box) {  // axis-aligned square box
@@ -311,8 +326,8 @@ int World::AddMovingBody(const MovingBodySpec& spec) {
 std::vector<MovingBodyState> World::moving_bodies() const {
   std::vector<MovingBodyState> states;
   for (const auto& m : impl_->moving) {
-    states.push_back(MovingBodyState{m->spec.motion.position_m(), m->spec.motion.velocity_mps(),
-                                     m->spec.radius_m, m->spec.box});
+    states.push_back(MovingBodyState{m->present, m->spec.motion.position_m(),
+                                     m->spec.motion.velocity_mps(), m->spec.radius_m, m->spec.box});
   }
   return states;
 }
@@ -323,6 +338,7 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) const {
   std::vector<CircleShape> circles;
   std::vector<BoxShape> boxes;
   for (const MovingBodyState& body : moving_bodies()) {
+    if (!body.present) continue;
     if (body.box) {
       boxes.push_back(BoxShape{body.position_m, Vec2(body.radius_m, body.radius_m), 0.0});
     } else {
@@ -339,7 +355,9 @@ LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_he
   scan.max_range_m = config.max_range_m;
   scan.angles_rad = BeamAngles(config);
   std::vector<const btCollisionObject*> targets{impl_->mesh_body.get()};
-  for (const auto& m : impl_->moving) targets.push_back(m->body.get());
+  for (const auto& m : impl_->moving) {
+    if (m->present) targets.push_back(m->body.get());
+  }
   const btVector3 from(scan.pose.p_m.x(), scan.pose.p_m.y(), lidar_height_m);
   btTransform from_transform, to_transform;
   from_transform.setIdentity();
@@ -382,6 +400,7 @@ std::uint64_t World::StateHash() const {
   for (const auto& m : impl_->moving) {
     const Vec2 p = m->spec.motion.position_m();
     mix(p.data(), 2 * sizeof(double));
+    mix(&m->present, sizeof m->present);
   }
   return hash;
 }

@@ -54,11 +54,16 @@ struct MovingBodySpec {
   bool box = false;
   double radius_m = 0.3;   ///< cylinder radius or half the box's side, > 0
   double height_m = 0.5;   ///< > 0
-  WaypointMotion motion;
+  Motion motion;
+  /// `appear` obstacles: absent (not in the world, not seen, no clearance) until sim time
+  /// appear_at_s, or until the robot's centre comes within appear_within_m of it.
+  std::optional<double> appear_at_s;
+  std::optional<double> appear_within_m;
 };
 
 /// Where a moving body is after the last step.
 struct MovingBodyState {
+  bool present = true;     ///< false: an `appear` obstacle that has not appeared yet
   Vec2 position_m = Vec2::Zero();
   Vec2 velocity_mps = Vec2::Zero();
   double radius_m = 0.0;

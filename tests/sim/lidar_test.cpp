@@ -75,9 +75,7 @@ TEST(Lidar, NoiseHasTheConfiguredStandardDeviation) {
 TEST(Lidar, SeesMovingBodiesButNeverTheRobot) {
   const map::OccupancyGrid grid(20, 20, 1.0);
   World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(10.0, 10.0), 0.0}));
-  world.AddMovingBody(MovingBodySpec{false, 0.5, 0.5,
-                                     WaypointMotion({Vec2(13.0, 10.0), Vec2(13.0, 12.0)}, 0.1,
-                                                    WaypointMotion::Loop::kOnce)});
+  world.AddMovingBody(MovingBodySpec{false, 0.5, 0.5, StillMotion(Vec2(13.0, 10.0)), {}, {}});
   LidarConfig config;
   config.beams = 4;  // 0, 90, 180, 270 degrees relative to the heading... from -180
   config.max_range_m = 20.0;

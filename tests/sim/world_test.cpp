@@ -113,7 +113,8 @@ TEST(World, DeterministicAcrossRunsAndThreads) {
     World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(3.0, 3.0), 0.7}));
     world.AddMovingBody(MovingBodySpec{false, 0.3, 0.5,
                                        WaypointMotion({Vec2(2.0, 5.0), Vec2(12.0, 5.0)}, 0.7,
-                                                      WaypointMotion::Loop::kPingPong)});
+                                                      WaypointMotion::Loop::kPingPong),
+                                       {}, {}});
     for (int step = 0; step < 10 * 240; ++step) {
       if (step % 24 == 0) world.CommandWheels(10.0 + (step / 24) % 7, 12.0 - (step / 24) % 5);
       world.Step();
@@ -138,15 +139,16 @@ namespace {
 
 // Waypoints are visited in order at the set speed; pingpong turns back at the end.
 TEST(WaypointMotion, VisitsPointsInOrderAtTheSpeed) {
+  const MotionContext free_space;
   WaypointMotion motion({Vec2(0, 0), Vec2(2, 0), Vec2(2, 1)}, 0.5, WaypointMotion::Loop::kPingPong);
-  for (int step = 1; step <= 240 * 4; ++step) motion.Advance(kDt);  // 2 m: the second point
+  for (int step = 1; step <= 240 * 4; ++step) motion.Advance(kDt, free_space);  // the second point
   EXPECT_NEAR((motion.position_m() - Vec2(2, 0)).norm(), 0.0, 1e-9);
-  for (int step = 1; step <= 240 * 2; ++step) motion.Advance(kDt);  // 1 m more: the third
+  for (int step = 1; step <= 240 * 2; ++step) motion.Advance(kDt, free_space);  // the third
   EXPECT_NEAR((motion.position_m() - Vec2(2, 1)).norm(), 0.0, 1e-9);
-  motion.Advance(kDt);  // and back towards the second
+  motion.Advance(kDt, free_space);  // and back towards the second
   EXPECT_NEAR(motion.velocity_mps().y(), -0.5, 1e-9);
   WaypointMotion once({Vec2(0, 0), Vec2(1, 0)}, 1.0, WaypointMotion::Loop::kOnce);
-  for (int step = 0; step < 480; ++step) once.Advance(kDt);
+  for (int step = 0; step < 480; ++step) once.Advance(kDt, free_space);
   EXPECT_EQ(once.position_m(), Vec2(1, 0));
   EXPECT_EQ(once.velocity_mps(), Vec2(0, 0));
 }
@@ -159,7 +161,8 @@ TEST(World, MovingBodyHittingAStoppedRobotIsNotTheRobotsFault) {
   const int index = world.AddMovingBody(
       MovingBodySpec{false, 0.3, 0.5,
                      WaypointMotion({Vec2(6.0, 10.0), Vec2(14.0, 10.0)}, 0.5,
-                                    WaypointMotion::Loop::kOnce)});
+                                    WaypointMotion::Loop::kOnce),
+                     {}, {}});
   for (int step = 0; step < 240 * 10 && world.collisions().empty(); ++step) world.Step();
   ASSERT_FALSE(world.collisions().empty());
   const CollisionEvent& event = world.collisions().front();
@@ -168,6 +171,71 @@ TEST(World, MovingBodyHittingAStoppedRobotIsNotTheRobotsFault) {
   EXPECT_FALSE(event.robot_at_fault);
   // Contact when the centres are 0.5 m apart: the body has moved 3.5 m at 0.5 m/s.
   EXPECT_NEAR(event.time_s, 7.0, 3 * kDt);
+}
+
+}  // namespace
+}  // namespace navbed::sim
+
+namespace navbed::sim {
+namespace {
+
+// Linear motion reflects at the border and at a static obstacle, keeping its speed.
+TEST(LinearMotion, ReflectsAtTheBorderAndAtObstacles) {
+  map::OccupancyGrid grid(10, 10, 1.0);
+  for (int j = 0; j < 10; ++j) grid.SetBlocked(Cell{7, j}, true);  // a wall with face x = 7
+  LinearMotion motion(Vec2(3.0, 5.0), Vec2(1.0, 0.0));
+  const MotionContext context{&grid, 0.3};
+  double max_x = 0.0, min_x = 10.0;
+  for (int step = 0; step < 240 * 12; ++step) {
+    motion.Advance(kDt, context);
+    max_x = std::max(max_x, motion.position_m().x());
+    min_x = std::min(min_x, motion.position_m().x());
+    ASSERT_NEAR(motion.velocity_mps().norm(), 1.0, 1e-12);
+  }
+  EXPECT_LE(max_x, 7.0 - 0.3 + 1e-9);
+  EXPECT_GT(max_x, 7.0 - 0.3 - 1.0 / 240 - 1e-9);  // it did reach the wall
+  EXPECT_GE(min_x, 0.3 - 1e-9);
+  EXPECT_LT(min_x, 0.3 + 1.0 / 240 + 1e-9);  // and the border
+}
+
+// A random walk stays inside its area, and the same stream gives the same walk.
+TEST(RandomWalkMotion, StaysInsideItsAreaAndIsReproducible) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  const MotionContext context{&grid, 0.3};
+  RandomWalkMotion a(Vec2(10, 10), Vec2(8, 8), Vec2(12, 13), 0.8, 1.0, Rng::ForStream(5, "obstacle/0"));
+  RandomWalkMotion b(Vec2(10, 10), Vec2(8, 8), Vec2(12, 13), 0.8, 1.0, Rng::ForStream(5, "obstacle/0"));
+  for (int step = 0; step < 240 * 60; ++step) {
+    a.Advance(kDt, context);
+    b.Advance(kDt, context);
+    const Vec2 p = a.position_m();
+    ASSERT_TRUE(p.x() >= 8 - 1e-9 && p.x() <= 12 + 1e-9 && p.y() >= 8 - 1e-9 && p.y() <= 13 + 1e-9)
+        << step << " " << p.transpose();
+    ASSERT_EQ(a.position_m(), b.position_m());
+  }
+}
+
+// `appear` obstacles: absent until their time, or until the robot comes within the distance.
+TEST(World, AppearTriggersAtItsTimeOrDistance) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(2.0, 10.0), 0.0}));
+  MovingBodySpec at_time{true, 0.5, 0.5, StillMotion(Vec2(5.0, 15.0)), 2.0, {}};
+  MovingBodySpec near{false, 0.5, 0.5, StillMotion(Vec2(8.0, 10.0)), {}, 3.0};
+  world.AddMovingBody(at_time);
+  world.AddMovingBody(near);
+  world.CommandWheels(10.0, 10.0);  // 0.5 m/s towards (8, 10)
+  double appeared_at = -1.0, came_near_at = -1.0;
+  for (int step = 1; step <= 240 * 12; ++step) {
+    world.Step();
+    const auto bodies = world.moving_bodies();
+    if (appeared_at < 0 && bodies[0].present) appeared_at = world.time_s();
+    if (came_near_at < 0 && bodies[1].present) {
+      came_near_at = world.time_s();
+      EXPECT_LE((world.robot_pose().p_m - Vec2(8.0, 10.0)).norm(), 3.0 + 0.5 / 240 + 1e-6);
+    }
+  }
+  EXPECT_NEAR(appeared_at, 2.0, 1e-9);
+  // 3 m short of it means x = 5 m: 0.125 m during the 0.5 s ramp, then 2.875 m at 0.5 m/s.
+  EXPECT_NEAR(came_near_at, 0.5 + 2.875 / 0.5, 2.0 / 240);
 }
 
 }  // namespace
