@@ -14,8 +14,8 @@ navbed_module(planning
           planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(sim
-  SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp sim/wheel_motors.cpp
-          sim/world.cpp
+  SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp
+          sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
   DEPS navbed_map PkgConfig::BULLET)
 
 add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/scen_command.cpp

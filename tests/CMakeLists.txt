@@ -33,6 +33,7 @@ navbed_test(planning_test
   DEPS navbed_planning
   LABELS planning)
 navbed_test(sim_test
-  SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/wheel_motors_test.cpp sim/world_test.cpp
+  SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/unknown_obstacles_test.cpp
+          sim/wheel_motors_test.cpp sim/world_test.cpp
   DEPS navbed_sim Threads::Threads
   LABELS sim)
