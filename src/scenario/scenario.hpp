@@ -5,6 +5,7 @@
 /// metres, angles in radians, rates in hertz, unless a key says otherwise.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,11 @@ struct LidarConfig {
   double range_m = 6.0;       ///< maximum range, > 0
   double rate_hz = 10.0;      ///< scans per second; physics_hz must be a multiple of it
   double noise_std_m = 0.0;   ///< Gaussian range noise, >= 0
+  double fov_rad = 6.283185307179586;  ///< field of view, (0, 2 pi]; the default sees all round
+  double min_range_m = 0.0;   ///< closer returns read as max range, >= 0
+  double dropout_probability = 0.0;  ///< chance a beam returns max range, [0, 1]
+  /// grid: exact ray marching (default); bullet: rays through the physics world.
+  std::string backend = "grid";
 
   template <typename V>
   void Visit(V& v) {
@@ -98,6 +104,10 @@ struct LidarConfig {
     v("range_m", range_m, NumberRule::Positive());
     v("rate_hz", rate_hz, NumberRule::Positive());
     v("noise_std_m", noise_std_m, NumberRule::NonNegative());
+    v("fov_rad", fov_rad, NumberRule{0.0, 6.283185307179587, true});
+    v("min_range_m", min_range_m, NumberRule::NonNegative());
+    v("dropout_probability", dropout_probability, NumberRule::Between(0.0, 1.0));
+    v("backend", backend, ChoiceRule{"grid", "bullet"});
   }
 };
 
@@ -146,21 +156,38 @@ struct UnknownObstaclesSpec {
   }
 };
 
-/// How a dynamic obstacle moves. Only `waypoints` is read so far; linear, random_walk and
-/// appear arrive with the physics world.
+/// How a dynamic obstacle moves (sim/motion.hpp). The keys each type uses:
+///   waypoints:   points_m (>= 2), speed_mps, loop (cycle | pingpong | once)
+///   linear:      position_m, velocity_mps (reflects at the border and at static obstacles)
+///   random_walk: position_m, area_m ([[x0, y0], [x1, y1]]), speed_mps, turn_interval_s
+///   appear:      position_m, and at_s or within_m (a static obstacle that appears at that
+///                sim time, or when the robot's centre comes within that distance)
 struct MotionSpec {
   std::string type = "waypoints";
   /// Waypoints in the world frame, m; the obstacle starts at the first.
   std::vector<Vec2> points_m;
-  double speed_mps = 0.5;  ///< > 0
+  double speed_mps = 0.5;  ///< waypoints and random_walk, > 0
   std::string loop = "pingpong";
+  /// linear, random_walk and appear: where the obstacle starts (or appears), m.
+  Vec2 position_m = Vec2::Zero();
+  Vec2 velocity_mps = Vec2::Zero();  ///< linear, m/s
+  std::vector<Vec2> area_m;          ///< random_walk: lower-left and upper-right corners, m
+  double turn_interval_s = 2.0;      ///< random_walk: a new heading this often, > 0
+  std::optional<double> at_s;        ///< appear: at this sim time, >= 0
+  std::optional<double> within_m;    ///< appear: when the robot comes this close, > 0
 
   template <typename V>
   void Visit(V& v) {
-    v("type", type, ChoiceRule{"waypoints"});
+    v("type", type, ChoiceRule{"waypoints", "linear", "random_walk", "appear"});
     v("points_m", points_m);
     v("speed_mps", speed_mps, NumberRule::Positive());
     v("loop", loop, ChoiceRule{"cycle", "pingpong", "once"});
+    v("position_m", position_m);
+    v("velocity_mps", velocity_mps);
+    v("area_m", area_m);
+    v("turn_interval_s", turn_interval_s, NumberRule::Positive());
+    v("at_s", at_s, NumberRule::NonNegative());
+    v("within_m", within_m, NumberRule::Positive());
   }
 };
 

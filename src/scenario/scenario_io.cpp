@@ -126,6 +126,25 @@ class MappingReader {
     }
   }
 
+  void operator()(const char* key, std::optional<double>& value, const NumberRule& rule) {
+    double read = 0.0;
+    const bool had = Find(key, Presence::kOptional) != nullptr;
+    (*this)(key, read, rule);
+    if (had) value = read;  // set only when present (a broken value is reported above)
+  }
+
+  void operator()(const char* key, Vec2& point) {
+    const YAML::Node* node = Find(key, Presence::kOptional);
+    if (node == nullptr) return;
+    if (!node->IsSequence() || node->size() != 2) {
+      Problem(key, *node, "must be a pair [x, y]");
+      return;
+    }
+    const auto x = ReadDouble(std::string(key) + "[0]", (*node)[0]);
+    const auto y = ReadDouble(std::string(key) + "[1]", (*node)[1]);
+    if (x && y) point = Vec2(*x, *y);
+  }
+
   void operator()(const char* key, std::vector<Vec2>& points) {
     ReadPairs(key, [&](const YAML::Node& item, const std::string& field) {
       const auto x = ReadDouble(field + "[0]", item[0]);
@@ -415,17 +434,48 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
   }
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
     const MotionSpec& motion = s.dynamic_obstacles[k].motion;
-    const std::string name = "dynamic_obstacles[" + std::to_string(k) + "].motion.points_m";
-    const SourceLocation where = context.WhereField(name);
-    if (motion.type == "waypoints" && motion.points_m.size() < 2) {
-      problems.Add(where, name, std::to_string(motion.points_m.size()) + " points",
-                   "waypoints need at least 2 points");
-    }
-    for (const Vec2& p : motion.points_m) {
+    const std::string prefix = "dynamic_obstacles[" + std::to_string(k) + "].motion";
+    auto where = [&](const char* key) {
+      const SourceLocation at = context.WhereField(prefix + "." + key);
+      return at.line > 0 ? at : context.WhereField(prefix + ".type");
+    };
+    auto point_text = [](const Vec2& p) {
+      return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")";
+    };
+    auto inside = [&](const char* key, const Vec2& p) {
       if (!grid.CellContaining(p)) {
-        problems.Add(where, name, "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")",
-                     "is outside the map");
+        problems.Add(where(key), prefix + "." + key, point_text(p), "is outside the map");
       }
+    };
+    const bool uses_position = motion.type != "waypoints";
+    if (uses_position && context.locations.count(prefix + ".position_m") == 0) {
+      problems.Add(where("type"), prefix + ".position_m", "", "is required for " + motion.type);
+    } else if (uses_position) {
+      inside("position_m", motion.position_m);
+    }
+    if (motion.type == "waypoints") {
+      if (motion.points_m.size() < 2) {
+        problems.Add(where("points_m"), prefix + ".points_m",
+                     std::to_string(motion.points_m.size()) + " points",
+                     "waypoints need at least 2 points");
+      }
+      for (const Vec2& p : motion.points_m) inside("points_m", p);
+    } else if (motion.type == "linear") {
+      if (motion.velocity_mps.norm() == 0.0) {
+        problems.Add(where("velocity_mps"), prefix + ".velocity_mps", "", "must be non-zero for linear");
+      }
+    } else if (motion.type == "random_walk") {
+      if (motion.area_m.size() != 2 || motion.area_m[0].x() >= motion.area_m[1].x() ||
+          motion.area_m[0].y() >= motion.area_m[1].y()) {
+        problems.Add(where("area_m"), prefix + ".area_m", "",
+                     "must be [[x0, y0], [x1, y1]] with x0 < x1 and y0 < y1");
+      } else if ((motion.position_m.array() < motion.area_m[0].array()).any() ||
+                 (motion.position_m.array() > motion.area_m[1].array()).any()) {
+        problems.Add(where("position_m"), prefix + ".position_m", point_text(motion.position_m),
+                     "must lie inside area_m");
+      }
+    } else if (motion.type == "appear" && motion.at_s.has_value() == motion.within_m.has_value()) {
+      problems.Add(where("type"), prefix, "", "appear needs exactly one of at_s and within_m");
     }
   }
   if (!ends_ok) return;

@@ -134,7 +134,22 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        With("dynamic_obstacles:\n  - motion: {points_m: [[1.5, 1.5], [1.5, 9.0]]}\n"), {},
        "t.yaml:11:24: dynamic_obstacles[0].motion.points_m = (1.5, 9): is outside the map"},
       {"motion type", With("dynamic_obstacles:\n  - motion: {type: teleport}\n"), {},
-       "t.yaml:11:20: dynamic_obstacles[0].motion.type = teleport: must be one of: waypoints"},
+       "t.yaml:11:20: dynamic_obstacles[0].motion.type = teleport: must be one of: waypoints "
+       "linear random_walk appear"},
+      {"position for linear",
+       With("dynamic_obstacles:\n  - motion: {type: linear, velocity_mps: [0.5, 0]}\n"), {},
+       "t.yaml:11:20: dynamic_obstacles[0].motion.position_m: is required for linear"},
+      {"random walk area",
+       With("dynamic_obstacles:\n  - motion: {type: random_walk, position_m: [1.5, 1.5], "
+            "area_m: [[3, 3], [1, 1]]}\n"),
+       {},
+       "t.yaml:11:65: dynamic_obstacles[0].motion.area_m: must be [[x0, y0], [x1, y1]] with x0 < "
+       "x1 and y0 < y1"},
+      {"appear trigger",
+       With("dynamic_obstacles:\n  - motion: {type: appear, position_m: [1.5, 1.5]}\n"), {},
+       "t.yaml:11:20: dynamic_obstacles[0].motion: appear needs exactly one of at_s and within_m"},
+      {"lidar backend", With("lidar: {backend: laser}\n"), {},
+       "t.yaml:10:18: lidar.backend = laser: must be one of: grid bullet"},
       {"map file missing", "map: {file: nowhere.map}\nstart: {x_m: 0.5, y_m: 0.5}\n"
                            "goal: {x_m: 1.5, y_m: 0.5}\n", {},
        "nowhere.map: cannot open: no such file"},
