@@ -55,7 +55,7 @@ struct World::Impl {
 
   std::vector<btScalar> mesh_vertices;
   std::vector<int> mesh_indices;
-  std::size_t rectangles = 0;
+  std::vector<map::CellRect> rectangles;
   std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
   std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
   std::unique_ptr<btRigidBody> mesh_body;
@@ -104,10 +104,10 @@ struct World::Impl {
     const double res = grid.resolution_m();
     const Vec2 origin = grid.origin_m();
     const double height = config.obstacle_height_m;
-    for (const map::CellRect& r : map::MergeBlockedCells(grid)) {
+    rectangles = map::MergeBlockedCells(grid);
+    for (const map::CellRect& r : rectangles) {
       AppendBox(mesh_vertices, mesh_indices, origin.x() + r.i0 * res, origin.y() + r.j0 * res,
                 origin.x() + r.i1 * res, origin.y() + r.j1 * res, height);
-      ++rectangles;
     }
     // The closed border: four walls just outside the map.
     const double w = grid.width() * res, h = grid.height() * res, t = std::max(res, 0.5);
@@ -332,7 +332,13 @@ std::vector<MovingBodyState> World::moving_bodies() const {
   return states;
 }
 double World::robot_clearance_m() const { return impl_->clearance_m; }
-std::size_t World::static_rectangles() const { return impl_->rectangles; }
+std::size_t World::static_rectangles() const { return impl_->rectangles.size(); }
+
+WorldSnapshot World::Snapshot() const {
+  return WorldSnapshot{time_s(), robot_pose(), robot_twist(), impl_->robot_spec.radius_m,
+                       moving_bodies(), &impl_->rectangles, impl_->grid.resolution_m(),
+                       impl_->grid.origin_m()};
+}
 
 LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) const {
   std::vector<CircleShape> circles;

@@ -18,6 +18,7 @@
 
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
+#include "map/rectangles.hpp"
 #include "sim/lidar.hpp"
 #include "sim/motion.hpp"
 #include "sim/wheel_motors.hpp"
@@ -70,6 +71,19 @@ struct MovingBodyState {
   bool box = false;
 };
 
+/// A plain-data view of the world at one time, for the renderer and the episode log: they
+/// read it without touching Bullet. The static rectangles are the mesh's (cell units).
+struct WorldSnapshot {
+  double time_s = 0.0;
+  Pose2 robot_pose;
+  Twist2 robot_twist;
+  double robot_radius_m = 0.0;
+  std::vector<MovingBodyState> moving_bodies;
+  const std::vector<map::CellRect>* static_rectangles = nullptr;  ///< owned by the World
+  double resolution_m = 1.0;
+  Vec2 origin_m = Vec2::Zero();
+};
+
 class World {
  public:
   World(const map::OccupancyGrid& grid, const WorldConfig& config, const RobotSpec& robot);
@@ -109,6 +123,8 @@ class World {
   double robot_clearance_m() const;
   /// Number of rectangles in the static mesh (for benchmarks and tests).
   std::size_t static_rectangles() const;
+  /// The state now as plain data (valid while the World lives).
+  WorldSnapshot Snapshot() const;
   /// FNV-1a over the bits of the robot's pose and velocity: equal hashes, equal states.
   std::uint64_t StateHash() const;
 

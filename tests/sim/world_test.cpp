@@ -104,6 +104,25 @@ TEST(World, ClearanceIsTheDistanceToTheNearestWallLessTheRadius) {
   EXPECT_GT(near.static_rectangles(), 0u);
 }
 
+// The snapshot carries the robot, the moving bodies and the static rectangles as plain data.
+TEST(World, SnapshotHoldsTheStateAsPlainData) {
+  map::OccupancyGrid grid(10, 10, 0.5);
+  grid.SetBlocked(Cell{2, 2}, true);
+  grid.SetBlocked(Cell{3, 2}, true);
+  World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(4.0, 4.0), 1.0}));
+  world.AddMovingBody(MovingBodySpec{true, 0.2, 0.5, StillMotion(Vec2(1.0, 4.0)), {}, {}});
+  world.AddMovingBody(MovingBodySpec{false, 0.2, 0.5, StillMotion(Vec2(4.0, 1.0)), 5.0, {}});
+  const WorldSnapshot snapshot = world.Snapshot();
+  EXPECT_EQ(snapshot.time_s, 0.0);
+  EXPECT_NEAR(snapshot.robot_pose.yaw_rad, 1.0, 1e-6);
+  EXPECT_EQ(snapshot.robot_radius_m, 0.2);
+  ASSERT_EQ(snapshot.moving_bodies.size(), 2u);
+  EXPECT_TRUE(snapshot.moving_bodies[0].box && snapshot.moving_bodies[0].present);
+  EXPECT_FALSE(snapshot.moving_bodies[1].present);
+  ASSERT_EQ(snapshot.static_rectangles->size(), 1u);  // the two cells merge
+  EXPECT_EQ(snapshot.static_rectangles->front().area(), 2);
+}
+
 // The same commands give the same state bit for bit (robot and a moving body that crosses
 // its way), with or without other worlds stepping in other threads at the same time.
 TEST(World, DeterministicAcrossRunsAndThreads) {

@@ -1,6 +1,6 @@
 // Physics-world and lidar speed (issue "Physics world"), in one run:
 //  - world build time and memory from each map (the static mesh of merged rectangles);
-//  - physics steps per second with the robot driving arcs (no moving bodies yet);
+//  - physics steps per second with the robot driving arcs among 5 moving bodies;
 //  - grid-lidar rays per second from random free poses (360-beam scans, 6 m range).
 //
 //   build/release/tools/bench/world_bench
@@ -51,6 +51,13 @@ void Measure(const std::string& label, const map::OccupancyGrid& grid) {
   sim::World world(grid, sim::WorldConfig{}, robot);
   const double build_s = Seconds(build_started);
   const double memory_mib = ResidentMiB() - memory_before;
+  // Five moving bodies crossing near the robot (the issue's benchmark setting).
+  for (int k = 0; k < 5; ++k) {
+    const Vec2 a = start + Vec2(-2.0, -1.0 + 0.5 * k), b = start + Vec2(2.0, -1.0 + 0.5 * k);
+    world.AddMovingBody(sim::MovingBodySpec{
+        k % 2 == 1, 0.2, 0.5, sim::WaypointMotion({a, b}, 0.3 + 0.1 * k, sim::WaypointMotion::Loop::kPingPong),
+        {}, {}});
+  }
   world.CommandWheels(8.0, 12.0);  // a slow arc
   const int steps = 200000;
   const auto step_started = Clock::now();
@@ -70,15 +77,22 @@ void Measure(const std::string& label, const map::OccupancyGrid& grid) {
     for (int b = 0; b < beams; ++b) sink += sim::CastRay(grid, origin, -kPi + 2 * kPi * b / beams, 6.0);
   }
   const double rays_per_s = scans * beams / Seconds(lidar_started);
-  std::printf("| %s | %zu | %.3f | %.1f | %.0f | %.2f |\n", label.c_str(), world.static_rectangles(),
-              build_s, memory_mib, steps_per_s, rays_per_s / 1e6 + 0 * sink);
+  // The Bullet backend, from the robot's pose (200 scans of 360 beams).
+  sim::LidarConfig lidar;
+  Rng noise(2);
+  const auto bullet_started = Clock::now();
+  for (int k = 0; k < 200; ++k) sink += world.ScanBullet(lidar, noise).ranges_m[0];
+  const double bullet_rays_per_s = 200.0 * lidar.beams / Seconds(bullet_started);
+  std::printf("| %s | %zu | %.3f | %.1f | %.0f | %.2f | %.3f |\n", label.c_str(),
+              world.static_rectangles(), build_s, memory_mib, steps_per_s, rays_per_s / 1e6,
+              bullet_rays_per_s / 1e6 + 0 * sink);
 }
 
 }  // namespace
 
 int main() {
-  std::printf("| map | mesh rectangles | world build s | build MiB | physics steps/s (robot) | "
-              "grid lidar M rays/s |\n|---|---|---|---|---|---|\n");
+  std::printf("| map | mesh rectangles | world build s | build MiB | physics steps/s (robot + 5 bodies) | "
+              "grid lidar M rays/s | bullet lidar M rays/s |\n|---|---|---|---|---|---|---|\n");
   const std::string maps = std::string(NAVBED_SOURCE_DIR) + "/assets/maps/";
   Measure("paper 20x20", scenario::LoadScenario(std::string(NAVBED_SOURCE_DIR) +
                                                 "/scenarios/paper/static_20x20.yaml")
