@@ -86,6 +86,25 @@ struct RobotConfig {
   }
 };
 
+/// The robot's real wheel motors (sim/wheel_motors.hpp), kept apart from the limits the
+/// planner assumes (`robot`), so that a user can study the mismatch. An unset limit is the
+/// robot's own, converted to the wheels: max_speed_mps / wheel_radius_m and
+/// max_accel_mps2 / wheel_radius_m.
+struct MotorsSpec {
+  std::optional<double> max_wheel_speed_radps;   ///< > 0
+  std::optional<double> max_wheel_accel_radps2;  ///< > 0
+  double latency_s = 0.0;  ///< command delay, >= 0 (0: off)
+  double lag_s = 0.0;      ///< first-order lag time constant, >= 0 (0: off)
+
+  template <typename V>
+  void Visit(V& v) {
+    v("max_wheel_speed_radps", max_wheel_speed_radps, NumberRule::Positive());
+    v("max_wheel_accel_radps2", max_wheel_accel_radps2, NumberRule::Positive());
+    v("latency_s", latency_s, NumberRule::Between(0.0, 10.0));
+    v("lag_s", lag_s, NumberRule::Between(0.0, 10.0));
+  }
+};
+
 /// A planar lidar on the robot.
 struct LidarConfig {
   int beams = 360;            ///< beams over the field of view, 1..100000
@@ -226,6 +245,7 @@ struct Scenario {
   StartSpec start;
   GoalSpec goal;
   RobotConfig robot;
+  MotorsSpec motors;
   LidarConfig lidar;
   PlannerConfig planner;
   UnknownObstaclesSpec unknown_obstacles;
@@ -240,6 +260,7 @@ struct Scenario {
     v("start", start, Presence::kRequired);
     v("goal", goal, Presence::kRequired);
     v("robot", robot);
+    v("motors", motors);
     v("lidar", lidar);
     v("planner", planner);
     v("unknown_obstacles", unknown_obstacles);

@@ -73,6 +73,9 @@ struct World::Impl {
   };
   std::vector<std::unique_ptr<MovingBody>> moving;
 
+  double left_angle_rad = 0.0, right_angle_rad = 0.0;  // encoders
+  Pose2 odometry;
+
   std::vector<CollisionEvent> collisions;
   std::set<const btCollisionObject*> touching;  // bodies in contact after the last step
   btVector3 commanded_velocity{0, 0, 0};        // the wheels' velocity, before the solver
@@ -85,7 +88,7 @@ struct World::Impl {
 
   Impl(const map::OccupancyGrid& grid_in, const WorldConfig& config_in, const RobotSpec& spec)
       : grid(grid_in), config(config_in), robot_spec(spec), dt_s(1.0 / config_in.physics_hz),
-        motors(spec.motors) {
+        motors(spec.motors), odometry(spec.start) {
     world.setGravity(btVector3(0, 0, 0));
     BuildStaticMesh();
     BuildRobot();
@@ -196,6 +199,12 @@ struct World::Impl {
     }
     motors.Step(now, dt_s);
     const Twist2 twist = TwistFromWheels(robot_spec.geometry, motors.left_radps(), motors.right_radps());
+    // Encoders and dead reckoning (midpoint heading over the step).
+    left_angle_rad += motors.left_radps() * dt_s;
+    right_angle_rad += motors.right_radps() * dt_s;
+    const double mid_yaw = odometry.yaw_rad + 0.5 * twist.w_radps * dt_s;
+    odometry.p_m += twist.v_mps * dt_s * Vec2(std::cos(mid_yaw), std::sin(mid_yaw));
+    odometry.yaw_rad += twist.w_radps * dt_s;
     const double yaw = Yaw();
     commanded_velocity = btVector3(twist.v_mps * std::cos(yaw), twist.v_mps * std::sin(yaw), 0);
     robot_body->setLinearVelocity(commanded_velocity);
@@ -315,6 +324,10 @@ Twist2 World::robot_twist() const {
                 impl_->robot_body->getAngularVelocity().z()};
 }
 const WheelMotors& World::motors() const { return impl_->motors; }
+std::pair<double, double> World::wheel_angles_rad() const {
+  return {impl_->left_angle_rad, impl_->right_angle_rad};
+}
+Pose2 World::odometry_pose() const { return impl_->odometry; }
 const std::vector<CollisionEvent>& World::collisions() const { return impl_->collisions; }
 
 int World::AddMovingBody(const MovingBodySpec& spec) {

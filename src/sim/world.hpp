@@ -114,6 +114,12 @@ class World {
   Pose2 robot_pose() const;
   Twist2 robot_twist() const;
   const WheelMotors& motors() const;
+  /// Wheel encoders: each wheel's angle turned since the start, rad (left, right).
+  std::pair<double, double> wheel_angles_rad() const;
+  /// Dead reckoning from the encoders (the unicycle model over each step's wheel-angle
+  /// increments), starting at the start pose: what the robot believes, next to the ground
+  /// truth of robot_pose(). They part ways when the robot is pushed or blocked.
+  Pose2 odometry_pose() const;
   /// Every collision so far, in order.
   const std::vector<CollisionEvent>& collisions() const;
   /// Distance from the robot's surface to the nearest obstacle, static or moving, after the

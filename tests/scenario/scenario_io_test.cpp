@@ -67,7 +67,7 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m)"},
       {"unknown top-level key", With("colour: red\n"), {},
        "t.yaml:10:1: colour: unknown key (known here: name, seed, map, start, goal, robot, "
-       "lidar, planner, unknown_obstacles, dynamic_obstacles, sim)"},
+       "motors, lidar, planner, unknown_obstacles, dynamic_obstacles, sim)"},
       {"number expected", With("robot: {max_speed_mps: fast}\n"), {},
        "t.yaml:10:24: robot.max_speed_mps = fast: must be a number"},
       {"mapping expected", With("robot: 3\n"), {},
@@ -148,6 +148,8 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
       {"appear trigger",
        With("dynamic_obstacles:\n  - motion: {type: appear, position_m: [1.5, 1.5]}\n"), {},
        "t.yaml:11:20: dynamic_obstacles[0].motion: appear needs exactly one of at_s and within_m"},
+      {"motor limit", With("motors: {max_wheel_speed_radps: 0}\n"), {},
+       "t.yaml:10:33: motors.max_wheel_speed_radps = 0: must be > 0"},
       {"lidar backend", With("lidar: {backend: laser}\n"), {},
        "t.yaml:10:18: lidar.backend = laser: must be one of: grid bullet"},
       {"map file missing", "map: {file: nowhere.map}\nstart: {x_m: 0.5, y_m: 0.5}\n"

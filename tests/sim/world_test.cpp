@@ -39,6 +39,8 @@ TEST(World, StraightDriveFollowsTheKinematicIntegral) {
   EXPECT_NEAR(world.robot_pose().p_m.y(), 10.0, 1e-4);
   EXPECT_NEAR(world.robot_pose().yaw_rad, 0.0, 1e-4);
   EXPECT_TRUE(world.collisions().empty());
+  // Free driving: odometry and ground truth agree (to Bullet's single precision).
+  EXPECT_NEAR((world.odometry_pose().p_m - world.robot_pose().p_m).norm(), 0.0, 1e-3);
 }
 
 // An arc and a turn in place: the yaw matches the integral of the wheels' yaw rate within
@@ -89,6 +91,11 @@ TEST(World, DrivingIntoAWallIsRecordedAndStops) {
   EXPECT_GT(event.approach_speed_mps, 0.4);
   EXPECT_NEAR(world.robot_pose().p_m.x(), 9.8, 0.005);
   EXPECT_EQ(world.collisions().size(), 1u);  // one contact, held: one event
+  // The wheels kept turning against the wall: odometry believes the robot went on.
+  EXPECT_GT(world.odometry_pose().p_m.x(), 12.0);
+  double turned = 0.0;  // the ramped wheel speed integrated step by step
+  for (int step = 1; step <= 10 * 240; ++step) turned += std::min(10.0, 20.0 * step * kDt) * kDt;
+  EXPECT_NEAR(world.wheel_angles_rad().first, turned, 1e-9);
 }
 
 // Near a wall the clearance is the distance to it less the radius, exactly; far from every
