@@ -74,6 +74,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<MovingBody>> moving;
 
   double left_angle_rad = 0.0, right_angle_rad = 0.0;  // encoders
+  std::optional<LidarScan> last_scan;
   Pose2 odometry;
 
   std::vector<CollisionEvent> collisions;
@@ -350,10 +351,10 @@ std::size_t World::static_rectangles() const { return impl_->rectangles.size(); 
 WorldSnapshot World::Snapshot() const {
   return WorldSnapshot{time_s(), robot_pose(), robot_twist(), impl_->robot_spec.radius_m,
                        moving_bodies(), &impl_->rectangles, impl_->grid.resolution_m(),
-                       impl_->grid.origin_m()};
+                       impl_->grid.origin_m(), impl_->last_scan};
 }
 
-LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) const {
+LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {
   std::vector<CircleShape> circles;
   std::vector<BoxShape> boxes;
   for (const MovingBodyState& body : moving_bodies()) {
@@ -364,10 +365,11 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) const {
       circles.push_back(CircleShape{body.position_m, body.radius_m});
     }
   }
-  return sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng);
+  impl_->last_scan = sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng);
+  return *impl_->last_scan;
 }
 
-LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_height_m) const {
+LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_height_m) {
   LidarScan scan;
   scan.time_s = time_s();
   scan.pose = robot_pose();
@@ -397,6 +399,7 @@ LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_he
     scan.ranges_m.push_back(range);
   }
   ApplySensorModel(config, scan.ranges_m, rng);
+  impl_->last_scan = scan;
   return scan;
 }
 

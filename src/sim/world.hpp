@@ -80,6 +80,7 @@ struct WorldSnapshot {
   double robot_radius_m = 0.0;
   std::vector<MovingBodyState> moving_bodies;
   const std::vector<map::CellRect>* static_rectangles = nullptr;  ///< owned by the World
+  std::optional<LidarScan> last_scan;  ///< the latest ScanGrid or ScanBullet, if any
   double resolution_m = 1.0;
   Vec2 origin_m = Vec2::Zero();
 };
@@ -97,11 +98,12 @@ class World {
 
   /// A lidar scan from the robot's pose with the `grid` backend: the known grid and every
   /// moving body, never the robot. Noise and dropouts from `rng` (the lidar's own stream).
-  LidarScan ScanGrid(const LidarConfig& config, Rng& rng) const;
+  /// The scan is also kept as the snapshot's last scan.
+  LidarScan ScanGrid(const LidarConfig& config, Rng& rng);
   /// The same scan with the `bullet` backend: rays (at `lidar_height_m`) through the static
   /// mesh and the moving bodies' shapes with btCollisionWorld::rayTestSingle, which, unlike
   /// world->rayTest, is safe to call from several threads on different worlds.
-  LidarScan ScanBullet(const LidarConfig& config, Rng& rng, double lidar_height_m = 0.2) const;
+  LidarScan ScanBullet(const LidarConfig& config, Rng& rng, double lidar_height_m = 0.2);
 
   /// New wheel-speed targets for the motors, issued now (sim time).
   void CommandWheels(double left_radps, double right_radps);

@@ -32,7 +32,7 @@ TEST(Lidar, GridAndBulletBackendsAgree) {
     do {
       p = Vec2(poses.Uniform(0, grid.width()), poses.Uniform(0, grid.height()));
     } while (map::PointClearance(grid, p, 0.3) < 0.3);
-    const World world(grid, WorldConfig{}, RobotAt(Pose2{p, poses.Uniform(-3, 3)}));
+    World world(grid, WorldConfig{}, RobotAt(Pose2{p, poses.Uniform(-3, 3)}));
     const LidarScan a = world.ScanGrid(config, noise_a), b = world.ScanBullet(config, noise_b);
     ASSERT_EQ(a.ranges_m.size(), b.ranges_m.size());
     for (std::size_t n = 0; n < a.ranges_m.size(); ++n) {
@@ -50,7 +50,7 @@ TEST(Lidar, NoiseHasTheConfiguredStandardDeviation) {
   config.beams = 1000;
   config.max_range_m = 20.0;
   config.noise_std_m = 0.05;
-  const World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(5.0, 5.0), 0.0}));
+  World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(5.0, 5.0), 0.0}));
   Rng rng = Rng::ForStream(3, "lidar");
   LidarConfig exact = config;
   exact.noise_std_m = 0.0;
@@ -91,6 +91,10 @@ TEST(Lidar, SeesMovingBodiesButNeverTheRobot) {
   config.dropout_probability = 1.0;
   const LidarScan dropped = world.ScanGrid(config, rng);
   for (double range : dropped.ranges_m) EXPECT_EQ(range, 20.0);
+  // The snapshot keeps the latest scan.
+  const WorldSnapshot snapshot = world.Snapshot();
+  ASSERT_TRUE(snapshot.last_scan.has_value());
+  EXPECT_EQ(snapshot.last_scan->ranges_m, dropped.ranges_m);
 }
 
 }  // namespace

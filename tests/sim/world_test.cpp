@@ -128,6 +128,7 @@ TEST(World, SnapshotHoldsTheStateAsPlainData) {
   EXPECT_FALSE(snapshot.moving_bodies[1].present);
   ASSERT_EQ(snapshot.static_rectangles->size(), 1u);  // the two cells merge
   EXPECT_EQ(snapshot.static_rectangles->front().area(), 2);
+  EXPECT_FALSE(snapshot.last_scan.has_value());  // no scan taken yet
 }
 
 // The same commands give the same state bit for bit (robot and a moving body that crosses
