@@ -80,9 +80,9 @@ struct WorldSnapshot {
   double robot_radius_m = 0.0;
   std::vector<MovingBodyState> moving_bodies;
   const std::vector<map::CellRect>* static_rectangles = nullptr;  ///< owned by the World
-  std::optional<LidarScan> last_scan;  ///< the latest ScanGrid or ScanBullet, if any
   double resolution_m = 1.0;
   Vec2 origin_m = Vec2::Zero();
+  std::optional<LidarScan> last_scan;  ///< the latest ScanGrid or ScanBullet, if any
 };
 
 class World {
