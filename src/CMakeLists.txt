@@ -18,6 +18,10 @@ navbed_module(sim
           sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
   DEPS navbed_map PkgConfig::BULLET)
 
+navbed_module(episode
+  SOURCES episode/world_builder.cpp
+  DEPS navbed_scenario navbed_sim)
+
 add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/scen_command.cpp
                cli/validate_command.cpp)
 target_link_libraries(navbed PRIVATE navbed_scenario navbed_planning navbed_sim CLI11::CLI11

@@ -37,3 +37,7 @@ navbed_test(sim_test
           sim/wheel_motors_test.cpp sim/world_test.cpp
   DEPS navbed_sim Threads::Threads
   LABELS sim)
+navbed_test(episode_test
+  SOURCES episode/world_builder_test.cpp
+  DEPS navbed_episode
+  LABELS episode)

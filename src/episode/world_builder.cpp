@@ -1,0 +1,60 @@
+#include "episode/world_builder.hpp"
+
+#include <string>
+
+#include "core/rng.hpp"
+
+namespace navbed::episode {
+
+sim::RobotSpec RobotSpecFor(const scenario::Scenario& s) {
+  sim::RobotSpec robot;
+  robot.radius_m = s.robot.radius_m;
+  robot.geometry = sim::DiffDriveGeometry{s.robot.wheel_radius_m, s.robot.wheel_base_m};
+  const double r = s.robot.wheel_radius_m;
+  robot.motors.max_wheel_speed_radps = s.motors.max_wheel_speed_radps.value_or(s.robot.max_speed_mps / r);
+  robot.motors.max_wheel_accel_radps2 =
+      s.motors.max_wheel_accel_radps2.value_or(s.robot.max_accel_mps2 / r);
+  robot.motors.latency_s = s.motors.latency_s;
+  robot.motors.lag_s = s.motors.lag_s;
+  robot.start = Pose2{Vec2(s.start.x_m, s.start.y_m), s.start.yaw_rad};
+  return robot;
+}
+
+namespace {
+
+sim::Motion MotionFor(const scenario::MotionSpec& m, std::uint64_t seed, std::size_t index) {
+  if (m.type == "linear") return sim::LinearMotion(m.position_m, m.velocity_mps);
+  if (m.type == "random_walk") {
+    return sim::RandomWalkMotion(m.position_m, m.area_m[0], m.area_m[1], m.speed_mps,
+                                 m.turn_interval_s,
+                                 Rng::ForStream(seed, "obstacle/" + std::to_string(index)));
+  }
+  if (m.type == "appear") return sim::StillMotion(m.position_m);
+  return sim::WaypointMotion(m.points_m, m.speed_mps, sim::ParseLoop(m.loop));
+}
+
+}  // namespace
+
+std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, std::uint64_t seed) {
+  const scenario::Scenario& s = loaded.scenario;
+  auto world = std::make_unique<sim::World>(loaded.grid, sim::WorldConfig{s.sim.physics_hz, 0.5},
+                                            RobotSpecFor(s));
+  for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
+    const scenario::DynamicObstacleSpec& o = s.dynamic_obstacles[k];
+    sim::MovingBodySpec body{o.shape == "box", o.radius_m, 0.5, MotionFor(o.motion, seed, k), {}, {}};
+    if (o.motion.type == "appear") {
+      body.appear_at_s = o.motion.at_s;
+      body.appear_within_m = o.motion.within_m;
+    }
+    world->AddMovingBody(body);
+  }
+  // Fixed unknown cells: static square boxes the known map (and so the planner) lacks.
+  const double half = 0.5 * loaded.grid.resolution_m();
+  for (const Cell& cell : s.unknown_obstacles.cells) {
+    world->AddMovingBody(sim::MovingBodySpec{true, half, 0.5,
+                                             sim::StillMotion(loaded.grid.CellCenter(cell)), {}, {}});
+  }
+  return world;
+}
+
+}  // namespace navbed::episode
