@@ -13,6 +13,9 @@ navbed_module(planning
           planning/path_metrics.cpp planning/planners.cpp planning/smoothing.cpp
           planning/theta_star.cpp
   DEPS navbed_map)
+navbed_module(control
+  SOURCES control/critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp control/rollout.cpp
+  DEPS navbed_planning)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp
           sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp

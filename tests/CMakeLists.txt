@@ -41,3 +41,7 @@ navbed_test(episode_test
   SOURCES episode/world_builder_test.cpp
   DEPS navbed_episode
   LABELS episode)
+navbed_test(control_test
+  SOURCES control/dwa_test.cpp
+  DEPS navbed_control
+  LABELS control)

@@ -1,0 +1,94 @@
+#include "control/dwa_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <limits>
+
+namespace navbed::control {
+
+DwaPlanner::DwaPlanner(DwaConfig config) : config_(std::move(config)) {}
+
+DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
+                           const ClearanceFunction& clearance) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const VelocityWindow window = ReachableWindow(config_.limits, current, config_.window.period_s);
+  const std::vector<Twist2> samples = SampleWindow(window, config_.window);
+  const Critic* critics[4] = {&heading_, &velocity_, &path_, &clearance_};
+  const double weights[4] = {config_.weights.heading, config_.weights.velocity,
+                             config_.weights.path, config_.weights.clearance};
+  DwaResult result;
+  result.dropped = {{"admissible", 0}, {"heading", 0}, {"velocity", 0}, {"path", 0}, {"clearance", 0}};
+  std::vector<std::array<double, 4>> costs;
+  std::vector<bool> alive;
+  for (const Twist2& sample : samples) {
+    result.candidates.push_back(Simulate(pose, sample, config_.rollout, clearance));
+    const Rollout& rollout = result.candidates.back();
+    std::array<double, 4> cost{};
+    bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits);
+    if (!ok) ++result.dropped[0].second;
+    for (int c = 0; c < 4 && ok; ++c) {
+      const std::optional<double> score = critics[c]->Score(rollout, context);
+      if (!score) {
+        ++result.dropped[static_cast<std::size_t>(c + 1)].second;
+        ok = false;
+      } else {
+        cost[static_cast<std::size_t>(c)] = *score;
+      }
+    }
+    costs.push_back(cost);
+    alive.push_back(ok);
+  }
+  // Min-max normalisation of each critic over the surviving candidates.
+  double lo[4], hi[4];
+  std::fill(lo, lo + 4, kInf);
+  std::fill(hi, hi + 4, -kInf);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (!alive[k]) continue;
+    for (int c = 0; c < 4; ++c) {
+      lo[c] = std::min(lo[c], costs[k][static_cast<std::size_t>(c)]);
+      hi[c] = std::max(hi[c], costs[k][static_cast<std::size_t>(c)]);
+    }
+  }
+  double best = kInf;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    double total = kInf;
+    if (alive[k]) {
+      total = 0.0;
+      for (int c = 0; c < 4; ++c) {
+        const double span = hi[c] - lo[c];
+        const double normalised = span > 0.0 ? (costs[k][static_cast<std::size_t>(c)] - lo[c]) / span : 0.0;
+        total += weights[c] * normalised;
+      }
+    }
+    result.totals.push_back(total);
+    if (total < best) {
+      best = total;
+      result.chosen = static_cast<int>(k);
+    }
+  }
+  if (result.chosen >= 0) {
+    result.command = samples[static_cast<std::size_t>(result.chosen)];
+    return result;
+  }
+  // Every candidate dropped: brake along the current arc (same curvature), never speeding up.
+  result.braking = true;
+  const double period = config_.window.period_s;
+  const double v = current.v_mps;
+  const double v_next = v > 0 ? std::max(0.0, v - config_.limits.max_brake_mps2 * period)
+                              : std::min(0.0, v + config_.limits.max_brake_mps2 * period);
+  double w_next;
+  if (std::abs(v) > 1e-9) {
+    w_next = current.w_radps * (v_next / v);
+  } else {
+    const double dw = config_.limits.max_yaw_accel_radps2 * period;
+    w_next = current.w_radps > 0 ? std::max(0.0, current.w_radps - dw)
+                                 : std::min(0.0, current.w_radps + dw);
+  }
+  result.command = Twist2{v_next, w_next};
+  const Rollout braking = Simulate(pose, result.command, config_.rollout, clearance);
+  result.stoppable = Admissible(result.command, braking.distance_to_collision_m, config_.limits);
+  return result;
+}
+
+}  // namespace navbed::control

@@ -1,0 +1,68 @@
+#pragma once
+/// The Dynamic Window Approach with the paper's improved evaluation (its equation 5):
+///   G(v, w) = a heading + b velocity + s path + d clearance,   a, b, s, d = 0.3, 0.2, 0.3, 0.2,
+/// as costs (lower is better), each critic's cost normalised to [0, 1] over the candidates that
+/// survive (min-max), so the weights mean what they say. The traditional three-term DWA is the
+/// same with the path weight 0 (DwaWeights::Traditional()). Every sample of the window is
+/// rolled out; a sample that could not stop before the obstacle its rollout meets (Vd) or that
+/// a critic vetoes is dropped and counted. When every sample is dropped the robot brakes along
+/// its current arc, never accelerating. Deterministic: ties go to the first sample (lowest v,
+/// then lowest w). Cost: samples x horizon / step clearance queries.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "control/critic.hpp"
+#include "control/dynamic_window.hpp"
+#include "control/rollout.hpp"
+
+namespace navbed::control {
+
+struct DwaWeights {
+  double heading = 0.3;
+  double velocity = 0.2;
+  double path = 0.3;
+  double clearance = 0.2;
+  /// Heading, velocity and clearance only, as the paper's "traditional DWA" (weights of the
+  /// same proportions: 0.3 / 0.2 / 0.2, renormalised).
+  static DwaWeights Traditional() { return DwaWeights{0.3 / 0.7, 0.2 / 0.7, 0.0, 0.2 / 0.7}; }
+};
+
+struct DwaConfig {
+  RobotLimits limits;
+  DynamicWindowConfig window;
+  RolloutConfig rollout;
+  DwaWeights weights;
+};
+
+struct DwaResult {
+  Twist2 command;                   ///< what to send to the wheels
+  int chosen = -1;                  ///< index into candidates; -1 when braking
+  bool braking = false;             ///< every candidate was dropped
+  /// Whether the command can still stop before the obstacle its rollout meets (Vd). False
+  /// only when braking could not avoid it: the "non-stoppable cycle" the episode counts.
+  bool stoppable = true;
+  std::vector<Rollout> candidates;
+  std::vector<double> totals;       ///< weighted normalised cost per candidate (inf: dropped)
+  /// Candidates dropped per reason: "admissible" (Vd) or a critic's name.
+  std::vector<std::pair<std::string, int>> dropped;
+};
+
+class DwaPlanner {
+ public:
+  explicit DwaPlanner(DwaConfig config);
+  /// One control cycle from the robot's pose and twist.
+  DwaResult Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
+                 const ClearanceFunction& clearance);
+  const DwaConfig& config() const { return config_; }
+
+ private:
+  DwaConfig config_;
+  HeadingCritic heading_;
+  VelocityCritic velocity_;
+  PathCritic path_;
+  ClearanceCritic clearance_;
+};
+
+}  // namespace navbed::control

@@ -1,0 +1,137 @@
+#include "control/dwa_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/angles.hpp"
+
+namespace navbed::control {
+namespace {
+
+// Free space, and a wall whose face is the line x = wall_x.
+ClearanceFunction FreeSpace() {
+  return [](const Vec2&) { return 100.0; };
+}
+ClearanceFunction WallAt(double wall_x) {
+  return [wall_x](const Vec2& p) { return std::max(0.0, wall_x - p.x()); };
+}
+
+// Vt and Vs: the window is the reachable box clamped to the limits (hand-computed values).
+TEST(ReachableWindow, IsTheReachableBoxClampedToTheLimits) {
+  RobotLimits limits;  // 1 m/s, 2 rad/s, 1 m/s^2, brake 1 m/s^2, 3 rad/s^2
+  const VelocityWindow w = ReachableWindow(limits, Twist2{0.95, 1.9}, 0.1);
+  EXPECT_NEAR(w.v_min, 0.85, 1e-12);
+  EXPECT_NEAR(w.v_max, 1.0, 1e-12);   // clamped at max speed
+  EXPECT_NEAR(w.w_min, 1.6, 1e-12);
+  EXPECT_NEAR(w.w_max, 2.0, 1e-12);   // clamped at max yaw rate
+  const VelocityWindow rest = ReachableWindow(limits, Twist2{0.0, 0.0}, 0.1);
+  EXPECT_NEAR(rest.v_min, 0.0, 1e-12);  // no driving backwards
+  EXPECT_NEAR(rest.v_max, 0.1, 1e-12);
+  const std::vector<Twist2> samples = SampleWindow(rest, DynamicWindowConfig{});
+  ASSERT_EQ(samples.size(), 11u * 21u);
+  EXPECT_EQ(samples.front().v_mps, 0.0);
+  EXPECT_NEAR(samples.back().w_radps, 0.3, 1e-12);
+  EXPECT_NEAR(samples[10].w_radps, 0.0, 1e-12);  // the middle of an odd count is w = 0
+}
+
+// Vd against the brute force: on straight rollouts towards a wall 1 m ahead, a sample is
+// admissible exactly when v <= sqrt(2 d a_brake) with d the analytic free travel (the wall
+// less the radius, down to the last checked step).
+TEST(Admissible, MatchesTheBruteForceOnStraightRollouts) {
+  RobotLimits limits;
+  limits.max_speed_mps = 3.0;
+  limits.max_brake_mps2 = 0.5;
+  const RolloutConfig config{3.0, 0.01, 0.2};
+  const Pose2 start{Vec2(0.0, 0.0), 0.0};
+  for (double v = 0.05; v <= 3.0; v += 0.05) {
+    const Rollout rollout = Simulate(start, Twist2{v, 0.0}, config, WallAt(1.0));
+    // Brute force: the last step whose footprint is clear, as arc length.
+    double free_travel = std::numeric_limits<double>::infinity();
+    for (int k = 1; k <= 300; ++k) {
+      if (1.0 - v * k * 0.01 - 0.2 <= 0.0) {
+        free_travel = v * (k - 1) * 0.01;
+        break;
+      }
+    }
+    const bool brute = std::isinf(free_travel) || v <= std::sqrt(2.0 * free_travel * 0.5);
+    EXPECT_EQ(Admissible(Twist2{v, 0.0}, rollout.distance_to_collision_m, limits), brute) << v;
+  }
+}
+
+// Rollouts follow the exact arc: a quarter turn of radius 1 ends at (1, 1) facing +y.
+TEST(Simulate, FollowsTheExactArc) {
+  const Rollout r = Simulate(Pose2{Vec2(0, 0), 0.0}, Twist2{kPi / 2, kPi / 2},
+                             RolloutConfig{1.0, 0.01, 0.2}, FreeSpace());
+  EXPECT_NEAR((r.poses.back().p_m - Vec2(1.0, 1.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(r.poses.back().yaw_rad, kPi / 2, 1e-9);
+  EXPECT_TRUE(std::isinf(r.distance_to_collision_m));
+}
+
+// Each critic on hand-built rollouts.
+TEST(Critics, ValuesOnHandBuiltRollouts) {
+  CriticContext context;
+  context.pose = Pose2{Vec2(0, 0), 0.0};
+  context.guide_point_m = Vec2(5, 0);
+  context.path_m = {Vec2(0, 1), Vec2(10, 1)};
+  context.max_speed_mps = 1.0;
+  context.clearance_horizon_m = 2.0;
+  Rollout facing_away;
+  facing_away.command = Twist2{0.4, 0.0};
+  facing_away.poses = {Pose2{Vec2(2, 0), kPi}};
+  facing_away.min_clearance_m = 0.5;
+  EXPECT_NEAR(*HeadingCritic().Score(facing_away, context), kPi, 1e-12);
+  EXPECT_NEAR(*VelocityCritic().Score(facing_away, context), 0.6, 1e-12);
+  EXPECT_NEAR(*PathCritic().Score(facing_away, context), 1.0, 1e-12);
+  EXPECT_NEAR(*ClearanceCritic().Score(facing_away, context), 1.5, 1e-12);
+  facing_away.min_clearance_m = 0.0;
+  EXPECT_FALSE(ClearanceCritic().Score(facing_away, context).has_value());
+}
+
+// Normalisation makes the weights mean what they say: heading alone turns towards a guide
+// point on the left; velocity alone takes the fastest sample; the paper's weights drive
+// towards a guide straight ahead at the window's top speed.
+TEST(DwaPlanner, WeightsSelectWhatTheySay) {
+  DwaConfig config;
+  config.rollout = RolloutConfig{2.0, 0.05, 0.2};
+  CriticContext context;
+  context.pose = Pose2{Vec2(0, 0), 0.0};
+  context.guide_point_m = Vec2(0, 5);  // to the left
+  const Twist2 moving{0.5, 0.0};
+  config.weights = DwaWeights{1, 0, 0, 0};
+  const DwaResult heading = DwaPlanner(config).Plan(context.pose, moving, context, FreeSpace());
+  EXPECT_GT(heading.command.w_radps, 0.25);  // turns left
+  config.weights = DwaWeights{0, 1, 0, 0};
+  const DwaResult fast = DwaPlanner(config).Plan(context.pose, moving, context, FreeSpace());
+  EXPECT_NEAR(fast.command.v_mps, 0.6, 1e-12);
+  config.weights = DwaWeights{};
+  context.guide_point_m = Vec2(5, 0);
+  context.path_m = {Vec2(0, 0), Vec2(5, 0)};
+  const DwaResult paper = DwaPlanner(config).Plan(context.pose, moving, context, FreeSpace());
+  EXPECT_NEAR(paper.command.v_mps, 0.6, 1e-12);
+  EXPECT_NEAR(paper.command.w_radps, 0.0, 1e-12);
+  EXPECT_FALSE(paper.braking);
+}
+
+// With a wall just ahead nothing fast is admissible; when every sample is dropped the robot
+// brakes along its arc and never speeds up, and the drops are counted by reason.
+TEST(DwaPlanner, BrakesWhenEverythingIsVetoed) {
+  DwaConfig config;
+  config.rollout = RolloutConfig{2.0, 0.05, 0.2};
+  CriticContext context;
+  context.pose = Pose2{Vec2(0, 0), 0.0};
+  context.guide_point_m = Vec2(5, 0);
+  const DwaResult result =
+      DwaPlanner(config).Plan(context.pose, Twist2{1.0, 0.5}, context, WallAt(0.3));
+  EXPECT_TRUE(result.braking);
+  EXPECT_EQ(result.chosen, -1);
+  EXPECT_NEAR(result.command.v_mps, 0.9, 1e-12);
+  EXPECT_NEAR(result.command.w_radps, 0.45, 1e-12);  // same curvature
+  int dropped = 0;
+  for (const auto& [reason, count] : result.dropped) dropped += count;
+  EXPECT_EQ(dropped, 11 * 21);
+  EXPECT_FALSE(result.stoppable);  // 0.1 m of room at 0.9 m/s cannot be braked in
+}
+
+}  // namespace
+}  // namespace navbed::control
