@@ -14,7 +14,8 @@ navbed_module(planning
           planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(control
-  SOURCES control/critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp control/rollout.cpp
+  SOURCES control/critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
+          control/rolling_window.cpp control/rollout.cpp
   DEPS navbed_planning)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp

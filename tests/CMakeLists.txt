@@ -42,6 +42,6 @@ navbed_test(episode_test
   DEPS navbed_episode
   LABELS episode)
 navbed_test(control_test
-  SOURCES control/dwa_test.cpp
+  SOURCES control/dwa_test.cpp control/rolling_window_test.cpp
   DEPS navbed_control
   LABELS control)
