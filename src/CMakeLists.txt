@@ -23,11 +23,12 @@ navbed_module(sim
   DEPS navbed_map PkgConfig::BULLET)
 
 navbed_module(episode
-  SOURCES episode/world_builder.cpp
-  DEPS navbed_scenario navbed_sim)
+  SOURCES episode/episode_runner.cpp episode/world_builder.cpp
+  DEPS navbed_scenario navbed_sim navbed_control)
 
-add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/scen_command.cpp
+add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
+               cli/scen_command.cpp
                cli/validate_command.cpp)
-target_link_libraries(navbed PRIVATE navbed_scenario navbed_planning navbed_sim CLI11::CLI11
+target_link_libraries(navbed PRIVATE navbed_episode navbed_scenario navbed_planning navbed_sim CLI11::CLI11
                       nlohmann_json::nlohmann_json navbed_options)
 target_compile_definitions(navbed PRIVATE NAVBED_VERSION="${PROJECT_VERSION}")

@@ -38,9 +38,9 @@ navbed_test(sim_test
   DEPS navbed_sim Threads::Threads
   LABELS sim)
 navbed_test(episode_test
-  SOURCES episode/world_builder_test.cpp
+  SOURCES episode/episode_runner_test.cpp episode/world_builder_test.cpp
   DEPS navbed_episode
-  LABELS episode)
+  LABELS "episode;regression")
 navbed_test(control_test
   SOURCES control/dwa_test.cpp control/rolling_window_test.cpp
   DEPS navbed_control

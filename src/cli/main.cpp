@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/plan_command.hpp"
+#include "cli/run_command.hpp"
 #include "cli/scen_command.hpp"
 #include "cli/validate_command.hpp"
 #include "core/check.hpp"
@@ -81,6 +82,16 @@ int Main(int argc, char** argv) {
                            "Smoothing safety distance, m (default: robot radius + 0.1, or 0 on a map)")
       ->check(CLI::NonNegativeNumber);
 
+  navbed::cli::RunOptions run;
+  std::uint64_t run_seed = 0;
+  CLI::App* run_command = app.add_subcommand("run", "Run one episode headless");
+  run_command->add_option("scenario", run.scenario, "Scenario .yaml")->required();
+  CLI::Option* seed_option = run_command->add_option("--seed", run_seed, "Episode seed (default: the scenario's)");
+  run_command->add_option("--json", run.json_file, "Write the result as JSON");
+  run_command->add_option("--trace", run.trace_file, "Write one CSV row per control cycle");
+  run_command->add_option("--set", run.overrides, "Override a scenario key");
+  run_command->add_flag("--require-arrival", run.require_arrival, "Exit 1 unless the robot arrived");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -90,6 +101,10 @@ int Main(int argc, char** argv) {
   if (validate_command->parsed()) return navbed::cli::RunValidate(validate);
   if (scen_command->parsed()) return navbed::cli::RunScen(scen);
   if (plan_command->parsed()) return navbed::cli::RunPlan(plan);
+  if (run_command->parsed()) {
+    if (seed_option->count() > 0) run.seed = run_seed;
+    return navbed::cli::RunRun(run);
+  }
   return kExitUsage;
 }
 

@@ -205,3 +205,41 @@ TEST(PlanCli, PrintsTheTableAndRejectsMissingEndpoints) {
 }
 
 }  // namespace
+
+namespace {
+
+// `navbed run` keeps the DESIGN.md contract: a JSON result with its fields, the trace header,
+// --require-arrival's exit code, and exit 2 before running when an output folder is missing.
+TEST(RunCli, WritesTheResultAndTheTrace) {
+  const std::string root = NAVBED_SOURCE_DIR;
+  const fs::path dir = fs::temp_directory_path() / ("navbed_run_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string json = (dir / "r.json").string(), trace = (dir / "t.csv").string();
+  const RunResult run = RunNavbed("run '" + root + "/scenarios/paper/static_20x20.yaml' --seed 1 --json '" +
+                                  json + "' --trace '" + trace + "' --require-arrival");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("arrived"), std::string::npos) << run.output;
+  std::ifstream json_in(json);
+  const std::string text((std::istreambuf_iterator<char>(json_in)), std::istreambuf_iterator<char>());
+  for (const char* field : {"scenario", "seed", "outcome", "collisions", "time_s", "path_length_m",
+                            "min_clearance_m", "replans", "control_ms_mean", "control_ms_p99",
+                            "wall_s", "real_time_factor"}) {
+    EXPECT_NE(text.find(std::string("\"") + field + "\":"), std::string::npos) << field;
+  }
+  std::ifstream trace_in(trace);
+  std::string header;
+  std::getline(trace_in, header);
+  EXPECT_EQ(header, "t_s,x_m,y_m,yaw_rad,v_mps,w_radps,wheel_left_radps,wheel_right_radps,"
+                    "cmd_v_mps,cmd_w_radps,clearance_m");
+  const RunResult missing = RunNavbed("run '" + root + "/scenarios/paper/static_20x20.yaml' --json '" +
+                                      (dir / "no" / "r.json").string() + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "no"));
+  const RunResult short_time = RunNavbed("run '" + root + "/scenarios/paper/static_20x20.yaml' "
+                                         "--set sim.time_limit_s=2 --require-arrival");
+  EXPECT_EQ(short_time.exit_code, 1) << short_time.output;
+  EXPECT_NE(short_time.output.find("timeout"), std::string::npos) << short_time.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
