@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "control/dwa_planner.hpp"
 #include "control/rolling_window.hpp"
@@ -19,6 +20,11 @@ namespace navbed::episode {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Added to the robot's radius in the DWA's footprint checks: room for the rolling window's
+/// conservative clearance (it may read up to a window cell diagonal short) and for sensing
+/// an obstacle late.
+constexpr double kFootprintMarginM = 0.05;
 
 /// The global path as world points sampled along the smoothed path, with the planner that
 /// made it. Empty when no path exists.
@@ -106,7 +112,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
   dwa.window.period_s = 1.0 / s.sim.control_hz;
   // The horizon covers at least the braking time at top speed.
   dwa.rollout = control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
-                                       0.05, s.robot.radius_m};
+                                       0.05, s.robot.radius_m + kFootprintMarginM};
   dwa.weights = control::DwaWeights{s.planner.dwa.heading, s.planner.dwa.velocity,
                                     s.planner.dwa.path, s.planner.dwa.clearance};
   control::DwaPlanner planner(dwa);
@@ -127,7 +133,9 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
   std::size_t guide = 0;  // index into path of the point being tracked
   Twist2 command{0, 0};
   std::vector<double> control_ms;
-  double best_distance = (world->robot_pose().p_m - goal_m).norm();
+  // Progress is measured along the path being followed (its length left from the guide), so
+  // that backing out of a dead end on a new path counts as progress.
+  double best_remaining = std::numeric_limits<double>::infinity();
   double last_progress_s = 0.0;
   Vec2 previous = world->robot_pose().p_m;
   result.min_clearance_m = world->robot_clearance_m();
@@ -158,6 +166,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
             path = std::move(replanned);
             guide = 0;
             ++result.replans;
+            best_remaining = std::numeric_limits<double>::infinity();  // progress on the new path
           }
         }
       }
@@ -206,9 +215,10 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
       result.outcome = "arrived";
       break;
     }
-    const double distance = (pose.p_m - goal_m).norm();
-    if (distance < best_distance - 0.1) {
-      best_distance = distance;
+    const double remaining = 0.1 * static_cast<double>(path.size() - 1 - std::min(guide, path.size() - 1)) +
+                             (pose.p_m - path[std::min(guide, path.size() - 1)]).norm();
+    if (remaining < best_remaining - 0.1) {
+      best_remaining = remaining;
       last_progress_s = world->time_s();
     } else if (world->time_s() - last_progress_s > 20.0) {
       result.outcome = "stuck";
