@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 
 namespace navbed::cli {
 namespace {
@@ -86,22 +87,7 @@ void WritePlanFigure(const std::string& path, const map::OccupancyGrid& grid, Ce
   svg << "<circle fill=\"none\" stroke=\"#000\" stroke-width=\"2\" cx=\"" << g.x() * scale
       << "\" cy=\"" << (h - g.y()) * scale << "\" r=\"" << r << "\"/>\n</svg>\n";
 
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << svg.str();
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write the figure"});
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write: " + error.message()});
-  }
+  WriteFileAtomically(path, svg.str());
 }
 
 }  // namespace navbed::cli

@@ -9,31 +9,12 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "episode/episode_runner.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace navbed::cli {
 namespace {
-
-// Writes `text` to `path` through a temporary name, so that no partial file is left behind.
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write this file"});
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write: " + error.message()});
-  }
-}
 
 // Fails before the episode runs when an output's folder does not exist.
 void CheckWritable(const std::string& path, const char* flag) {
@@ -66,7 +47,7 @@ int RunRun(const RunOptions& options) {
         {"control_ms_p99", r.control_ms_p99}, {"wall_s", r.wall_s},
         {"real_time_factor", r.real_time_factor}, {"run_hash", std::to_string(r.run_hash)},
         {"unknown_cells", unknown}};
-    WriteAtomically(options.json_file, json.dump(2) + "\n");
+    WriteFileAtomically(options.json_file, json.dump(2) + "\n");
   }
   if (!options.trace_file.empty()) {
     std::ostringstream csv;
@@ -78,7 +59,7 @@ int RunRun(const RunOptions& options) {
           << ',' << row.w_radps << ',' << row.wheel_left_radps << ',' << row.wheel_right_radps << ','
           << row.cmd_v_mps << ',' << row.cmd_w_radps << ',' << row.clearance_m << '\n';
     }
-    WriteAtomically(options.trace_file, csv.str());
+    WriteFileAtomically(options.trace_file, csv.str());
   }
   std::fprintf(stderr,
                "%s seed %llu: %s after %.1f s, %.2f m travelled, min clearance %.3f m, %d replans, "

@@ -13,12 +13,6 @@ const Pose2& End(const Rollout& rollout, const CriticContext& context) {
   return rollout.poses.empty() ? context.pose : rollout.poses.back();
 }
 
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length_sq = ab.squaredNorm();
-  const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 }  // namespace
 

@@ -60,4 +60,23 @@ std::string ReadFileOrThrow(const std::string& path, std::size_t max_bytes) {
   return bytes;
 }
 
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temporary);
+      throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write this file"});
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary);
+    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write: " + error.message()});
+  }
+}
+
 }  // namespace navbed

@@ -22,4 +22,9 @@ void CheckTextOrThrow(std::string_view bytes, const std::string& path);
 /// directory or another non-regular file, cannot be read, or is larger than `max_bytes`.
 std::string ReadFileOrThrow(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 
+/// Writes `text` to `path` through a temporary name in the same folder, renamed when complete,
+/// so that a failed write never leaves a file that looks whole. Throws InputError naming
+/// `path` when it cannot be written.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
 }  // namespace navbed

@@ -37,6 +37,15 @@ struct Cell {
   friend bool operator<(Cell a, Cell b) { return a.j != b.j ? a.j < b.j : a.i < b.i; }
 };
 
+/// Distance from point p to the segment a-b (a point when a == b).
+inline double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length_sq = ab.squaredNorm();
+  double t = length_sq > 0.0 ? (p - a).dot(ab) / length_sq : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return (a + t * ab - p).norm();
+}
+
 }  // namespace navbed
 
 template <>

@@ -42,13 +42,6 @@ bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b) {
 
 namespace {
 
-// Distance from point p to segment a-b.
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length_sq = ab.squaredNorm();
-  const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 // Whether segment a-b meets the closed box [lo, hi] (Liang-Barsky clipping).
 bool SegmentMeetsBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
