@@ -26,8 +26,6 @@ struct Query {
   double safety_distance_m = 0.0;  // for smoothing: the robot's radius + margin, or --clearance
 };
 
-/// Margin added to a scenario robot's radius for the smoothing's safety distance, m.
-constexpr double kSafetyMarginM = 0.1;
 
 Cell ParseFileCell(const std::string& text, const char* flag, const map::OccupancyGrid& grid,
                    bool rows_from_top) {
@@ -69,7 +67,7 @@ Query LoadQuery(const PlanOptions& options) {
   // Validation guarantees both points lie on free cells of the known map.
   const Cell start = *loaded.grid.CellContaining(Vec2(s.start.x_m, s.start.y_m));
   const Cell goal = *loaded.grid.CellContaining(Vec2(s.goal.x_m, s.goal.y_m));
-  return Query{std::move(loaded.grid), start, goal, s.robot.radius_m + kSafetyMarginM};
+  return Query{std::move(loaded.grid), start, goal, s.robot.radius_m + planning::kSafetyMarginM};
 }
 
 }  // namespace

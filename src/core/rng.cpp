@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.hpp"
+#include "core/hash.hpp"
 
 namespace navbed {
 namespace {
@@ -21,12 +22,7 @@ std::uint64_t SplitMix64(std::uint64_t& state) {
 }
 
 std::uint64_t HashStreamName(std::string_view name) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : name) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
+  return Fnv1a(kFnv1aOffset, name.data(), name.size());
 }
 
 Rng::Rng(std::uint64_t seed) {

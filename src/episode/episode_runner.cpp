@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "control/dwa_planner.hpp"
 #include "control/rolling_window.hpp"
 #include "core/angles.hpp"
+#include "core/hash.hpp"
 #include "core/rng.hpp"
 #include "episode/world_builder.hpp"
 #include "map/distance_field.hpp"
@@ -26,6 +26,9 @@ using Clock = std::chrono::steady_clock;
 /// an obstacle late.
 constexpr double kFootprintMarginM = 0.05;
 
+/// Spacing of the points the followed path is sampled at, m; progress is counted in them.
+constexpr double kPathSpacingM = 0.1;
+
 /// The global path as world points sampled along the smoothed path, with the planner that
 /// made it. Empty when no path exists.
 std::vector<Vec2> PlanPath(const map::OccupancyGrid& planning_map, const scenario::Scenario& s,
@@ -34,17 +37,16 @@ std::vector<Vec2> PlanPath(const map::OccupancyGrid& planning_map, const scenari
   const Vec2 goal_m(s.goal.x_m, s.goal.y_m);
   if (name.empty()) return {goal_m};
   // Plan on the map inflated by the robot's radius, so every path cell fits the robot.
-  const map::OccupancyGrid inflated = map::Inflate(planning_map, s.robot.radius_m);
-  map::OccupancyGrid search = inflated;
+  map::OccupancyGrid search = map::Inflate(planning_map, s.robot.radius_m);
   search.SetBlocked(start, false);  // the robot is where it is, even if close to a wall
   if (planning_map.IsFree(goal)) search.SetBlocked(goal, false);
   auto planner = planning::MakeGridPlanner(name);
   const planning::PlanResult result = planner->Plan(search, planning::PlanRequest{start, goal, {}});
   if (result.status != planning::PlanStatus::kSuccess) return {};
   planning::SmoothingConfig smoothing;
-  smoothing.safety_distance_m = s.robot.radius_m + 0.1;
+  smoothing.safety_distance_m = s.robot.radius_m + planning::kSafetyMarginM;
   std::vector<Vec2> points =
-      planning::SmoothCells(planning_map, result.cells, smoothing).Sample(0.1);
+      planning::SmoothCells(planning_map, result.cells, smoothing).Sample(kPathSpacingM);
   if (points.empty() || (points.back() - goal_m).norm() > 1e-9) points.push_back(goal_m);
   if (cells_out) {  // the cells the smoothed path (the one the robot follows) passes through
     cells_out->clear();
@@ -54,16 +56,6 @@ std::vector<Vec2> PlanPath(const map::OccupancyGrid& planning_map, const scenari
     }
   }
   return points;
-}
-
-std::uint64_t Mix(std::uint64_t hash, double value) {
-  unsigned char bytes[sizeof value];
-  std::memcpy(bytes, &value, sizeof value);
-  for (unsigned char b : bytes) {
-    hash ^= b;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
 }
 
 }  // namespace
@@ -139,7 +131,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
   double last_progress_s = 0.0;
   Vec2 previous = world->robot_pose().p_m;
   result.min_clearance_m = world->robot_clearance_m();
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::uint64_t hash = kFnv1aOffset;
   result.outcome = "timeout";
 
   for (std::int64_t step = 0; step < max_steps; ++step) {
@@ -205,7 +197,8 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
     const Pose2 pose = world->robot_pose();
     result.path_length_m += (pose.p_m - previous).norm();
     previous = pose.p_m;
-    hash = Mix(Mix(Mix(hash, pose.p_m.x()), pose.p_m.y()), pose.yaw_rad);
+    const double state[3] = {pose.p_m.x(), pose.p_m.y(), pose.yaw_rad};
+    hash = Fnv1a(hash, state, sizeof state);
     result.min_clearance_m = std::min(result.min_clearance_m, world->robot_clearance_m());
     if (!world->collisions().empty()) {
       result.outcome = "collision";
@@ -215,7 +208,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
       result.outcome = "arrived";
       break;
     }
-    const double remaining = 0.1 * static_cast<double>(path.size() - 1 - std::min(guide, path.size() - 1)) +
+    const double remaining = kPathSpacingM * static_cast<double>(path.size() - 1 - std::min(guide, path.size() - 1)) +
                              (pose.p_m - path[std::min(guide, path.size() - 1)]).norm();
     if (remaining < best_remaining - 0.1) {
       best_remaining = remaining;

@@ -19,6 +19,10 @@
 
 namespace navbed::planning {
 
+/// Added to a robot's radius for the smoothing's default safety distance, m (navbed plan and
+/// the episode runner both use it).
+inline constexpr double kSafetyMarginM = 0.1;
+
 struct SmoothingConfig {
   /// Minimum distance from the smoothed path to any obstacle, m, >= 0. The paper's "safety
   /// distance"; callers with a robot pass its radius plus a margin.

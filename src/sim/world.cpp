@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/check.hpp"
+#include "core/hash.hpp"
 #include "map/distance_field.hpp"
 #include "map/rectangles.hpp"
 
@@ -410,19 +411,11 @@ std::uint64_t World::StateHash() const {
   const btQuaternion q = t.getRotation();
   const btScalar values[] = {t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z(),
                              q.x(), q.y(), q.z(), q.w(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  auto mix = [&hash](const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < size; ++k) {
-      hash ^= bytes[k];
-      hash *= 0x100000001b3ULL;
-    }
-  };
-  mix(values, sizeof values);
+  std::uint64_t hash = Fnv1a(kFnv1aOffset, values, sizeof values);
   for (const auto& m : impl_->moving) {
     const Vec2 p = m->spec.motion.position_m();
-    mix(p.data(), 2 * sizeof(double));
-    mix(&m->present, sizeof m->present);
+    hash = Fnv1a(hash, p.data(), 2 * sizeof(double));
+    hash = Fnv1a(hash, &m->present, sizeof m->present);
   }
   return hash;
 }
