@@ -18,19 +18,29 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
   const double weights[4] = {config_.weights.heading, config_.weights.velocity,
                              config_.weights.path, config_.weights.clearance};
   DwaResult result;
-  result.dropped = {{"admissible", 0}, {"heading", 0}, {"velocity", 0}, {"path", 0}, {"clearance", 0}};
+  result.dropped = {{"wheels", 0}, {"admissible", 0}, {"heading", 0}, {"velocity", 0}, {"path", 0},
+                    {"clearance", 0}};
   std::vector<std::array<double, 4>> costs;
   std::vector<bool> alive;
   for (const Twist2& sample : samples) {
+    std::array<double, 4> cost{};
+    if (!WheelFeasible(sample, current, config_.limits, config_.window.period_s)) {
+      ++result.dropped[0].second;
+      Rollout unreachable;  // not simulated: no poses
+      unreachable.command = sample;
+      result.candidates.push_back(std::move(unreachable));
+      costs.push_back(cost);
+      alive.push_back(false);
+      continue;
+    }
     result.candidates.push_back(Simulate(pose, sample, config_.rollout, clearance));
     const Rollout& rollout = result.candidates.back();
-    std::array<double, 4> cost{};
-    bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits);
-    if (!ok) ++result.dropped[0].second;
+    bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits, config_.window.period_s);
+    if (!ok) ++result.dropped[1].second;
     for (int c = 0; c < 4 && ok; ++c) {
       const std::optional<double> score = critics[c]->Score(rollout, context);
       if (!score) {
-        ++result.dropped[static_cast<std::size_t>(c + 1)].second;
+        ++result.dropped[static_cast<std::size_t>(c + 2)].second;
         ok = false;
       } else {
         cost[static_cast<std::size_t>(c)] = *score;
@@ -86,8 +96,10 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
                                  : std::min(0.0, current.w_radps + dw);
   }
   result.command = Twist2{v_next, w_next};
+  // The braking command keeps the current arc, so its rollout measures the distance left on it;
+  // stoppable means braking from the current twist, starting now, ends before the obstacle.
   const Rollout braking = Simulate(pose, result.command, config_.rollout, clearance);
-  result.stoppable = Admissible(result.command, braking.distance_to_collision_m, config_.limits);
+  result.stoppable = Admissible(current, braking.distance_to_collision_m, config_.limits);
   return result;
 }
 

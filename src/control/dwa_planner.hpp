@@ -45,7 +45,8 @@ struct DwaResult {
   bool stoppable = true;
   std::vector<Rollout> candidates;
   std::vector<double> totals;       ///< weighted normalised cost per candidate (inf: dropped)
-  /// Candidates dropped per reason: "admissible" (Vd) or a critic's name.
+  /// Candidates dropped per reason: "wheels" (WheelFeasible; such candidates have no poses),
+  /// "admissible" (Vd) or a critic's name.
   std::vector<std::pair<std::string, int>> dropped;
 };
 

@@ -47,11 +47,28 @@ std::vector<Twist2> SampleWindow(const VelocityWindow& window, const DynamicWind
   return samples;
 }
 
-bool Admissible(const Twist2& command, double distance_m, const RobotLimits& limits) {
+bool WheelFeasible(const Twist2& sample, const Twist2& current, const RobotLimits& limits,
+                   double period_s) {
+  if (limits.wheel_base_m <= 0.0) return true;
+  constexpr double kSlack = 1e-9;
+  const double half = 0.5 * limits.wheel_base_m;
+  const double left = sample.v_mps - sample.w_radps * half, right = sample.v_mps + sample.w_radps * half;
+  const double left_now = current.v_mps - current.w_radps * half;
+  const double right_now = current.v_mps + current.w_radps * half;
+  const double step = limits.max_wheel_accel_mps2 * period_s + kSlack;
+  return std::abs(left) <= limits.max_wheel_speed_mps + kSlack &&
+         std::abs(right) <= limits.max_wheel_speed_mps + kSlack &&
+         std::abs(left - left_now) <= step && std::abs(right - right_now) <= step;
+}
+
+bool Admissible(const Twist2& command, double distance_m, const RobotLimits& limits,
+                double reaction_s) {
   if (std::isinf(distance_m)) return true;
-  const double d = std::max(distance_m, 0.0);
-  return std::abs(command.v_mps) <= std::sqrt(2.0 * d * limits.max_brake_mps2) &&
-         std::abs(command.w_radps) <= std::sqrt(2.0 * d * limits.max_yaw_accel_radps2);
+  const double v = std::abs(command.v_mps), w = std::abs(command.w_radps);
+  // Braking along the arc: both speeds fall in proportion, so the stop takes the longer of the
+  // two braking times, and the travel is the mean speed over it.
+  const double stop_s = std::max(v / limits.max_brake_mps2, w / limits.max_yaw_accel_radps2);
+  return v * (reaction_s + 0.5 * stop_s) <= std::max(distance_m, 0.0);
 }
 
 }  // namespace navbed::control

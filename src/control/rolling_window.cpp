@@ -8,48 +8,95 @@
 
 namespace navbed::control {
 
-RollingWindow::RollingWindow(RollingWindowConfig config) : config_(config) {
-  NAVBED_CHECK(config.size_m > 0.0 && config.resolution_m > 0.0, config.size_m,
-               config.resolution_m);
+RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfig config)
+    : config_(config), known_(known) {
+  NAVBED_CHECK(config.size_m > 0.0 && config.resolution_m > 0.0 && config.reach_m > 0.0,
+               config.size_m, config.resolution_m, config.reach_m);
+  NAVBED_CHECK(known.cell_count() > 0);
+  // The subdivision: fine enough for the request, within the size limits.
+  const double ratio = known.resolution_m() / config.resolution_m;
+  int n = std::max(1, static_cast<int>(std::ceil(ratio - 1e-9)));
+  const auto fits = [&known](int k) {
+    const std::int64_t w = std::int64_t{known.width()} * k, h = std::int64_t{known.height()} * k;
+    return w <= map::kMaxGridSide && h <= map::kMaxGridSide &&
+           static_cast<std::size_t>(w * h) <= kMaxFineCells;
+  };
+  while (n > 1 && !fits(n)) --n;
+  fine_known_ = map::OccupancyGrid(known.width() * n, known.height() * n,
+                                   known.resolution_m() / n, known.origin_m());
+  for (int j = 0; j < fine_known_.height(); ++j) {
+    for (int i = 0; i < fine_known_.width(); ++i) {
+      if (known.IsBlocked(Cell{i / n, j / n})) fine_known_.SetBlocked(Cell{i, j}, true);
+    }
+  }
+  fine_field_ = map::DistanceField(fine_known_);
 }
 
-void RollingWindow::Update(const ScanView& scan, const map::OccupancyGrid& known) {
+void RollingWindow::Update(const ScanView& scan) {
   NAVBED_CHECK(scan.angles_rad && scan.ranges_m && scan.angles_rad->size() == scan.ranges_m->size());
-  const double res = config_.resolution_m;
-  const int cells = std::max(1, static_cast<int>(std::ceil(config_.size_m / res)));
-  // Snap the window to its own lattice so that it does not shimmer as the robot moves.
-  const Vec2 corner(std::floor((scan.pose.p_m.x() - 0.5 * cells * res) / res) * res,
-                    std::floor((scan.pose.p_m.y() - 0.5 * cells * res) / res) * res);
-  grid_ = map::OccupancyGrid(cells, cells, res, corner);
-  // The known map, sampled at the window's cell centres (outside the map counts as blocked).
+  const double res = fine_known_.resolution_m();
+  const int cells = std::max(1, static_cast<int>(std::ceil(config_.size_m / res - 1e-9)));
+  // The window's cells are the fine cells of the known map (so it does not shimmer as the
+  // robot moves): (i0 + i, j0 + j) of fine_known_ is (i, j) of the window.
+  const Vec2& origin = fine_known_.origin_m();
+  const int i0 = static_cast<int>(std::floor((scan.pose.p_m.x() - origin.x()) / res - 0.5 * cells));
+  const int j0 = static_cast<int>(std::floor((scan.pose.p_m.y() - origin.y()) / res - 0.5 * cells));
+  grid_ = map::OccupancyGrid(cells, cells, res, origin + res * Vec2(double(i0), double(j0)));
   for (int j = 0; j < cells; ++j) {
     for (int i = 0; i < cells; ++i) {
-      const auto at = known.CellContaining(grid_.CellCenter(Cell{i, j}));
-      if (!at || known.IsBlocked(*at)) grid_.SetBlocked(Cell{i, j}, true);
+      if (fine_known_.IsBlocked(Cell{i0 + i, j0 + j})) grid_.SetBlocked(Cell{i, j}, true);
     }
   }
   // Hits: a point just beyond each return, inside the obstacle that reflected it.
   unknown_cells_.clear();
+  sensed_points_m_.clear();
+  std::vector<Cell> sensed;  // fine cells
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
     const double range = (*scan.ranges_m)[b];
     if (!(range < scan.max_range_m)) continue;
     const double angle = scan.pose.yaw_rad + (*scan.angles_rad)[b];
-    const Vec2 hit = scan.pose.p_m + (range + 0.25 * std::min(res, known.resolution_m())) *
-                                         Vec2(std::cos(angle), std::sin(angle));
-    if (const auto cell = grid_.CellContaining(hit)) grid_.SetBlocked(*cell, true);
-    if (const auto known_cell = known.CellContaining(hit)) {
-      if (known.IsFree(*known_cell)) unknown_cells_.push_back(*known_cell);
-    }
+    const Vec2 hit = scan.pose.p_m + (range + 0.25 * res) * Vec2(std::cos(angle), std::sin(angle));
+    const auto fine = fine_known_.CellContaining(hit);
+    if (!fine || fine_known_.IsBlocked(*fine)) continue;  // explained by the known map
+    unknown_cells_.push_back(*known_.CellContaining(hit));
+    const Cell in_window{fine->i - i0, fine->j - j0};
+    if (!grid_.InBounds(in_window)) continue;  // beyond the window: not part of it
+    grid_.SetBlocked(in_window, true);
+    sensed.push_back(*fine);
   }
   std::sort(unknown_cells_.begin(), unknown_cells_.end());
   unknown_cells_.erase(std::unique(unknown_cells_.begin(), unknown_cells_.end()), unknown_cells_.end());
-  field_ = map::DistanceField(grid_, map::DistanceFieldOptions{false});
+  std::sort(sensed.begin(), sensed.end());
+  sensed.erase(std::unique(sensed.begin(), sensed.end()), sensed.end());
+  has_sensed_ = !sensed.empty();
+  if (!has_sensed_) return;
+  // The sensed cells' field over their bounding box grown by reach (not clipped to the window:
+  // a query just outside the window may still be near a hit inside it).
+  const int grow = static_cast<int>(std::ceil(config_.reach_m / res));
+  int lo_i = sensed[0].i, hi_i = sensed[0].i, lo_j = sensed[0].j, hi_j = sensed[0].j;
+  for (const Cell& c : sensed) {
+    lo_i = std::min(lo_i, c.i), hi_i = std::max(hi_i, c.i);
+    lo_j = std::min(lo_j, c.j), hi_j = std::max(hi_j, c.j);
+    sensed_points_m_.push_back(fine_known_.CellCenter(c));
+  }
+  lo_i -= grow, lo_j -= grow, hi_i += grow, hi_j += grow;
+  sensed_ = map::OccupancyGrid(hi_i - lo_i + 1, hi_j - lo_j + 1, res,
+                               origin + res * Vec2(double(lo_i), double(lo_j)));
+  for (const Cell& c : sensed) sensed_.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
+  sensed_field_ = map::DistanceField(sensed_, map::DistanceFieldOptions{false});
+}
+
+double RollingWindow::FieldAt(const map::OccupancyGrid& grid, const map::DistanceField& field,
+                              const Vec2& p_m, double outside) {
+  const auto cell = grid.CellContaining(p_m);
+  if (!cell) return outside;
+  return std::max(0.0, field.distances_m()[grid.Index(*cell)] - (p_m - grid.CellCenter(*cell)).norm());
 }
 
 double RollingWindow::Clearance(const Vec2& p_m) const {
-  const auto cell = grid_.CellContaining(p_m);
-  if (!cell) return std::numeric_limits<double>::infinity();
-  return std::max(0.0, field_.Distance(*cell) - (p_m - grid_.CellCenter(*cell)).norm());
+  double d = std::min(config_.reach_m, FieldAt(fine_known_, fine_field_, p_m, 0.0));
+  if (has_sensed_) d = std::min(d, FieldAt(sensed_, sensed_field_, p_m, config_.reach_m));
+  return d;
 }
 
 }  // namespace navbed::control

@@ -1,10 +1,18 @@
 #pragma once
 /// The rolling window (the paper's section 4.2): a local occupancy grid centred on the robot,
-/// rebuilt at each scan from the known map (its blocked cells) fused with the latest scan's
-/// hits, with its own distance field for the DWA's clearance. Cells hit by the lidar but free
-/// on the known map are the unknown obstacles; the fusion planner adds them to its planning
-/// map and replans. Beams that pass through a cell clear it of earlier hits only by the
-/// rebuild (each update starts from the known map). Pure; SI units; deterministic.
+/// rebuilt at each scan from the known map fused with the latest scan's hits (beams clear by
+/// the rebuild: nothing is remembered from earlier scans), with a distance field for the DWA's
+/// clearance. Cells hit by the lidar but free on the known map are the unknown obstacles; the
+/// fusion planner adds them to its planning map and replans.
+///
+/// How it is made fast (the control cycle's budget is well under a millisecond): the known
+/// map never changes, so its distance field is computed once, at the window's resolution
+/// (an integer subdivision of the map's cells, so that it is exact at the fine cell centres),
+/// for the whole map. Each scan then only marks the sensed cells that the known map does not
+/// explain and computes their field over their bounding box grown by `reach_m`. The clearance
+/// is the smaller of the two, capped at `reach_m` (farther obstacles are all alike to the
+/// DWA), which equals the field of the fused window up to that cap. Pure; SI units;
+/// deterministic.
 
 #include <vector>
 
@@ -16,8 +24,15 @@ namespace navbed::control {
 
 struct RollingWindowConfig {
   double size_m = 6.0;         ///< side of the square window, > 0
-  double resolution_m = 0.05;  ///< its cell size, > 0
+  /// Requested cell size, > 0. The window uses the largest integer subdivision of the known
+  /// map's cells not coarser than this (the map's own resolution when that is finer), and
+  /// coarser subdivisions when the whole map at that size would exceed kMaxFineCells.
+  double resolution_m = 0.05;
+  double reach_m = 1.0;        ///< clearances are capped here, > 0
 };
+
+/// Cap on the cells of the known map's fine field (16 Mi: 128 MiB of distances).
+inline constexpr std::size_t kMaxFineCells = std::size_t{1} << 24;
 
 /// A scan as the window needs it: the sensor pose, beam angles relative to its heading, ranges
 /// (max_range_m where nothing was hit).
@@ -30,26 +45,45 @@ struct ScanView {
 
 class RollingWindow {
  public:
-  explicit RollingWindow(RollingWindowConfig config = {});
+  /// Computes the known map's fine field (O(map cells x subdivision^2), once). `known` is
+  /// copied where needed; it need not outlive the window.
+  explicit RollingWindow(const map::OccupancyGrid& known, RollingWindowConfig config = {});
 
-  /// Rebuilds the window around scan.pose from `known` and the scan's hits.
-  void Update(const ScanView& scan, const map::OccupancyGrid& known);
+  /// Rebuilds the window around scan.pose from the known map and the scan's hits.
+  void Update(const ScanView& scan);
 
-  /// The window's grid (world frame, origin at its lower-left corner).
+  /// The window's cell size, m (see RollingWindowConfig::resolution_m).
+  double resolution_m() const { return fine_known_.resolution_m(); }
+  /// The fused window (known map and the latest hits; world frame, origin at its lower-left
+  /// corner), for drawing and tests. Empty before the first Update().
   const map::OccupancyGrid& grid() const { return grid_; }
-  /// Distance from p to the nearest obstacle the window holds, m: exact at cell centres, a
-  /// lower bound elsewhere (the offset from the centre is subtracted); outside the window,
-  /// +inf (nothing is known there). Obstacles beyond the window's edge are not seen.
+  /// min(distance from p to the nearest obstacle, reach_m), m: the known map everywhere (its
+  /// outside is blocked, so 0 there), the latest scan's hits inside the window. Exact at the
+  /// window's cell centres, a lower bound elsewhere (the offset from the centre is subtracted).
   double Clearance(const Vec2& p_m) const;
-  /// Cells of the known map (its own indexing) hit by the scan while free on the known map:
-  /// the unknown obstacles, sorted and without duplicates.
+  /// Cells of the known map (its own indexing) hit by the latest scan while free on the known
+  /// map: the unknown obstacles, sorted and without duplicates.
   const std::vector<Cell>& unknown_cells() const { return unknown_cells_; }
+  /// Window cells (fine lattice, world frame centres) hit by the latest scan where the known map
+  /// is free: what the scan added to the known map.
+  const std::vector<Vec2>& sensed_points_m() const { return sensed_points_m_; }
 
  private:
+  /// Lower bound of the distance from p to the blocked cells of `grid` whose field is `field`;
+  /// `outside` when p lies outside the grid.
+  static double FieldAt(const map::OccupancyGrid& grid, const map::DistanceField& field,
+                        const Vec2& p_m, double outside);
+
   RollingWindowConfig config_;
-  map::OccupancyGrid grid_;
-  map::DistanceField field_;
+  map::OccupancyGrid known_;
+  map::OccupancyGrid fine_known_;  ///< the known map subdivided to the window's cells
+  map::DistanceField fine_field_;  ///< its field, outside blocked
+  map::OccupancyGrid grid_;        ///< the fused window
+  map::OccupancyGrid sensed_;      ///< the sensed-only cells over their grown bounding box
+  map::DistanceField sensed_field_;
+  bool has_sensed_ = false;
   std::vector<Cell> unknown_cells_;
+  std::vector<Vec2> sensed_points_m_;
 };
 
 }  // namespace navbed::control

@@ -14,22 +14,31 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   const int steps = static_cast<int>(std::ceil(config.horizon_s / config.step_s - 1e-9));
   rollout.poses.reserve(static_cast<std::size_t>(steps));
   const double v = command.v_mps, w = command.w_radps;
+  // The heading's cosine and sine advance by a rotation of w * step each step (one sincos per
+  // rollout instead of one per step); the position is the exact arc (or line) from the start.
+  const double c0 = std::cos(start.yaw_rad), s0 = std::sin(start.yaw_rad);
+  const double cd = std::cos(w * config.step_s), sd = std::sin(w * config.step_s);
+  const bool straight = std::abs(w) < 1e-9;
+  double c = c0, s = s0;
   for (int k = 1; k <= steps; ++k) {
     const double t = k * config.step_s;
+    const double c_next = c * cd - s * sd;
+    s = s * cd + c * sd;
+    c = c_next;
     Pose2 pose;
     pose.yaw_rad = start.yaw_rad + w * t;
-    if (std::abs(w) < 1e-9) {
-      pose.p_m = start.p_m + v * t * Vec2(std::cos(start.yaw_rad), std::sin(start.yaw_rad));
+    if (straight) {
+      pose.p_m = start.p_m + v * t * Vec2(c0, s0);
     } else {  // the exact arc of radius v / w
-      pose.p_m = start.p_m + (v / w) * Vec2(std::sin(pose.yaw_rad) - std::sin(start.yaw_rad),
-                                            std::cos(start.yaw_rad) - std::cos(pose.yaw_rad));
+      pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
     const double surface = clearance(pose.p_m) - config.radius_m;
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
-    if (surface <= 0.0 && std::isinf(rollout.distance_to_collision_m)) {
-      rollout.distance_to_collision_m = std::abs(v) * (k - 1) * config.step_s;
-    }
     rollout.poses.push_back(pose);
+    if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way
+      rollout.distance_to_collision_m = std::abs(v) * (k - 1) * config.step_s;
+      break;
+    }
   }
   return rollout;
 }

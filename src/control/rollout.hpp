@@ -22,7 +22,9 @@ struct RolloutConfig {
 
 struct Rollout {
   Twist2 command;
-  std::vector<Pose2> poses;       ///< start excluded, one per step until the horizon
+  /// Start excluded, one per step until the horizon or the first pose whose footprint touches
+  /// an obstacle (a colliding rollout is vetoed, so its rest is not simulated).
+  std::vector<Pose2> poses;
   /// Arc length travelled before the footprint first touches an obstacle, m (infinity if it
   /// never does within the horizon). Used for Vd.
   double distance_to_collision_m = std::numeric_limits<double>::infinity();

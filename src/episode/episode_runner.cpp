@@ -101,6 +101,12 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
   dwa.limits.max_accel_mps2 = s.robot.max_accel_mps2;
   dwa.limits.max_brake_mps2 = s.robot.max_accel_mps2;
   dwa.limits.max_yaw_accel_radps2 = s.robot.max_yaw_accel_radps2;
+  {
+    const sim::RobotSpec spec = RobotSpecFor(s);
+    dwa.limits.wheel_base_m = spec.geometry.wheel_base_m;
+    dwa.limits.max_wheel_speed_mps = spec.motors.max_wheel_speed_radps * spec.geometry.wheel_radius_m;
+    dwa.limits.max_wheel_accel_mps2 = spec.motors.max_wheel_accel_radps2 * spec.geometry.wheel_radius_m;
+  }
   dwa.window.period_s = 1.0 / s.sim.control_hz;
   // The horizon covers at least the braking time at top speed.
   dwa.rollout = control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
@@ -108,7 +114,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
   dwa.weights = control::DwaWeights{s.planner.dwa.heading, s.planner.dwa.velocity,
                                     s.planner.dwa.path, s.planner.dwa.clearance};
   control::DwaPlanner planner(dwa);
-  control::RollingWindow window(control::RollingWindowConfig{6.0, std::min(0.05, known.resolution_m())});
+  control::RollingWindow window(known);
   sim::LidarConfig lidar;
   lidar.beams = s.lidar.beams;
   lidar.fov_rad = s.lidar.fov_rad;
@@ -138,8 +144,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
     if (step % steps_per_scan == 0) {
       const sim::LidarScan scan = s.lidar.backend == "bullet" ? world->ScanBullet(lidar, lidar_rng)
                                                               : world->ScanGrid(lidar, lidar_rng);
-      window.Update(control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m},
-                    known);
+      window.Update(control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m});
       // Replan when a sensed unknown cell lies on the path ahead.
       bool blocked = false;
       for (const Cell& c : window.unknown_cells()) {
@@ -180,6 +185,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
       context.path_m.assign(path.begin() + static_cast<std::ptrdiff_t>(closest),
                             path.begin() + static_cast<std::ptrdiff_t>(std::min(path.size(), ahead + 20)));
       context.max_speed_mps = s.robot.max_speed_mps;
+      context.clearance_horizon_m = control::RollingWindowConfig{}.reach_m;
       const control::DwaResult chosen = planner.Plan(
           pose, world->robot_twist(), context, [&window](const Vec2& p) { return window.Clearance(p); });
       command = chosen.command;

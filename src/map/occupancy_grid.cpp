@@ -38,19 +38,6 @@ void OccupancyGrid::SetBlocked(Cell c, bool blocked) {
   cells_[Index(c)] = blocked ? 1 : 0;
 }
 
-Vec2 OccupancyGrid::CellCenter(Cell c) const {
-  return origin_m_ + Vec2((c.i + 0.5) * resolution_m_, (c.j + 0.5) * resolution_m_);
-}
-
-std::optional<Cell> OccupancyGrid::CellContaining(const Vec2& p_m) const {
-  const Vec2 local = (p_m - origin_m_) / resolution_m_;
-  if (!local.allFinite()) return std::nullopt;
-  const double fi = std::floor(local.x());
-  const double fj = std::floor(local.y());
-  if (fi < 0.0 || fj < 0.0 || fi >= width_ || fj >= height_) return std::nullopt;
-  return Cell{static_cast<int>(fi), static_cast<int>(fj)};
-}
-
 std::size_t OccupancyGrid::BlockedCount() const {
   return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
 }

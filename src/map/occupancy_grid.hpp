@@ -7,6 +7,7 @@
 /// Unknown space (ROS trinary maps) is resolved to free or blocked when a map is loaded, so a
 /// grid only ever answers "free" or "blocked". Cheap to copy for small maps; immutable in use.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -62,9 +63,18 @@ class OccupancyGrid {
   void SetBlocked(Cell c, bool blocked);
 
   /// Centre of cell c in the world frame, m. Defined for any c, in bounds or not.
-  Vec2 CellCenter(Cell c) const;
+  Vec2 CellCenter(Cell c) const {
+    return origin_m_ + Vec2((c.i + 0.5) * resolution_m_, (c.j + 0.5) * resolution_m_);
+  }
   /// The cell containing world point p (cells are half-open [lo, hi)), or nullopt outside.
-  std::optional<Cell> CellContaining(const Vec2& p_m) const;
+  /// Inline: it is the innermost call of the DWA's clearance queries.
+  std::optional<Cell> CellContaining(const Vec2& p_m) const {
+    const double fi = std::floor((p_m.x() - origin_m_.x()) / resolution_m_);
+    const double fj = std::floor((p_m.y() - origin_m_.y()) / resolution_m_);
+    // Written so that NaN fails every comparison and lands outside.
+    if (!(fi >= 0.0 && fj >= 0.0 && fi < width_ && fj < height_)) return std::nullopt;
+    return Cell{static_cast<int>(fi), static_cast<int>(fj)};
+  }
 
   std::size_t BlockedCount() const;
   /// One byte per cell, row-major from the bottom row: 0 free, 1 blocked.

@@ -36,8 +36,9 @@ TEST(ReachableWindow, IsTheReachableBoxClampedToTheLimits) {
 }
 
 // Vd against the brute force: on straight rollouts towards a wall 1 m ahead, a sample is
-// admissible exactly when v <= sqrt(2 d a_brake) with d the analytic free travel (the wall
-// less the radius, down to the last checked step).
+// admissible exactly when holding it for the 0.1 s period and then braking at 0.5 m/s^2 ends
+// within d, the analytic free travel (the wall less the radius, down to the last clear step):
+// v T + v^2 / (2 a) <= d. Without the period it is Fox's v <= sqrt(2 d a).
 TEST(Admissible, MatchesTheBruteForceOnStraightRollouts) {
   RobotLimits limits;
   limits.max_speed_mps = 3.0;
@@ -54,8 +55,33 @@ TEST(Admissible, MatchesTheBruteForceOnStraightRollouts) {
         break;
       }
     }
-    const bool brute = std::isinf(free_travel) || v <= std::sqrt(2.0 * free_travel * 0.5);
-    EXPECT_EQ(Admissible(Twist2{v, 0.0}, rollout.distance_to_collision_m, limits), brute) << v;
+    const bool fox = std::isinf(free_travel) || v <= std::sqrt(2.0 * free_travel * 0.5);
+    const bool held = std::isinf(free_travel) || v * 0.1 + v * v / (2.0 * 0.5) <= free_travel;
+    EXPECT_EQ(Admissible(Twist2{v, 0.0}, rollout.distance_to_collision_m, limits), fox) << v;
+    EXPECT_EQ(Admissible(Twist2{v, 0.0}, rollout.distance_to_collision_m, limits, 0.1), held) << v;
+  }
+}
+
+// On an arc the stop takes the longer of the linear and angular braking times: simulate the
+// proportional braking in small steps and compare the travel with the distance.
+TEST(Admissible, AngularBrakingLengthensTheStopOnArcs) {
+  RobotLimits limits;
+  limits.max_brake_mps2 = 1.0;
+  limits.max_yaw_accel_radps2 = 0.5;
+  for (double v : {0.2, 0.5, 1.0}) {
+    for (double w : {0.0, 0.3, 1.0, 2.0}) {
+      // Brute force: integrate the stop with both speeds falling in proportion, each at most
+      // at its limit.
+      double vv = v, travel = 0.0;
+      const double dt = 1e-5;
+      while (vv > 0.0) {
+        const double dv = std::min(limits.max_brake_mps2, w > 0 ? limits.max_yaw_accel_radps2 * v / w : 1e9) * dt;
+        travel += std::max(0.0, vv - 0.5 * dv) * dt;
+        vv -= dv;
+      }
+      EXPECT_TRUE(Admissible(Twist2{v, w}, travel * 1.001, limits)) << v << " " << w;
+      EXPECT_FALSE(Admissible(Twist2{v, w}, travel * 0.999, limits)) << v << " " << w;
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "core/rng.hpp"
 
 namespace navbed::control {
 namespace {
@@ -17,8 +18,8 @@ TEST(RollingWindow, FusesTheKnownMapWithTheScan) {
   // The robot at (10.5, 10.5) facing +x; one beam ahead hits something at x = 12 (unknown).
   const std::vector<double> angles{0.0, kPi};
   const std::vector<double> ranges{1.5, 1.5};  // ahead: unknown box; behind: the known wall
-  RollingWindow window(RollingWindowConfig{6.0, 0.1});
-  window.Update(ScanView{Pose2{Vec2(10.5, 10.5), 0.0}, &angles, &ranges, 6.0}, known);
+  RollingWindow window(known, RollingWindowConfig{6.0, 0.1, 2.0});
+  window.Update(ScanView{Pose2{Vec2(10.5, 10.5), 0.0}, &angles, &ranges, 6.0});
   ASSERT_EQ(window.unknown_cells().size(), 1u);
   EXPECT_EQ(window.unknown_cells()[0], (Cell{12, 10}));
   // The window spans x, y in [7.5, 13.5]: the hit and the known wall are both in it.
@@ -31,7 +32,11 @@ TEST(RollingWindow, FusesTheKnownMapWithTheScan) {
   // cell diagonal (the point lies off the window's cell centres).
   EXPECT_LE(window.Clearance(Vec2(10.5, 10.5)), 1.5 + 1e-9);
   EXPECT_GE(window.Clearance(Vec2(10.5, 10.5)), 1.5 - 0.1 * std::sqrt(2.0) - 1e-9);
-  EXPECT_TRUE(std::isinf(window.Clearance(Vec2(0.5, 0.5))));  // outside the window
+  // Outside the window only the known map counts: at the fine cell centre (0.45, 0.45) the
+  // nearest obstacle is the closed border, 0.45 m away; far from everything, the cap.
+  EXPECT_NEAR(window.Clearance(Vec2(0.45, 0.45)), 0.45, 1e-12);
+  EXPECT_DOUBLE_EQ(window.Clearance(Vec2(4.05, 10.05)), 2.0);
+  EXPECT_DOUBLE_EQ(window.Clearance(Vec2(-1.0, 3.0)), 0.0);  // outside the map: blocked
 }
 
 // A beam that returns nothing marks nothing; the known map alone remains.
@@ -39,10 +44,68 @@ TEST(RollingWindow, MaxRangeBeamsMarkNothing) {
   const map::OccupancyGrid known(20, 20, 1.0);
   const std::vector<double> angles{0.0};
   const std::vector<double> ranges{6.0};
-  RollingWindow window;
-  window.Update(ScanView{Pose2{Vec2(10.0, 10.0), 0.0}, &angles, &ranges, 6.0}, known);
+  RollingWindow window(known);
+  window.Update(ScanView{Pose2{Vec2(10.0, 10.0), 0.0}, &angles, &ranges, 6.0});
   EXPECT_TRUE(window.unknown_cells().empty());
   EXPECT_EQ(window.grid().BlockedCount(), 0u);
+}
+
+// Brute force: on random known maps and random scans, the clearance at every window cell
+// centre equals min(reach, the distance to the nearest known blocked square, the map's border
+// and the fine square of each hit that the known map does not explain inside the window).
+TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {
+  Rng rng(42);
+  for (int trial = 0; trial < 20; ++trial) {
+    map::OccupancyGrid known(12, 10, 0.5, Vec2(-1.0, 2.0));
+    for (int k = 0; k < 25; ++k) {
+      known.SetBlocked(Cell{static_cast<int>(rng.UniformInt(0, 11)), static_cast<int>(rng.UniformInt(0, 9))}, true);
+    }
+    const double res = 0.1, reach = 0.8, size = 2.0;
+    RollingWindow window(known, RollingWindowConfig{size, res, reach});
+    ASSERT_DOUBLE_EQ(window.resolution_m(), 0.1);
+    const Pose2 pose{Vec2(rng.Uniform(0.0, 5.0), rng.Uniform(3.0, 6.5)), rng.Uniform(-kPi, kPi)};
+    std::vector<double> angles, ranges;
+    std::vector<Vec2> hits;  // the centres of the fine cells the returns end in
+    for (int b = 0; b < 12; ++b) {
+      // A return that ends well inside a fine cell: aim at a fine cell centre.
+      const Vec2 target(-1.0 + res * (std::floor(rng.Uniform(0.0, 60.0)) + 0.5),
+                        2.0 + res * (std::floor(rng.Uniform(0.0, 50.0)) + 0.5));
+      const Vec2 d = target - pose.p_m;
+      if (d.norm() < 0.2) continue;
+      // The window spans pose +- size / 2 snapped to the fine lattice: within one cell of its
+      // edge a hit may fall either side, so such beams are left out.
+      const double dx = std::abs(d.x()), dy = std::abs(d.y()), half = 0.5 * size;
+      const bool inside = dx < half - res && dy < half - res;
+      const bool outside = dx > half + res || dy > half + res;
+      const auto known_cell = known.CellContaining(target);
+      const bool unexplained = known_cell && known.IsFree(*known_cell);
+      if (unexplained && !inside && !outside) continue;
+      angles.push_back(std::atan2(d.y(), d.x()) - pose.yaw_rad);
+      ranges.push_back(d.norm() - 0.25 * res);  // the window nudges the hit by res / 4
+      if (unexplained && inside) hits.push_back(target);
+    }
+    window.Update(ScanView{pose, &angles, &ranges, 100.0});
+    const auto box = [](const Vec2& p, const Vec2& lo, double side) {
+      const Vec2 q = p.cwiseMax(lo).cwiseMin(lo + Vec2(side, side));
+      return (p - q).norm();
+    };
+    const map::OccupancyGrid& g = window.grid();
+    for (int j = 0; j < g.height(); ++j) {
+      for (int i = 0; i < g.width(); ++i) {
+        const Vec2 p = g.CellCenter(Cell{i, j});
+        const Vec2 lo = known.origin_m(), hi = lo + Vec2(6.0, 5.0);
+        double expected = reach;
+        const bool in_map = (p.array() > lo.array()).all() && (p.array() < hi.array()).all();
+        expected = in_map ? std::min({expected, p.x() - lo.x(), hi.x() - p.x(), p.y() - lo.y(), hi.y() - p.y()}) : 0.0;
+        for (std::size_t c = 0; c < known.cell_count(); ++c) {
+          const Cell cell = known.CellAt(c);
+          if (known.IsBlocked(cell)) expected = std::min(expected, box(p, known.CellCenter(cell) - Vec2(0.25, 0.25), 0.5));
+        }
+        for (const Vec2& h : hits) expected = std::min(expected, box(p, h - Vec2(0.05, 0.05), 0.1));
+        EXPECT_NEAR(window.Clearance(p), expected, 1e-9) << "trial " << trial << " at " << p.transpose();
+      }
+    }
+  }
 }
 
 }  // namespace
