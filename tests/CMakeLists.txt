@@ -10,7 +10,16 @@ function(navbed_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NAVBED_BINARY="$<TARGET_FILE:navbed>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Labels are set by a script of our own that ctest runs after the discovered tests' script:
+  # gtest_discover_tests(PROPERTIES LABELS "a;b") keeps only the first label (CMake 3.25,
+  # https://gitlab.kitware.com/cmake/cmake/-/issues/17812). <name>_TESTS is its test list.
+  set(labels_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${labels_script}"
+    "if(DEFINED ${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"unit;${ARG_LABELS}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
 endfunction()
 
 navbed_test(core_test
