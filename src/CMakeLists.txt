@@ -14,7 +14,8 @@ navbed_module(planning
           planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(control
-  SOURCES control/critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
+  SOURCES control/critics/clearance_critic.cpp control/critics/heading_critic.cpp
+          control/critics/path_critic.cpp control/critics/velocity_critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
           control/rolling_window.cpp control/rollout.cpp
   DEPS navbed_planning)
 navbed_module(sim

@@ -13,7 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "control/critic.hpp"
+#include "control/critics/clearance_critic.hpp"
+#include "control/critics/heading_critic.hpp"
+#include "control/critics/path_critic.hpp"
+#include "control/critics/velocity_critic.hpp"
 #include "control/dynamic_window.hpp"
 #include "control/rollout.hpp"
 

@@ -47,6 +47,26 @@ std::vector<Vec2> SmoothPath::Sample(double spacing_m) const {
   return points;
 }
 
+std::vector<KeyPoint> KeyPoints(const SmoothPath& path, double min_turn_rad) {
+  std::vector<KeyPoint> keys;
+  double s = 0.0;
+  for (std::size_t k = 0; k < path.pieces.size(); ++k) {
+    const PathPiece& piece = path.pieces[k];
+    const double length = piece.length_m();
+    if (piece.kind == PathPiece::Kind::kArc) {
+      if (std::abs(piece.sweep_rad) >= min_turn_rad) keys.push_back({piece.PointAt(0.5 * length), s + 0.5 * length});
+    } else if (k > 0 && path.pieces[k - 1].kind == PathPiece::Kind::kLine) {
+      const PathPiece& before = path.pieces[k - 1];
+      const Vec2 a = before.end_m - before.start_m, b = piece.end_m - piece.start_m;
+      const double turn = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+      if (a.norm() > 0.0 && b.norm() > 0.0 && turn >= min_turn_rad) keys.push_back({piece.start_m, s});
+    }
+    s += length;
+  }
+  if (!path.pieces.empty()) keys.push_back({path.pieces.back().end_m, s});
+  return keys;
+}
+
 std::vector<Cell> DropCollinear(const std::vector<Cell>& cells) {
   if (cells.size() <= 2) return cells;
   std::vector<Cell> kept{cells.front()};

@@ -56,6 +56,18 @@ struct SmoothPath {
   std::vector<Vec2> Sample(double spacing_m) const;
 };
 
+/// One of the paper's key points (the "*" guide points of its Figure 5): where the smoothed path
+/// bends, and the goal.
+struct KeyPoint {
+  Vec2 p_m = Vec2::Zero();
+  double s_m = 0.0;  ///< arc length from the path's start
+};
+
+/// The key points of `path`, in order: the midpoint of every arc that turns by at least
+/// `min_turn_rad`, every sharp corner (two lines meeting) that turns by at least that much,
+/// and the path's end. Empty for an empty path.
+std::vector<KeyPoint> KeyPoints(const SmoothPath& path, double min_turn_rad = 0.05);
+
 /// (a) Start, goal and the cells where the move direction changes.
 std::vector<Cell> DropCollinear(const std::vector<Cell>& cells);
 

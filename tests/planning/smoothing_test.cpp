@@ -192,6 +192,41 @@ TEST(FitArcs, QuarterArcAtARightAngle) {
   EXPECT_NEAR(metrics.min_clearance_m, 5.0, 1e-9);  // capped at 5 m, never closer here
 }
 
+// Key points from geometry: a right-angle bend at (15, 5) with a 2 m arc has its key point at
+// the arc's midpoint, centre (13, 7) + 2 (cos -45deg, sin -45deg), 8 m + pi/2 along the path;
+// with sharp corners (radius 0) the corners themselves; the goal always last; a straight
+// path has only the goal.
+TEST(KeyPoints, BendsAndTheGoal) {
+  OccupancyGrid grid(20, 20, 1.0);
+  SmoothingConfig config;
+  config.safety_distance_m = 0.2;
+  config.max_arc_radius_m = 2.0;
+  const std::vector<Vec2> corners{Vec2(5, 5), Vec2(15, 5), Vec2(15, 15), Vec2(5, 15)};
+  const std::vector<KeyPoint> arcs = KeyPoints(FitArcs(grid, corners, config));
+  ASSERT_EQ(arcs.size(), 3u);
+  const double h = std::sqrt(0.5) * 2.0, quarter = 3.14159265358979323846;
+  EXPECT_NEAR((arcs[0].p_m - Vec2(13 + h, 7 - h)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(arcs[0].s_m, 8.0 + quarter / 2, 1e-9);
+  EXPECT_NEAR((arcs[1].p_m - Vec2(13 + h, 13 + h)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(arcs[1].s_m, 8.0 + quarter + 6.0 + quarter / 2, 1e-9);
+  EXPECT_NEAR((arcs[2].p_m - Vec2(5, 15)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(arcs[2].s_m, 30.0 - 8.0 + 2 * quarter, 1e-9);
+
+  config.max_arc_radius_m = 0.0;
+  const std::vector<KeyPoint> sharp = KeyPoints(FitArcs(grid, corners, config));
+  ASSERT_EQ(sharp.size(), 3u);
+  EXPECT_NEAR((sharp[0].p_m - Vec2(15, 5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(sharp[0].s_m, 10.0, 1e-12);
+  EXPECT_NEAR((sharp[1].p_m - Vec2(15, 15)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(sharp[1].s_m, 20.0, 1e-12);
+  EXPECT_NEAR(sharp[2].s_m, 30.0, 1e-12);
+
+  const std::vector<KeyPoint> straight = KeyPoints(FitArcs(grid, {Vec2(1, 1), Vec2(9, 1)}, config));
+  ASSERT_EQ(straight.size(), 1u);
+  EXPECT_NEAR((straight[0].p_m - Vec2(9, 1)).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(KeyPoints(SmoothPath{}).empty());
+}
+
 // An obstacle inside the bend limits the arc radius so that the clearance holds.
 TEST(FitArcs, ObstacleInsideTheBendShrinksTheRadius) {
   OccupancyGrid grid(20, 20, 1.0);
