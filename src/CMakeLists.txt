@@ -15,7 +15,8 @@ navbed_module(planning
   DEPS navbed_map)
 navbed_module(control
   SOURCES control/critics/clearance_critic.cpp control/critics/heading_critic.cpp
-          control/critics/path_critic.cpp control/critics/velocity_critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
+          control/critics/path_critic.cpp control/critics/velocity_critic.cpp control/dwa_planner.cpp
+          control/fusion_planner.cpp control/dynamic_window.cpp
           control/rolling_window.cpp control/rollout.cpp
   DEPS navbed_planning)
 navbed_module(sim
@@ -24,8 +25,8 @@ navbed_module(sim
   DEPS navbed_map PkgConfig::BULLET)
 
 navbed_module(episode
-  SOURCES episode/episode_runner.cpp episode/world_builder.cpp
-  DEPS navbed_scenario navbed_sim navbed_control)
+  SOURCES episode/episode_io.cpp episode/episode_runner.cpp episode/world_builder.cpp
+  DEPS navbed_scenario navbed_sim navbed_control nlohmann_json::nlohmann_json)
 
 add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
                cli/scen_command.cpp

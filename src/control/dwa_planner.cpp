@@ -5,7 +5,26 @@
 #include <array>
 #include <limits>
 
+#include "core/check.hpp"
+
 namespace navbed::control {
+
+std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::vector<bool>& alive,
+                                   double min_span) {
+  NAVBED_CHECK(costs.size() == alive.size() && min_span >= 0.0, costs.size(), alive.size(), min_span);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < costs.size(); ++k) {
+    if (!alive[k]) continue;
+    lo = std::min(lo, costs[k]);
+    hi = std::max(hi, costs[k]);
+  }
+  const double span = std::max(hi - lo, min_span);
+  std::vector<double> out(costs.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < costs.size(); ++k) {
+    if (alive[k]) out[k] = span > 0.0 ? (costs[k] - lo) / span : 0.0;
+  }
+  return out;
+}
 
 DwaPlanner::DwaPlanner(DwaConfig config) : config_(std::move(config)) {}
 
@@ -20,7 +39,7 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
   DwaResult result;
   result.dropped = {{"wheels", 0}, {"admissible", 0}, {"heading", 0}, {"velocity", 0}, {"path", 0},
                     {"clearance", 0}};
-  std::vector<std::array<double, 4>> costs;
+  std::vector<std::array<double, 4>>& costs = result.costs;
   std::vector<bool> alive;
   for (const Twist2& sample : samples) {
     std::array<double, 4> cost{};
@@ -49,31 +68,22 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
     costs.push_back(cost);
     alive.push_back(ok);
   }
-  // Min-max normalisation of each critic over the surviving candidates.
-  double lo[4], hi[4];
-  std::fill(lo, lo + 4, kInf);
-  std::fill(hi, hi + 4, -kInf);
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    if (!alive[k]) continue;
-    for (int c = 0; c < 4; ++c) {
-      lo[c] = std::min(lo[c], costs[k][static_cast<std::size_t>(c)]);
-      hi[c] = std::max(hi[c], costs[k][static_cast<std::size_t>(c)]);
+  // Each critic normalised over the surviving candidates, then weighted.
+  const double spans[4] = {config_.spans.heading_rad, config_.spans.velocity_mps, config_.spans.path_m,
+                           config_.spans.clearance_m};
+  result.totals.assign(samples.size(), 0.0);
+  std::vector<double> column(samples.size());
+  for (int c = 0; c < 4; ++c) {
+    for (std::size_t k = 0; k < samples.size(); ++k) column[k] = costs[k][static_cast<std::size_t>(c)];
+    const std::vector<double> normalised = NormaliseCosts(column, alive, spans[c]);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      result.totals[k] = alive[k] ? result.totals[k] + weights[c] * normalised[k] : kInf;
     }
   }
   double best = kInf;
   for (std::size_t k = 0; k < samples.size(); ++k) {
-    double total = kInf;
-    if (alive[k]) {
-      total = 0.0;
-      for (int c = 0; c < 4; ++c) {
-        const double span = hi[c] - lo[c];
-        const double normalised = span > 0.0 ? (costs[k][static_cast<std::size_t>(c)] - lo[c]) / span : 0.0;
-        total += weights[c] * normalised;
-      }
-    }
-    result.totals.push_back(total);
-    if (total < best) {
-      best = total;
+    if (result.totals[k] < best) {
+      best = result.totals[k];
       result.chosen = static_cast<int>(k);
     }
   }

@@ -2,13 +2,14 @@
 /// The Dynamic Window Approach with the paper's improved evaluation (its equation 5):
 ///   G(v, w) = a heading + b velocity + s path + d clearance,   a, b, s, d = 0.3, 0.2, 0.3, 0.2,
 /// as costs (lower is better), each critic's cost normalised to [0, 1] over the candidates that
-/// survive (min-max), so the weights mean what they say. The traditional three-term DWA is the
+/// survive (min-max, with a floor on the span: NormaliseCosts), so the weights mean what they say. The traditional three-term DWA is the
 /// same with the path weight 0 (DwaWeights::Traditional()). Every sample of the window is
 /// rolled out; a sample that could not stop before the obstacle its rollout meets (Vd) or that
 /// a critic vetoes is dropped and counted. When every sample is dropped the robot brakes along
 /// its current arc, never accelerating. Deterministic: ties go to the first sample (lowest v,
 /// then lowest w). Cost: samples x horizon / step clearance queries.
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,12 +33,29 @@ struct DwaWeights {
   static DwaWeights Traditional() { return DwaWeights{0.3 / 0.7, 0.2 / 0.7, 0.0, 0.2 / 0.7}; }
 };
 
+/// The smallest span each critic's costs are normalised over (see NormaliseCosts): a spread
+/// below it is noise, not preference. Without it, a window spanning 7 mm of clearance weighs
+/// those 7 mm like the whole speed range, and a robot at rest prefers to stay at rest.
+struct CriticSpans {
+  double heading_rad = 0.1;
+  double velocity_mps = 0.1;
+  double path_m = 0.1;
+  double clearance_m = 0.1;
+};
+
 struct DwaConfig {
   RobotLimits limits;
   DynamicWindowConfig window;
   RolloutConfig rollout;
   DwaWeights weights;
+  CriticSpans spans;
 };
+
+/// One critic's costs normalised over the candidates still alive: (c - lo) / max(hi - lo,
+/// min_span), lo and hi their smallest and largest costs, so the best is 0 and the worst 1
+/// (less when the spread is below min_span). Dead candidates get +inf.
+std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::vector<bool>& alive,
+                                   double min_span);
 
 struct DwaResult {
   Twist2 command;                   ///< what to send to the wheels
@@ -48,6 +66,8 @@ struct DwaResult {
   bool stoppable = true;
   std::vector<Rollout> candidates;
   std::vector<double> totals;       ///< weighted normalised cost per candidate (inf: dropped)
+  /// Raw cost per candidate and critic (heading, velocity, path, clearance; 0 where dropped).
+  std::vector<std::array<double, 4>> costs;
   /// Candidates dropped per reason: "wheels" (WheelFeasible; such candidates have no poses),
   /// "admissible" (Vd) or a critic's name.
   std::vector<std::pair<std::string, int>> dropped;

@@ -30,6 +30,36 @@ RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfi
     }
   }
   fine_field_ = map::DistanceField(fine_known_);
+  fine_lookup_ = LookupOf(fine_known_, fine_field_);
+}
+
+RollingWindow::Lookup RollingWindow::LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field) {
+  return Lookup{grid.origin_m(), grid.resolution_m(), 1.0 / grid.resolution_m(), grid.width(),
+                grid.height(), field.distances_m().data()};
+}
+
+double RollingWindow::Lookup::At(const Vec2& p_m, double outside) const {
+  const double fi = std::floor((p_m.x() - origin_m.x()) * inverse_resolution);
+  const double fj = std::floor((p_m.y() - origin_m.y()) * inverse_resolution);
+  if (!(fi >= 0.0 && fj >= 0.0 && fi < width && fj < height)) return outside;
+  const int i = static_cast<int>(fi), j = static_cast<int>(fj);
+  const Vec2 centre = origin_m + resolution_m * Vec2(i + 0.5, j + 0.5);
+  return std::max(0.0, distances_m[static_cast<std::size_t>(j) * width + i] - (p_m - centre).norm());
+}
+
+const map::OccupancyGrid& RollingWindow::grid() const {
+  if (!grid_stale_) return grid_;
+  grid_stale_ = false;
+  if (cells_ == 0) return grid_;
+  const double res = fine_known_.resolution_m();
+  grid_ = map::OccupancyGrid(cells_, cells_, res, fine_known_.origin_m() + res * Vec2(double(i0_), double(j0_)));
+  for (int j = 0; j < cells_; ++j) {
+    for (int i = 0; i < cells_; ++i) {
+      if (fine_known_.IsBlocked(Cell{i0_ + i, j0_ + j})) grid_.SetBlocked(Cell{i, j}, true);
+    }
+  }
+  for (const Vec2& p : sensed_points_m_) grid_.SetBlocked(*grid_.CellContaining(p), true);
+  return grid_;
 }
 
 void RollingWindow::Update(const ScanView& scan) {
@@ -39,13 +69,20 @@ void RollingWindow::Update(const ScanView& scan) {
   // The window's cells are the fine cells of the known map (so it does not shimmer as the
   // robot moves): (i0 + i, j0 + j) of fine_known_ is (i, j) of the window.
   const Vec2& origin = fine_known_.origin_m();
-  const int i0 = static_cast<int>(std::floor((scan.pose.p_m.x() - origin.x()) / res - 0.5 * cells));
-  const int j0 = static_cast<int>(std::floor((scan.pose.p_m.y() - origin.y()) / res - 0.5 * cells));
-  grid_ = map::OccupancyGrid(cells, cells, res, origin + res * Vec2(double(i0), double(j0)));
-  for (int j = 0; j < cells; ++j) {
-    for (int i = 0; i < cells; ++i) {
-      if (fine_known_.IsBlocked(Cell{i0 + i, j0 + j})) grid_.SetBlocked(Cell{i, j}, true);
-    }
+  i0_ = static_cast<int>(std::floor((scan.pose.p_m.x() - origin.x()) / res - 0.5 * cells));
+  j0_ = static_cast<int>(std::floor((scan.pose.p_m.y() - origin.y()) / res - 0.5 * cells));
+  cells_ = cells;
+  grid_stale_ = true;
+  // Beam directions: the sensor-frame unit vectors are cached while the angles stay the same.
+  if (cached_angles_rad_ != *scan.angles_rad) {
+    cached_angles_rad_ = *scan.angles_rad;
+    beam_unit_.clear();
+    for (double a : cached_angles_rad_) beam_unit_.emplace_back(std::cos(a), std::sin(a));
+  }
+  const double cy = std::cos(scan.pose.yaw_rad), sy = std::sin(scan.pose.yaw_rad);
+  directions_.resize(beam_unit_.size());
+  for (std::size_t b = 0; b < beam_unit_.size(); ++b) {
+    directions_[b] = Vec2(cy * beam_unit_[b].x() - sy * beam_unit_[b].y(), sy * beam_unit_[b].x() + cy * beam_unit_[b].y());
   }
   // Hits: a point just beyond each return, inside the obstacle that reflected it.
   unknown_cells_.clear();
@@ -54,14 +91,16 @@ void RollingWindow::Update(const ScanView& scan) {
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
     const double range = (*scan.ranges_m)[b];
     if (!(range < scan.max_range_m)) continue;
-    const double angle = scan.pose.yaw_rad + (*scan.angles_rad)[b];
-    const Vec2 hit = scan.pose.p_m + (range + 0.25 * res) * Vec2(std::cos(angle), std::sin(angle));
+    const Vec2 end = scan.pose.p_m + range * directions_[b];
+    // Explained by the known map: the return lies on (or within the tolerance of) a known
+    // obstacle. A beam grazing a wall at a shallow angle returns just off its face.
+    if (fine_lookup_.At(end, 0.0) <= config_.known_tolerance_m) continue;
+    const Vec2 hit = end + 0.25 * res * directions_[b];  // inside the obstacle that reflected it
     const auto fine = fine_known_.CellContaining(hit);
-    if (!fine || fine_known_.IsBlocked(*fine)) continue;  // explained by the known map
+    if (!fine || fine_known_.IsBlocked(*fine)) continue;
     unknown_cells_.push_back(*known_.CellContaining(hit));
-    const Cell in_window{fine->i - i0, fine->j - j0};
-    if (!grid_.InBounds(in_window)) continue;  // beyond the window: not part of it
-    grid_.SetBlocked(in_window, true);
+    const Cell in_window{fine->i - i0_, fine->j - j0_};
+    if (in_window.i < 0 || in_window.j < 0 || in_window.i >= cells || in_window.j >= cells) continue;
     sensed.push_back(*fine);
   }
   std::sort(unknown_cells_.begin(), unknown_cells_.end());
@@ -83,19 +122,13 @@ void RollingWindow::Update(const ScanView& scan) {
   sensed_ = map::OccupancyGrid(hi_i - lo_i + 1, hi_j - lo_j + 1, res,
                                origin + res * Vec2(double(lo_i), double(lo_j)));
   for (const Cell& c : sensed) sensed_.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
-  sensed_field_ = map::DistanceField(sensed_, map::DistanceFieldOptions{false});
-}
-
-double RollingWindow::FieldAt(const map::OccupancyGrid& grid, const map::DistanceField& field,
-                              const Vec2& p_m, double outside) {
-  const auto cell = grid.CellContaining(p_m);
-  if (!cell) return outside;
-  return std::max(0.0, field.distances_m()[grid.Index(*cell)] - (p_m - grid.CellCenter(*cell)).norm());
+  sensed_field_.Compute(sensed_, map::DistanceFieldOptions{false});
+  sensed_lookup_ = LookupOf(sensed_, sensed_field_);
 }
 
 double RollingWindow::Clearance(const Vec2& p_m) const {
-  double d = std::min(config_.reach_m, FieldAt(fine_known_, fine_field_, p_m, 0.0));
-  if (has_sensed_) d = std::min(d, FieldAt(sensed_, sensed_field_, p_m, config_.reach_m));
+  double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0));
+  if (has_sensed_) d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m));
   return d;
 }
 

@@ -29,6 +29,10 @@ struct RollingWindowConfig {
   /// coarser subdivisions when the whole map at that size would exceed kMaxFineCells.
   double resolution_m = 0.05;
   double reach_m = 1.0;        ///< clearances are capped here, > 0
+  /// A return closer than this to a known obstacle is the known obstacle, m, >= 0 (measured
+  /// with the field's lower bound, so up to half a window-cell diagonal more). Callers with a
+  /// noisy lidar pass about three standard deviations.
+  double known_tolerance_m = 0.02;
 };
 
 /// Cap on the cells of the known map's fine field (16 Mi: 128 MiB of distances).
@@ -55,8 +59,9 @@ class RollingWindow {
   /// The window's cell size, m (see RollingWindowConfig::resolution_m).
   double resolution_m() const { return fine_known_.resolution_m(); }
   /// The fused window (known map and the latest hits; world frame, origin at its lower-left
-  /// corner), for drawing and tests. Empty before the first Update().
-  const map::OccupancyGrid& grid() const { return grid_; }
+  /// corner), for drawing and tests; built on first use after each Update() (the clearance
+  /// does not need it). Empty before the first Update().
+  const map::OccupancyGrid& grid() const;
   /// min(distance from p to the nearest obstacle, reach_m), m: the known map everywhere (its
   /// outside is blocked, so 0 there), the latest scan's hits inside the window. Exact at the
   /// window's cell centres, a lower bound elsewhere (the offset from the centre is subtracted).
@@ -67,21 +72,37 @@ class RollingWindow {
   /// Window cells (fine lattice, world frame centres) hit by the latest scan where the known map
   /// is free: what the scan added to the known map.
   const std::vector<Vec2>& sensed_points_m() const { return sensed_points_m_; }
+  /// The latest scan's beam directions, world frame, unit length (one per beam).
+  const std::vector<Vec2>& beam_directions() const { return directions_; }
 
  private:
-  /// Lower bound of the distance from p to the blocked cells of `grid` whose field is `field`;
-  /// `outside` when p lies outside the grid.
-  static double FieldAt(const map::OccupancyGrid& grid, const map::DistanceField& field,
-                        const Vec2& p_m, double outside);
+  /// A field for fast lookups: the lower bound of the distance from p to the blocked cells,
+  /// `outside` off the grid. (Cell lookups multiply by 1 / resolution; a point on a cell edge
+  /// may land in either neighbour, and the bound holds for both.)
+  struct Lookup {
+    Vec2 origin_m = Vec2::Zero();
+    double resolution_m = 1.0, inverse_resolution = 1.0;
+    int width = 0, height = 0;
+    const double* distances_m = nullptr;
+    double At(const Vec2& p_m, double outside) const;
+  };
+  static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);
 
   RollingWindowConfig config_;
   map::OccupancyGrid known_;
   map::OccupancyGrid fine_known_;  ///< the known map subdivided to the window's cells
   map::DistanceField fine_field_;  ///< its field, outside blocked
-  map::OccupancyGrid grid_;        ///< the fused window
+  Lookup fine_lookup_;
+  int i0_ = 0, j0_ = 0, cells_ = 0;  ///< the window: cells [i0, i0 + cells) of fine_known_
+  mutable map::OccupancyGrid grid_;  ///< the fused window, built by grid()
+  mutable bool grid_stale_ = true;
   map::OccupancyGrid sensed_;      ///< the sensed-only cells over their grown bounding box
   map::DistanceField sensed_field_;
+  Lookup sensed_lookup_;
   bool has_sensed_ = false;
+  std::vector<double> cached_angles_rad_;  ///< the beam angles directions_ was made for ...
+  std::vector<Vec2> beam_unit_;            ///< ... and their unit vectors, sensor frame
+  std::vector<Vec2> directions_;
   std::vector<Cell> unknown_cells_;
   std::vector<Vec2> sensed_points_m_;
 };

@@ -19,6 +19,9 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   const double c0 = std::cos(start.yaw_rad), s0 = std::sin(start.yaw_rad);
   const double cd = std::cos(w * config.step_s), sd = std::sin(w * config.step_s);
   const bool straight = std::abs(w) < 1e-9;
+  // Turning on the spot: the footprint (a disc) stays where it is, one query serves all steps.
+  const bool still = v == 0.0;
+  const double still_clearance = still ? clearance(start.p_m) : 0.0;
   double c = c0, s = s0;
   for (int k = 1; k <= steps; ++k) {
     const double t = k * config.step_s;
@@ -32,7 +35,7 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
     } else {  // the exact arc of radius v / w
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
-    const double surface = clearance(pose.p_m) - config.radius_m;
+    const double surface = (still ? still_clearance : clearance(pose.p_m)) - config.radius_m;
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
     rollout.poses.push_back(pose);
     if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way

@@ -5,14 +5,18 @@
 /// step (replan on the known map plus the sensed unknown cells when the window shows the path
 /// blocked ahead) -> DWA picks (v, w) -> wheel targets -> motors ramp at every physics step ->
 /// Bullet -> contact monitor. All on sim time; the same scenario and seed give the same run.
-/// This is the first version of the runner (issue "Fusion navigation"): its success rate on
-/// the scenario families has not been measured yet.
+/// The planning side is control::FusionPlanner; this loop owns the clocks, the world and the
+/// metrics. The paper's unknown obstacles go on the first path of the `improved` planner
+/// whatever planner the scenario names, so that variants of one scenario and seed face the
+/// same world.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "control/fusion_planner.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/world.hpp"
 
 namespace navbed::episode {
 
@@ -22,24 +26,58 @@ struct TraceRow {
       cmd_v_mps, cmd_w_radps, clearance_m;
 };
 
+/// One logged event: the fusion planner's decisions ("plan", "replan", "key_point",
+/// "recovery", "stuck", "no_path") and the episode's own ("collision", "arrived", ...).
+struct EpisodeEvent {
+  double t_s = 0.0;
+  std::string kind;
+  std::string detail;
+};
+
+/// Surface clearance below which the robot counts as "in danger" (time_in_danger_s), m.
+inline constexpr double kDangerDistanceM = 0.1;
+
 struct EpisodeResult {
   std::string scenario;
   std::uint64_t seed = 0;
   std::string outcome;          ///< arrived | collision | timeout | stuck | no_path
   int collisions = 0;
+  std::vector<sim::CollisionEvent> collision_events;
   double time_s = 0.0;
   double path_length_m = 0.0;   ///< travelled, ground truth
-  double min_clearance_m = 0.0;
+  /// Shortest collision-free path on the true map (the known map plus the unknown obstacles;
+  /// moving bodies left out): any-angle (Theta*) on that map inflated by the robot's radius, m.
+  /// 0 when none exists.
+  double shortest_path_m = 0.0;
+  /// shortest_path_m / path_length_m of an arrived episode (1: the shortest path), else 0.
+  double path_efficiency = 0.0;
+  double min_clearance_m = 0.0;   ///< robot surface to the nearest obstacle, every physics step
+  double p5_clearance_m = 0.0;    ///< 5th percentile of it over the control cycles
+  double time_in_danger_s = 0.0;  ///< time with clearance below kDangerDistanceM
+  double total_turning_rad = 0.0; ///< integral of |w| dt, ground truth
+  /// Mean |dw/dt| and the integrals of squared jerk (d^3 x / dt^3 linear, d^2 w / dt^2
+  /// angular), from the twist sampled at every control cycle.
+  double mean_abs_angular_accel_radps2 = 0.0;
+  double linear_jerk_sq_integral = 0.0;   ///< m^2 / s^5
+  double angular_jerk_sq_integral = 0.0;  ///< rad^2 / s^5
   int replans = 0;
+  int recoveries = 0;
   int non_stoppable_cycles = 0;
+  /// Wall time of one control cycle: the rolling-window update and fusion step of the scans
+  /// since the last cycle plus the DWA, ms.
   double control_ms_mean = 0.0;
   double control_ms_p99 = 0.0;
   double wall_s = 0.0;
   double real_time_factor = 0.0;
   std::vector<Cell> unknown_cells;  ///< where the unknown obstacles were placed
+  std::vector<EpisodeEvent> events;
   std::uint64_t run_hash = 0;       ///< FNV-1a over the trajectory's bits
   std::vector<TraceRow> trace;
 };
+
+/// The fusion planner's settings for a scenario: its robot, DWA weights (`local:
+/// dwa_traditional` drops the path term and rescales the rest), wheels and rolling window.
+control::FusionConfig FusionConfigFor(const scenario::Scenario& scenario);
 
 /// Runs the episode of `loaded` with `seed`. Deterministic apart from the wall-time fields.
 EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed);

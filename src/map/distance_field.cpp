@@ -74,30 +74,36 @@ class LineTransform {
 
 }  // namespace
 
-DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options)
-    : width_(grid.width()), height_(grid.height()) {
+DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options) {
+  Compute(grid, options);
+}
+
+void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions options) {
+  width_ = grid.width();
+  height_ = grid.height();
   const std::size_t cells = grid.cell_count();
-  std::vector<double> column_pass(cells);
+  std::vector<double>& column_pass = scratch_;
+  column_pass.resize(cells);
   for (std::size_t index = 0; index < cells; ++index) {
     column_pass[index] = grid.cells()[index] ? 0.0 : kInf;
   }
   LineTransform transform(std::max(width_, height_));
-  std::vector<double> squared(cells);
-  // Along each column (j varies, stride = width), then along each row.
+  std::vector<double>& squared = distances_m_;
+  squared.resize(cells);
+  // Along each column (j varies, stride = width), then along each row (back into scratch, then
+  // into the distances).
   for (int i = 0; i < width_; ++i) {
     transform.Run(column_pass.data() + i, width_, height_, options.outside_is_blocked,
                   squared.data() + i, width_);
   }
-  column_pass.swap(squared);
   for (int j = 0; j < height_; ++j) {
     const std::size_t row = static_cast<std::size_t>(j) * width_;
-    transform.Run(column_pass.data() + row, 1, width_, options.outside_is_blocked,
-                  squared.data() + row, 1);
+    transform.Run(squared.data() + row, 1, width_, options.outside_is_blocked,
+                  column_pass.data() + row, 1);
   }
-  // squared is in half cells squared: distance = res * sqrt(squared) / 2.
+  // In half cells squared: distance = res * sqrt(squared) / 2.
   const double scale = 0.5 * grid.resolution_m();
-  for (double& value : squared) value = scale * std::sqrt(value);
-  distances_m_ = std::move(squared);
+  for (std::size_t index = 0; index < cells; ++index) squared[index] = scale * std::sqrt(column_pass[index]);
 }
 
 double DistanceField::Distance(Cell c) const {

@@ -29,6 +29,9 @@ class DistanceField {
   DistanceField() = default;
   /// Computes the field of `grid` in O(cells).
   explicit DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options = {});
+  /// Recomputes the field for `grid`, reusing this field's memory (for callers that compute
+  /// one every control cycle: no allocation once the buffers are large enough).
+  void Compute(const OccupancyGrid& grid, DistanceFieldOptions options = {});
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -41,6 +44,7 @@ class DistanceField {
   int width_ = 0;
   int height_ = 0;
   std::vector<double> distances_m_;
+  std::vector<double> scratch_;  ///< the first pass's output
 };
 
 /// Exact distance from world point p to the nearest blocked cell (or the outside, which is

@@ -150,13 +150,15 @@ struct DwaWeights {
 struct PlannerConfig {
   /// Global planner by name (DESIGN.md "Planner names"); none gives pure DWA to the goal.
   std::string global = "improved";
+  /// dwa: the paper's four-term evaluation; dwa_traditional: heading, velocity and clearance only
+  /// (the path weight dropped, the other three rescaled to sum 1), for the paper's comparison.
   std::string local = "dwa";
   DwaWeights dwa;
 
   template <typename V>
   void Visit(V& v) {
     v("global", global, ChoiceRule{"bfs", "dijkstra", "astar", "improved", "theta", "jps", "none"});
-    v("local", local, ChoiceRule{"dwa"});
+    v("local", local, ChoiceRule{"dwa", "dwa_traditional"});
     v("dwa", dwa);
   }
 };

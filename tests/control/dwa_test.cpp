@@ -114,6 +114,23 @@ TEST(Critics, ValuesOnHandBuiltRollouts) {
   EXPECT_FALSE(ClearanceCritic().Score(facing_away, context).has_value());
 }
 
+// Normalisation on hand-built costs: min-max over the live candidates, the dead ones ignored
+// and +inf; a spread below the floor is scaled by the floor instead.
+TEST(NormaliseCosts, MinMaxOverTheLiveCandidatesWithAFloor) {
+  const std::vector<double> costs{3.0, 1.0, 100.0, 2.0};
+  const std::vector<bool> alive{true, true, false, true};
+  const std::vector<double> wide = NormaliseCosts(costs, alive, 0.0);
+  EXPECT_DOUBLE_EQ(wide[0], 1.0);
+  EXPECT_DOUBLE_EQ(wide[1], 0.0);
+  EXPECT_TRUE(std::isinf(wide[2]));
+  EXPECT_DOUBLE_EQ(wide[3], 0.5);
+  const std::vector<double> floored = NormaliseCosts(costs, alive, 4.0);
+  EXPECT_DOUBLE_EQ(floored[0], 0.5);
+  EXPECT_DOUBLE_EQ(floored[3], 0.25);
+  const std::vector<double> flat = NormaliseCosts({2.0, 2.0}, {true, true}, 0.0);
+  EXPECT_DOUBLE_EQ(flat[0], 0.0);  // no spread: every candidate is as good
+}
+
 // Normalisation makes the weights mean what they say: heading alone turns towards a guide
 // point on the left; velocity alone takes the fastest sample; the paper's weights drive
 // towards a guide straight ahead at the window's top speed.

@@ -11,3 +11,7 @@ target_link_libraries(paper_table_bench PRIVATE navbed_planning navbed_options)
 add_executable(world_bench world_bench.cpp)
 target_link_libraries(world_bench PRIVATE navbed_sim navbed_scenario navbed_options)
 target_compile_definitions(world_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(episode_bench episode_bench.cpp)
+target_link_libraries(episode_bench PRIVATE navbed_episode navbed_options)
+target_compile_definitions(episode_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
