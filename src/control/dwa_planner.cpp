@@ -41,6 +41,10 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
                     {"clearance", 0}};
   std::vector<std::array<double, 4>>& costs = result.costs;
   std::vector<bool> alive;
+  const double cos_yaw = std::cos(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
+  std::vector<double> step_w(static_cast<std::size_t>(config_.window.angular_samples),
+                             std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::pair<double, double>> step_trig(step_w.size());
   for (const Twist2& sample : samples) {
     std::array<double, 4> cost{};
     if (!WheelFeasible(sample, current, config_.limits, config_.window.period_s)) {
@@ -52,7 +56,14 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
       alive.push_back(false);
       continue;
     }
-    result.candidates.push_back(Simulate(pose, sample, config_.rollout, clearance));
+    // The samples repeat the same angular speeds on every linear row: one sincos per column.
+    const std::size_t column = static_cast<std::size_t>(&sample - samples.data()) % step_trig.size();
+    if (!(step_w[column] == sample.w_radps)) {
+      step_w[column] = sample.w_radps;
+      step_trig[column] = {std::cos(sample.w_radps * config_.rollout.step_s), std::sin(sample.w_radps * config_.rollout.step_s)};
+    }
+    const RolloutTrig trig{cos_yaw, sin_yaw, step_trig[column].first, step_trig[column].second};
+    result.candidates.push_back(Simulate(pose, sample, config_.rollout, clearance, trig));
     const Rollout& rollout = result.candidates.back();
     bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits, config_.window.period_s);
     if (!ok) ++result.dropped[1].second;

@@ -38,15 +38,6 @@ RollingWindow::Lookup RollingWindow::LookupOf(const map::OccupancyGrid& grid, co
                 grid.height(), field.distances_m().data()};
 }
 
-double RollingWindow::Lookup::At(const Vec2& p_m, double outside) const {
-  const double fi = std::floor((p_m.x() - origin_m.x()) * inverse_resolution);
-  const double fj = std::floor((p_m.y() - origin_m.y()) * inverse_resolution);
-  if (!(fi >= 0.0 && fj >= 0.0 && fi < width && fj < height)) return outside;
-  const int i = static_cast<int>(fi), j = static_cast<int>(fj);
-  const Vec2 centre = origin_m + resolution_m * Vec2(i + 0.5, j + 0.5);
-  return std::max(0.0, distances_m[static_cast<std::size_t>(j) * width + i] - (p_m - centre).norm());
-}
-
 const map::OccupancyGrid& RollingWindow::grid() const {
   if (!grid_stale_) return grid_;
   grid_stale_ = false;
@@ -124,12 +115,6 @@ void RollingWindow::Update(const ScanView& scan) {
   for (const Cell& c : sensed) sensed_.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
   sensed_field_.Compute(sensed_, map::DistanceFieldOptions{false});
   sensed_lookup_ = LookupOf(sensed_, sensed_field_);
-}
-
-double RollingWindow::Clearance(const Vec2& p_m) const {
-  double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0));
-  if (has_sensed_) d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m));
-  return d;
 }
 
 }  // namespace navbed::control

@@ -14,6 +14,8 @@
 /// DWA), which equals the field of the fused window up to that cap. Pure; SI units;
 /// deterministic.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -65,7 +67,11 @@ class RollingWindow {
   /// min(distance from p to the nearest obstacle, reach_m), m: the known map everywhere (its
   /// outside is blocked, so 0 there), the latest scan's hits inside the window. Exact at the
   /// window's cell centres, a lower bound elsewhere (the offset from the centre is subtracted).
-  double Clearance(const Vec2& p_m) const;
+  double Clearance(const Vec2& p_m) const {  // inline: the DWA's innermost call
+    double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0));
+    if (has_sensed_) d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m));
+    return d;
+  }
   /// Cells of the known map (its own indexing) hit by the latest scan while free on the known
   /// map: the unknown obstacles, sorted and without duplicates.
   const std::vector<Cell>& unknown_cells() const { return unknown_cells_; }
@@ -84,7 +90,16 @@ class RollingWindow {
     double resolution_m = 1.0, inverse_resolution = 1.0;
     int width = 0, height = 0;
     const double* distances_m = nullptr;
-    double At(const Vec2& p_m, double outside) const;
+    double At(const Vec2& p_m, double outside) const {
+      const double x = (p_m.x() - origin_m.x()) * inverse_resolution;
+      const double y = (p_m.y() - origin_m.y()) * inverse_resolution;
+      // Written so that NaN lands outside; inside, truncation is the floor.
+      if (!(x >= 0.0 && y >= 0.0 && x < width && y < height)) return outside;
+      const int i = static_cast<int>(x), j = static_cast<int>(y);
+      const double dx = x - (i + 0.5), dy = y - (j + 0.5);
+      return std::max(0.0, distances_m[static_cast<std::size_t>(j) * width + i] -
+                               resolution_m * std::sqrt(dx * dx + dy * dy));
+    }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);
 

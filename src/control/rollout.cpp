@@ -8,6 +8,13 @@ namespace navbed::control {
 
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
                  const ClearanceFunction& clearance) {
+  return Simulate(start, command, config, clearance,
+                  RolloutTrig{std::cos(start.yaw_rad), std::sin(start.yaw_rad),
+                              std::cos(command.w_radps * config.step_s), std::sin(command.w_radps * config.step_s)});
+}
+
+Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
+                 const ClearanceFunction& clearance, const RolloutTrig& trig) {
   NAVBED_CHECK(config.horizon_s > 0.0 && config.step_s > 0.0, config.horizon_s, config.step_s);
   Rollout rollout;
   rollout.command = command;
@@ -16,13 +23,14 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   const double v = command.v_mps, w = command.w_radps;
   // The heading's cosine and sine advance by a rotation of w * step each step (one sincos per
   // rollout instead of one per step); the position is the exact arc (or line) from the start.
-  const double c0 = std::cos(start.yaw_rad), s0 = std::sin(start.yaw_rad);
-  const double cd = std::cos(w * config.step_s), sd = std::sin(w * config.step_s);
+  const double c0 = trig.cos_yaw, s0 = trig.sin_yaw;
+  const double cd = trig.cos_step, sd = trig.sin_step;
   const bool straight = std::abs(w) < 1e-9;
   // Turning on the spot: the footprint (a disc) stays where it is, one query serves all steps.
   const bool still = v == 0.0;
   const double still_clearance = still ? clearance(start.p_m) : 0.0;
   double c = c0, s = s0;
+  double skip_until_m = -1.0;
   for (int k = 1; k <= steps; ++k) {
     const double t = k * config.step_s;
     const double c_next = c * cd - s * sd;
@@ -35,7 +43,13 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
     } else {  // the exact arc of radius v / w
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
+    const double travelled = std::abs(v) * t;
+    if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
+      rollout.poses.push_back(pose);
+      continue;
+    }
     const double surface = (still ? still_clearance : clearance(pose.p_m)) - config.radius_m;
+    if (surface > config.saturation_m) skip_until_m = travelled + (surface - config.saturation_m);
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
     rollout.poses.push_back(pose);
     if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way

@@ -18,6 +18,12 @@ struct RolloutConfig {
   double horizon_s = 2.0;  ///< >= the braking time at top speed (checked by callers), > 0
   double step_s = 0.05;    ///< integration and footprint-check step, > 0
   double radius_m = 0.2;   ///< the footprint's radius
+  /// Footprint clearances of at least this are all alike to the caller (its critic saturates
+  /// there), m. The clearance is a distance, so it falls by at most the distance travelled:
+  /// after a query that reads `saturation_m + e`, the next `e` metres of arc need no query.
+  /// Only min(min_clearance_m, saturation_m) is then exact; distance_to_collision_m always is.
+  /// Infinity (the default) queries every step.
+  double saturation_m = std::numeric_limits<double>::infinity();
 };
 
 struct Rollout {
@@ -34,5 +40,16 @@ struct Rollout {
 /// Simulates `command` from `start` (exact arcs, not Euler steps).
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
                  const ClearanceFunction& clearance);
+
+/// The trigonometry Simulate needs: cos and sin of the start heading and of the turn per step
+/// (w * step_s). A caller rolling out many commands from one pose computes them once.
+struct RolloutTrig {
+  double cos_yaw = 1.0, sin_yaw = 0.0;
+  double cos_step = 1.0, sin_step = 0.0;
+};
+/// As above with precomputed trigonometry (`trig` must match start.yaw_rad and command.w_radps
+/// * config.step_s).
+Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
+                 const ClearanceFunction& clearance, const RolloutTrig& trig);
 
 }  // namespace navbed::control

@@ -69,6 +69,10 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   }
   config.clearance_horizon_m =
       std::max(0.0, config.smoothing.safety_distance_m - dwa.rollout.radius_m);
+  // Nothing reads clearances beyond the critic's horizon from the footprint: the window's cap
+  // (and so the size of the sensed cells' field) need not reach farther.
+  config.window.reach_m = config.clearance_horizon_m + dwa.rollout.radius_m + 0.05;
+  dwa.rollout.saturation_m = config.clearance_horizon_m;
   config.window.known_tolerance_m = std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
   return config;
 }

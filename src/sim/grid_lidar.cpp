@@ -60,7 +60,8 @@ double RayCircle(const Vec2& origin, const Vec2& direction, const CircleShape& c
 }
 
 double RayBox(const Vec2& origin, const Vec2& direction, const BoxShape& box) {
-  const double cos_yaw = std::cos(box.yaw_rad), sin_yaw = std::sin(box.yaw_rad);
+  const bool aligned = box.yaw_rad == 0.0;  // most boxes: no trigonometry per ray
+  const double cos_yaw = aligned ? 1.0 : std::cos(box.yaw_rad), sin_yaw = aligned ? 0.0 : std::sin(box.yaw_rad);
   const Vec2 offset = origin - box.centre_m;
   // Into the box's frame.
   const Vec2 o(cos_yaw * offset.x() + sin_yaw * offset.y(), -sin_yaw * offset.x() + cos_yaw * offset.y());

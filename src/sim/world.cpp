@@ -47,8 +47,17 @@ struct World::Impl {
   std::int64_t steps = 0;
   WheelMotors motors;
 
-  // Bullet, in construction order (destroyed in reverse).
-  btDefaultCollisionConfiguration collision_configuration;
+  // Bullet, in construction order (destroyed in reverse). The default pools hold 4096
+  // manifolds and 4096 algorithms (several MiB written at construction, most of an episode's
+  // set-up time on a small map); a world has a robot, one mesh and a few dozen bodies, and a
+  // pool that runs out falls back to the heap.
+  static btDefaultCollisionConstructionInfo PoolSizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 256;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+    return info;
+  }
+  btDefaultCollisionConfiguration collision_configuration{PoolSizes()};
   btCollisionDispatcher dispatcher{&collision_configuration};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "core/rng.hpp"
 
 namespace navbed::control {
 namespace {
@@ -83,6 +84,37 @@ TEST(Admissible, AngularBrakingLengthensTheStopOnArcs) {
       EXPECT_FALSE(Admissible(Twist2{v, w}, travel * 0.999, limits)) << v << " " << w;
     }
   }
+}
+
+// Skipping queries where the clearance guarantees saturation changes nothing a caller reads:
+// against the true distance to random point obstacles (a 1-Lipschitz field), every command
+// gives the same distance to collision and the same clearance capped at the saturation as
+// querying every step, with fewer queries.
+TEST(Simulate, SaturationSkipsOnlyQueriesThatCannotMatter) {
+  Rng rng(7);
+  int full_queries = 0, skipping_queries = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Vec2> points;
+    for (int k = 0; k < 5; ++k) points.emplace_back(rng.Uniform(-2.0, 2.0), rng.Uniform(-2.0, 2.0));
+    int* counter = &full_queries;
+    const ClearanceFunction field = [&](const Vec2& p) {
+      ++*counter;
+      double d = std::numeric_limits<double>::infinity();
+      for (const Vec2& q : points) d = std::min(d, (p - q).norm());
+      return d;
+    };
+    const Pose2 start{Vec2::Zero(), rng.Uniform(-kPi, kPi)};
+    const Twist2 command{rng.Uniform(0.0, 1.0), rng.Uniform(-2.0, 2.0)};
+    RolloutConfig config{1.5, 0.05, 0.2};
+    const Rollout full = Simulate(start, command, config, field);
+    config.saturation_m = 0.1;
+    counter = &skipping_queries;
+    const Rollout skipping = Simulate(start, command, config, field);
+    EXPECT_EQ(skipping.poses.size(), full.poses.size()) << trial;
+    EXPECT_EQ(skipping.distance_to_collision_m, full.distance_to_collision_m) << trial;
+    EXPECT_EQ(std::min(skipping.min_clearance_m, 0.1), std::min(full.min_clearance_m, 0.1)) << trial;
+  }
+  EXPECT_LT(skipping_queries, full_queries / 2);
 }
 
 // Rollouts follow the exact arc: a quarter turn of radius 1 ends at (1, 1) facing +y.
