@@ -62,18 +62,23 @@ void FusionPlanner::Log(double t_s, std::string kind, std::string detail) {
 
 std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Vec2& from_m,
                                          const Vec2& goal_m, const std::string& planner,
-                                         double robot_radius_m,
+                                         const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m) {
   const auto start = map.CellContaining(from_m);
   const auto goal = map.CellContaining(goal_m);
   if (!start || !goal) return std::nullopt;
-  // Plan on the map inflated by the robot's radius, so every path cell fits the robot.
-  map::OccupancyGrid search = map::Inflate(map, robot_radius_m);
-  search.SetBlocked(*start, false);
-  if (map.IsFree(*goal)) search.SetBlocked(*goal, false);
-  const planning::PlanResult result =
-      planning::MakeGridPlanner(planner)->Plan(search, planning::PlanRequest{*start, *goal, {}});
+  const map::DistanceField field(map);
+  const auto search = planning::MakeGridPlanner(planner);
+  planning::PlanResult result;
+  for (const double radius : inflation_radii_m) {
+    // Plan on the map inflated by the radius, so every path cell fits the robot.
+    map::OccupancyGrid inflated = map::Inflate(map, field, radius);
+    inflated.SetBlocked(*start, false);
+    if (map.IsFree(*goal)) inflated.SetBlocked(*goal, false);
+    result = search->Plan(inflated, planning::PlanRequest{*start, *goal, {}});
+    if (result.status == planning::PlanStatus::kSuccess) break;
+  }
   if (result.status != planning::PlanStatus::kSuccess) return std::nullopt;
   const planning::SmoothPath smooth = planning::SmoothCells(map, result.cells, smoothing);
   GlobalPath path;
@@ -94,15 +99,22 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
   return path;
 }
 
+std::vector<double> FusionPlanner::InflationRadii() const {
+  if (config_.preferred_inflation_m > config_.robot_radius_m) {
+    return {config_.preferred_inflation_m, config_.robot_radius_m};
+  }
+  return {config_.robot_radius_m};
+}
+
 bool FusionPlanner::Plan(const Pose2& pose) {
   if (config_.global_planner == "none") {
     path_m_ = {goal_m_};
     key_points_ = {planning::KeyPoint{goal_m_, 0.0}};
     if (const auto cell = known_.CellContaining(goal_m_)) first_path_cells_ = {*cell};
   } else {
-    std::optional<GlobalPath> path = PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner,
-                                                    config_.robot_radius_m, config_.smoothing,
-                                                    config_.path_spacing_m);
+    std::optional<GlobalPath> path =
+        PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner, InflationRadii(),
+                       config_.smoothing, config_.path_spacing_m);
     if (!path) return false;
     path_m_ = std::move(path->points_m);
     key_points_ = std::move(path->key_points);

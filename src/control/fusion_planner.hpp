@@ -41,18 +41,25 @@ struct GlobalPath {
   std::vector<Cell> cells;                      ///< the map cells the points pass through
 };
 
-/// Plans from `from_m` to `goal_m` with the grid planner `planner` on `map` inflated by
-/// `robot_radius_m` (the start cell is freed: the robot is where it is), smooths the cells on
-/// `map` and samples the result. nullopt when there is no path or an end lies off the map.
+/// Plans from `from_m` to `goal_m` with the grid planner `planner` on `map` inflated by the
+/// first of `inflation_radii_m` that leaves a path (the start cell is freed: the robot is
+/// where it is), smooths the cells on `map` and samples the result. nullopt when no radius
+/// leaves a path or an end lies off the map.
 std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Vec2& from_m,
                                          const Vec2& goal_m, const std::string& planner,
-                                         double robot_radius_m,
+                                         const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m);
 
 struct FusionConfig {
   std::string global_planner = "improved";  ///< a planning::GridPlannerNames() name, or "none"
-  double robot_radius_m = 0.2;               ///< for inflation; the DWA footprint is in `dwa`
+  /// The global planner inflates the map by this (at least the DWA footprint's radius, or the
+  /// planner takes passages the DWA refuses); also how near a sensed cell blocks the path.
+  double robot_radius_m = 0.2;
+  /// Tried first: a path whose cells all keep this clearance (the smoothing's safety distance),
+  /// so that the DWA is not left to thread a gap exactly its own width; robot_radius_m only
+  /// where no such path exists.
+  double preferred_inflation_m = 0.3;
   planning::SmoothingConfig smoothing;       ///< safety_distance_m: radius + kSafetyMarginM
   double path_spacing_m = 0.1;               ///< the followed path's sample spacing, > 0
   double key_point_radius_m = 0.5;           ///< a key point is reached this close, m
@@ -123,6 +130,12 @@ class FusionPlanner {
 
   /// Plans from `pose` on planning_map_; on success replaces the path. Returns success.
   bool Plan(const Pose2& pose);
+  /// The radii PlanGlobalPath tries, preferred first.
+  std::vector<double> InflationRadii() const;
+ public:
+  /// The radii the global planner tries (preferred first), for callers planning alike.
+  std::vector<double> inflation_radii_m() const { return InflationRadii(); }
+ private:
   void Log(double t_s, std::string kind, std::string detail);
   void StartRecovery(const Pose2& pose, double t_s, const std::string& reason);
   bool Oscillating(const Pose2& pose, double t_s) const;

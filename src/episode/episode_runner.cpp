@@ -10,6 +10,7 @@
 #include "episode/world_builder.hpp"
 #include "map/distance_field.hpp"
 #include "planning/planners.hpp"
+#include "scenario/scenario_io.hpp"
 #include "sim/unknown_obstacles.hpp"
 
 namespace navbed::episode {
@@ -43,8 +44,11 @@ double Percentile(std::vector<double> values, double q) {
 control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   control::FusionConfig config;
   config.global_planner = s.planner.global;
-  config.robot_radius_m = s.robot.radius_m;
+  // The global planner inflates by the DWA's footprint, not the bare radius: a passage the
+  // planner takes must be one the DWA accepts.
+  config.robot_radius_m = s.robot.radius_m + kFootprintMarginM;
   config.smoothing.safety_distance_m = s.robot.radius_m + planning::kSafetyMarginM;
+  config.preferred_inflation_m = config.smoothing.safety_distance_m;
   control::DwaConfig& dwa = config.dwa;
   dwa.limits.max_speed_mps = s.robot.max_speed_mps;
   dwa.limits.max_yaw_rate_radps = s.robot.max_yaw_rate_radps;
@@ -77,8 +81,15 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   return config;
 }
 
-EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed) {
+EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uint64_t seed) {
   const auto wall_started = Clock::now();
+  // A random map is drawn for this seed; every other map is the file's.
+  std::optional<scenario::LoadedScenario> drawn;
+  if (scenario_file.scenario.map.random.width > 0 && seed != scenario_file.scenario.seed) {
+    drawn = scenario_file;
+    drawn->grid = scenario::KnownMapForSeed(scenario_file, seed);
+  }
+  const scenario::LoadedScenario& loaded = drawn ? *drawn : scenario_file;
   const scenario::Scenario& s = loaded.scenario;
   EpisodeResult result;
   result.scenario = s.name;
@@ -102,18 +113,19 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t s
   map::OccupancyGrid truth = known;
   for (const Cell& c : s.unknown_obstacles.cells) truth.SetBlocked(c, true);
   result.unknown_cells = s.unknown_obstacles.cells;
-  if (s.unknown_obstacles.random_on_path > 0) {
+  const int unknown_count = scenario::UnknownObstacleCount(s, seed);
+  if (unknown_count > 0) {
     const std::vector<Cell> reference =
         s.planner.global == "improved"
             ? fusion.first_path_cells()
-            : control::PlanGlobalPath(known, start.p_m, goal_m, "improved", config.robot_radius_m,
+            : control::PlanGlobalPath(known, start.p_m, goal_m, "improved", fusion.inflation_radii_m(),
                                       config.smoothing, config.path_spacing_m)
                   .value_or(control::GlobalPath{})
                   .cells;
     Rng placement = Rng::ForStream(seed, "unknown_obstacles");
     const map::OccupancyGrid with_fixed = truth;
     for (const Cell& c : sim::PlaceOnPath(with_fixed, reference,
-                                          sim::UnknownPlacement{s.unknown_obstacles.random_on_path, 2}, placement)) {
+                                          sim::UnknownPlacement{unknown_count, 2}, placement)) {
       world->AddMovingBody(sim::MovingBodySpec{true, 0.5 * known.resolution_m(), 0.5,
                                                sim::StillMotion(known.CellCenter(c)), {}, {}});
       result.unknown_cells.push_back(c);

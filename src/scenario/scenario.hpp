@@ -16,8 +16,26 @@
 namespace navbed::scenario {
 
 /// Where the known map comes from: inline `rows` or a `file`, exactly one of them.
+/// A map drawn from the episode seed (the paper's "randomly changing environment"): each cell
+/// blocked with probability `blocked`, the start's and goal's cells and the fixed unknown
+/// cells forced free, redrawn until a robot of the scenario's radius can get from start to
+/// goal (scenario::KnownMapForSeed).
+struct RandomMapSpec {
+  int width = 0;        ///< cells; 0: no random map
+  int height = 0;       ///< cells
+  double blocked = 0.25;  ///< probability of a blocked cell
+
+  template <typename V>
+  void Visit(V& v) {
+    v("width", width, NumberRule::Between(1, 4096));
+    v("height", height, NumberRule::Between(1, 4096));
+    v("blocked", blocked, NumberRule::Between(0.0, 0.9));
+  }
+};
+
 struct MapSpec {
-  /// Cell size for inline rows and Moving AI maps, m. A ROS map's own .yaml sets its size.
+  /// Cell size for inline rows, Moving AI and random maps, m. A ROS map's own .yaml sets its
+  /// size.
   double resolution_m = 1.0;
   /// Inline rows, '.' free and '#' or '@' blocked, the first line the top row.
   std::string rows;
@@ -25,6 +43,8 @@ struct MapSpec {
   std::string file;
   /// ROS maps: whether unknown pixels count as blocked (safe default) or free.
   bool unknown_is_blocked = true;
+  /// Instead of rows or file: a map drawn from the episode seed.
+  RandomMapSpec random;
 
   template <typename V>
   void Visit(V& v) {
@@ -32,6 +52,7 @@ struct MapSpec {
     v("rows", rows, ChoiceRule{});
     v("file", file, ChoiceRule{});
     v("unknown_is_blocked", unknown_is_blocked);
+    v("random", random);
   }
 };
 
@@ -167,12 +188,16 @@ struct PlannerConfig {
 struct UnknownObstaclesSpec {
   /// That many cells on the first global path, drawn from the episode seed.
   int random_on_path = 0;
+  /// When above random_on_path: the count itself is drawn per seed, uniformly in
+  /// [random_on_path, random_on_path_max] (the paper family's "3 to 8 obstacles").
+  int random_on_path_max = 0;
   /// Fixed cells [i, j], j counted from the bottom; each must be free on the known map.
   std::vector<Cell> cells;
 
   template <typename V>
   void Visit(V& v) {
     v("random_on_path", random_on_path, NumberRule::Between(0, 10000));
+    v("random_on_path_max", random_on_path_max, NumberRule::Between(0, 10000));
     v("cells", cells);
   }
 };
@@ -276,7 +301,9 @@ struct LoadedScenario {
   Scenario scenario;
   std::string path;           ///< the scenario file as given
   std::string map_path;       ///< the resolved map file, empty for inline rows
-  map::OccupancyGrid grid;    ///< the known map (what the global planner sees)
+  /// The known map (what the global planner sees); for a random map, the one drawn for the
+  /// scenario's own seed (KnownMapForSeed gives any other).
+  map::OccupancyGrid grid;
 };
 
 }  // namespace navbed::scenario

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/file_io.hpp"
+#include "core/rng.hpp"
 #include "core/text.hpp"
 #include "map/connectivity.hpp"
 #include "map/distance_field.hpp"
@@ -343,8 +344,46 @@ std::vector<map::TextRow> InlineRows(const Scenario& scenario, const ReadContext
   return rows;
 }
 
+/// One draw of a random map, or nullopt when the robot cannot get from start to goal on it.
+std::optional<map::OccupancyGrid> DrawRandomMap(const Scenario& s, Rng& rng) {
+  const RandomMapSpec& spec = s.map.random;
+  map::OccupancyGrid grid(spec.width, spec.height, s.map.resolution_m);
+  for (int j = 0; j < spec.height; ++j) {
+    for (int i = 0; i < spec.width; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(spec.blocked));
+  }
+  // Free what must be free: the cells a robot at the start or goal overlaps, and the fixed
+  // unknown cells (they become obstacles the map does not show).
+  const double reach = s.robot.radius_m + 0.5 * std::sqrt(2.0) * s.map.resolution_m;
+  for (const Vec2& end : {Vec2(s.start.x_m, s.start.y_m), Vec2(s.goal.x_m, s.goal.y_m)}) {
+    for (std::size_t index = 0; index < grid.cell_count(); ++index) {
+      const Cell cell = grid.CellAt(index);
+      if ((grid.CellCenter(cell) - end).norm() < reach) grid.SetBlocked(cell, false);
+    }
+  }
+  for (const Cell& cell : s.unknown_obstacles.cells) {
+    if (grid.InBounds(cell)) grid.SetBlocked(cell, false);
+  }
+  const auto start = grid.CellContaining(Vec2(s.start.x_m, s.start.y_m));
+  const auto goal = grid.CellContaining(Vec2(s.goal.x_m, s.goal.y_m));
+  if (!start || !goal) return grid;  // the geometry checks report it
+  map::OccupancyGrid inflated = map::Inflate(grid, s.robot.radius_m);
+  inflated.SetBlocked(*start, false);
+  inflated.SetBlocked(*goal, false);
+  if (map::ReachableCells(inflated, *start)[grid.Index(*goal)] == 0) return std::nullopt;
+  return grid;
+}
+
 map::OccupancyGrid LoadKnownMap(LoadedScenario& loaded, const ReadContext& context) {
   const MapSpec& spec = loaded.scenario.map;
+  if (spec.random.width > 0) {
+    try {
+      return KnownMapForSeed(loaded, loaded.scenario.seed);
+    } catch (const InputError& error) {  // name the field where the file has it
+      Problem problem = error.problems().front();
+      problem.where = context.WhereField("map.random.blocked");
+      throw InputError(problem);
+    }
+  }
   if (!spec.rows.empty()) {
     return map::ParseRows(InlineRows(loaded.scenario, context, context.document.root["map"]["rows"]),
                           spec.resolution_m);
@@ -523,9 +562,20 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
 
   Scenario& s = loaded.scenario;
   if (s.name.empty()) s.name = fs::path(path).stem().string();
-  if (s.map.rows.empty() == s.map.file.empty()) {
+  const int map_sources = !s.map.rows.empty() + !s.map.file.empty() + (s.map.random.width > 0);
+  if (map_sources != 1) {
     problems.Add(context.WhereField("map"), "map", "",
-                 "give exactly one of rows (inline) and file (.map or ROS .yaml)");
+                 "give exactly one of rows (inline), file (.map or ROS .yaml) and random");
+  }
+  if ((s.map.random.width > 0) != (s.map.random.height > 0)) {
+    problems.Add(context.WhereField("map.random"), "map.random", "", "needs both width and height");
+  }
+  if (s.unknown_obstacles.random_on_path_max > 0 &&
+      s.unknown_obstacles.random_on_path_max < s.unknown_obstacles.random_on_path) {
+    problems.Add(context.WhereField("unknown_obstacles.random_on_path_max"),
+                 "unknown_obstacles.random_on_path_max",
+                 std::to_string(s.unknown_obstacles.random_on_path_max),
+                 "must be at least random_on_path (" + std::to_string(s.unknown_obstacles.random_on_path) + ")");
   }
   if (!s.map.file.empty() && context.locations.count("map.resolution_m") != 0 &&
       (fs::path(s.map.file).extension() == ".yaml" || fs::path(s.map.file).extension() == ".yml")) {
@@ -535,7 +585,7 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
   }
   CheckRates(s, context, problems);
   // The map's own problems join the report; the geometric checks need a sound scenario.
-  if (s.map.rows.empty() != s.map.file.empty()) {
+  if (map_sources == 1 && (s.map.random.width > 0) == (s.map.random.height > 0)) {
     try {
       loaded.grid = LoadKnownMap(loaded, context);
     } catch (const InputError& error) {
@@ -546,6 +596,26 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
   CheckGeometry(loaded, context, problems);
   problems.ThrowIfAny();
   return loaded;
+}
+
+map::OccupancyGrid KnownMapForSeed(const LoadedScenario& loaded, std::uint64_t seed) {
+  const Scenario& s = loaded.scenario;
+  if (s.map.random.width <= 0) return loaded.grid;
+  if (seed == s.seed && loaded.grid.cell_count() > 0) return loaded.grid;  // drawn at load time
+  for (int attempt = 0; attempt < kRandomMapAttempts; ++attempt) {
+    Rng rng = Rng::ForStream(seed, "map/" + std::to_string(attempt));
+    if (std::optional<map::OccupancyGrid> grid = DrawRandomMap(s, rng)) return *std::move(grid);
+  }
+  throw InputError(Problem{SourceLocation{loaded.path, 0, 0}, "map.random.blocked", FormatNumber(s.map.random.blocked),
+                           "no connected map from start to goal in " + std::to_string(kRandomMapAttempts) +
+                               " draws for seed " + std::to_string(seed) + "; lower it"});
+}
+
+int UnknownObstacleCount(const Scenario& s, std::uint64_t seed) {
+  const UnknownObstaclesSpec& u = s.unknown_obstacles;
+  if (u.random_on_path_max <= u.random_on_path) return u.random_on_path;
+  Rng rng = Rng::ForStream(seed, "unknown_obstacles/count");
+  return static_cast<int>(rng.UniformInt(u.random_on_path, u.random_on_path_max));
 }
 
 LoadedScenario LoadScenario(const std::string& path, const std::vector<Override>& overrides) {

@@ -26,6 +26,17 @@ struct Override {
 /// Throws InputError with every problem found.
 LoadedScenario LoadScenario(const std::string& path, const std::vector<Override>& overrides = {});
 
+/// The known map of the episode with `seed`: the scenario's map, or a random map (map.random)
+/// drawn from Rng::ForStream(seed, "map/<attempt>"), the first of up to kRandomMapAttempts
+/// draws on which a robot of the scenario's radius can reach the goal from the start.
+/// Throws InputError (naming map.random.blocked) when no draw is connected.
+map::OccupancyGrid KnownMapForSeed(const LoadedScenario& loaded, std::uint64_t seed);
+inline constexpr int kRandomMapAttempts = 1000;
+
+/// The number of unknown obstacles to place on the path for `seed` (random_on_path, or a draw
+/// in [random_on_path, random_on_path_max] from Rng::ForStream(seed, "unknown_obstacles/count")).
+int UnknownObstacleCount(const Scenario& scenario, std::uint64_t seed);
+
 /// Same from text already in memory; `path` names it in messages and anchors relative paths.
 LoadedScenario ParseScenario(const std::string& text, const std::string& path,
                              const std::vector<Override>& overrides = {});
