@@ -98,7 +98,19 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        "t.yaml:2:8: start.y_m: is required"},
       {"duplicate key", With("seed: 1\nseed: 2\n"), {}, "t.yaml:11:1: seed: duplicate key"},
       {"rows and file", Replace("map:\n", "map:\n  file: x.map\n"), {},
-       "t.yaml:2:3: map: give exactly one of rows (inline) and file (.map or ROS .yaml)"},
+       "t.yaml:2:3: map: give exactly one of rows (inline), file (.map or ROS .yaml) and random"},
+      {"rows and random", Replace("map:\n", "map:\n  random: {width: 6, height: 4}\n"), {},
+       "t.yaml:2:3: map: give exactly one of rows (inline), file (.map or ROS .yaml) and random"},
+      {"random without height",
+       "map:\n  random: {width: 6}\nstart: {x_m: 0.5, y_m: 0.5}\ngoal: {x_m: 5.5, y_m: 3.5}\n", {},
+       "t.yaml:2:11: map.random: needs both width and height"},
+      {"random too dense",
+       "map:\n  random: {width: 20, height: 20, blocked: 0.9}\nstart: {x_m: 0.5, y_m: 0.5}\n"
+       "goal: {x_m: 19.5, y_m: 19.5}\n", {},
+       "t.yaml:2:44: map.random.blocked = 0.9: no connected map from start to goal in 1000 draws "
+       "for seed 0; lower it"},
+      {"obstacle count range", With("unknown_obstacles: {random_on_path: 3, random_on_path_max: 2}\n"), {},
+       "t.yaml:10:60: unknown_obstacles.random_on_path_max = 2: must be at least random_on_path (3)"},
       {"unequal rows", Replace("..#...", "....."), {},
        "t.yaml:5:5: map.rows = '.....': row 2 has 5 cells, the first row has 6"},
       {"bad cell", Replace("..#...", "..#x.."), {},
@@ -175,6 +187,52 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
   for (const RuleCase& c : cases) {
     EXPECT_EQ(ErrorOf(c.text, c.overrides), c.expected) << c.rule << "\n" << c.text;
   }
+}
+
+// A random map is drawn from the episode seed: the same seed gives the same map, another seed
+// another map; start and goal are free and joined for the robot (checked with an independent
+// breadth-first search over cells whose centre keeps the robot's radius from every blocked
+// cell).
+TEST(KnownMapForSeed, DrawsAConnectedMapPerSeed) {
+  const LoadedScenario loaded = ParseScenario(
+      "map:\n  random: {width: 20, height: 20, blocked: 0.35}\nstart: {x_m: 1.5, y_m: 1.5}\n"
+      "goal: {x_m: 18.5, y_m: 18.5}\nseed: 4\n",
+      "t.yaml");
+  EXPECT_EQ(KnownMapForSeed(loaded, 4), loaded.grid);
+  EXPECT_EQ(KnownMapForSeed(loaded, 9), KnownMapForSeed(loaded, 9));
+  int distinct = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const map::OccupancyGrid grid = KnownMapForSeed(loaded, seed);
+    distinct += !(grid == loaded.grid);
+    const Cell start{1, 1}, goal{18, 18};
+    ASSERT_TRUE(grid.IsFree(start) && grid.IsFree(goal)) << seed;
+    const auto fits = [&](Cell c) {
+      if (!grid.InBounds(c) || grid.IsBlocked(c)) return false;
+      for (int j = 0; j < 20; ++j) {
+        for (int i = 0; i < 20; ++i) {
+          if (!grid.IsBlocked(Cell{i, j})) continue;
+          const Vec2 centre = grid.CellCenter(c);
+          const Vec2 q = centre.cwiseMax(Vec2(i, j)).cwiseMin(Vec2(i + 1, j + 1));
+          if ((centre - q).norm() < 0.2) return false;
+        }
+      }
+      return true;
+    };
+    std::vector<bool> seen(400, false);
+    std::vector<Cell> queue{start};
+    seen[grid.Index(start)] = true;
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) {
+        const Cell n{queue[k].i + d.i, queue[k].j + d.j};
+        if (grid.InBounds(n) && !seen[grid.Index(n)] && (n == goal || fits(n))) {
+          seen[grid.Index(n)] = true;
+          queue.push_back(n);
+        }
+      }
+    }
+    EXPECT_TRUE(seen[grid.Index(goal)]) << seed;
+  }
+  EXPECT_GE(distinct, 29);
 }
 
 // Several problems are all reported, one line each, in one error.
