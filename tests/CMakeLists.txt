@@ -49,6 +49,10 @@ navbed_test(sim_test
 navbed_test(episode_test
   SOURCES episode/episode_runner_test.cpp episode/world_builder_test.cpp
   DEPS navbed_episode
+  LABELS episode)
+navbed_test(regression_test
+  SOURCES episode/regression_test.cpp
+  DEPS navbed_episode Threads::Threads
   LABELS "episode;regression")
 navbed_test(control_test
   SOURCES control/dwa_test.cpp control/rolling_window_test.cpp

@@ -29,7 +29,9 @@ std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::
 DwaPlanner::DwaPlanner(DwaConfig config) : config_(std::move(config)) {}
 
 DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
-                           const ClearanceFunction& clearance) {
+                           const ClearanceFunction& clearance, double footprint_radius_m) {
+  RolloutConfig rollout_config = config_.rollout;
+  if (footprint_radius_m > 0.0) rollout_config.radius_m = footprint_radius_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const VelocityWindow window = ReachableWindow(config_.limits, current, config_.window.period_s);
   const std::vector<Twist2> samples = SampleWindow(window, config_.window);
@@ -63,7 +65,7 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
       step_trig[column] = {std::cos(sample.w_radps * config_.rollout.step_s), std::sin(sample.w_radps * config_.rollout.step_s)};
     }
     const RolloutTrig trig{cos_yaw, sin_yaw, step_trig[column].first, step_trig[column].second};
-    result.candidates.push_back(Simulate(pose, sample, config_.rollout, clearance, trig));
+    result.candidates.push_back(Simulate(pose, sample, rollout_config, clearance, trig));
     const Rollout& rollout = result.candidates.back();
     bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits, config_.window.period_s);
     if (!ok) ++result.dropped[1].second;
@@ -119,7 +121,10 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
   result.command = Twist2{v_next, w_next};
   // The braking command keeps the current arc, so its rollout measures the distance left on it;
   // stoppable means braking from the current twist, starting now, ends before the obstacle.
-  const Rollout braking = Simulate(pose, result.command, config_.rollout, clearance);
+  RolloutConfig body = rollout_config;
+  if (config_.robot_radius_m > 0.0) body.radius_m = std::min(body.radius_m, config_.robot_radius_m);
+  body.saturation_m = std::numeric_limits<double>::infinity();
+  const Rollout braking = Simulate(pose, result.command, body, clearance);
   result.stoppable = Admissible(current, braking.distance_to_collision_m, config_.limits);
   return result;
 }

@@ -49,6 +49,9 @@ struct DwaConfig {
   RolloutConfig rollout;
   DwaWeights weights;
   CriticSpans spans;
+  /// The robot's own radius, for `stoppable` (can the robot itself stop before the obstacle?);
+  /// rollout.radius_m may add a margin to it. 0: rollout.radius_m.
+  double robot_radius_m = 0.0;
 };
 
 /// One critic's costs normalised over the candidates still alive: (c - lo) / max(hi - lo,
@@ -61,8 +64,9 @@ struct DwaResult {
   Twist2 command;                   ///< what to send to the wheels
   int chosen = -1;                  ///< index into candidates; -1 when braking
   bool braking = false;             ///< every candidate was dropped
-  /// Whether the command can still stop before the obstacle its rollout meets (Vd). False
-  /// only when braking could not avoid it: the "non-stoppable cycle" the episode counts.
+  /// Whether the robot (its own radius, not the footprint's margin) can still stop before the
+  /// obstacle its current arc meets. False only when every sample was dropped and braking
+  /// could not avoid it: the "non-stoppable cycle" the episode counts.
   bool stoppable = true;
   std::vector<Rollout> candidates;
   std::vector<double> totals;       ///< weighted normalised cost per candidate (inf: dropped)
@@ -76,9 +80,10 @@ struct DwaResult {
 class DwaPlanner {
  public:
   explicit DwaPlanner(DwaConfig config);
-  /// One control cycle from the robot's pose and twist.
+  /// One control cycle from the robot's pose and twist; `footprint_radius_m` > 0 replaces the
+  /// rollouts' radius for this cycle.
   DwaResult Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
-                 const ClearanceFunction& clearance);
+                 const ClearanceFunction& clearance, double footprint_radius_m = 0.0);
   const DwaConfig& config() const { return config_; }
 
  private:

@@ -12,6 +12,9 @@
 namespace navbed::control {
 namespace {
 
+/// How much closer than it is now an escaping robot may come, m (see Control()).
+constexpr double kEscapeSlackM = 0.005;
+
 std::string CellText(Cell c) { return "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ")"; }
 
 /// Calls `visit` for each cell of `grid` that the segment from `a` to `b` passes through,
@@ -100,10 +103,10 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
 }
 
 std::vector<double> FusionPlanner::InflationRadii() const {
-  if (config_.preferred_inflation_m > config_.robot_radius_m) {
-    return {config_.preferred_inflation_m, config_.robot_radius_m};
-  }
-  return {config_.robot_radius_m};
+  // At least the DWA's footprint: a passage the planner takes must be one the DWA accepts.
+  const double footprint = std::max(config_.robot_radius_m, config_.dwa.rollout.radius_m);
+  if (config_.preferred_inflation_m > footprint) return {config_.preferred_inflation_m, footprint};
+  return {footprint};
 }
 
 bool FusionPlanner::Plan(const Pose2& pose) {
@@ -167,7 +170,7 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
     fresh.push_back(c);
   }
   // Replan when a newly sensed cell lies on the path ahead.
-  const double near = config_.robot_radius_m + 0.5 * known_.resolution_m();
+  const double near = config_.dwa.rollout.radius_m + 0.5 * known_.resolution_m();
   for (const Cell& c : fresh) {
     const Vec2 centre = known_.CellCenter(c);
     bool on_path = false;
@@ -223,7 +226,13 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
     mode_ = behaviour == 1 ? Mode::kRotate : Mode::kBackOff;
     mode_started_s_ = t_s;
     mode_start_p_m_ = pose.p_m;
-    Log(t_s, "recovery", reason + (behaviour == 1 ? ": rotating towards the guide" : ": backing off"));
+    // The way out: up the clearance (central differences over one window cell), else back.
+    const double h = window_.resolution_m();
+    const Vec2 slope(window_.Clearance(pose.p_m + Vec2(h, 0)) - window_.Clearance(pose.p_m - Vec2(h, 0)),
+                     window_.Clearance(pose.p_m + Vec2(0, h)) - window_.Clearance(pose.p_m - Vec2(0, h)));
+    away_heading_rad_ = slope.norm() > 1e-9 ? std::atan2(slope.y(), slope.x()) : pose.yaw_rad + kPi;
+    away_aligned_ = false;
+    Log(t_s, "recovery", reason + (behaviour == 1 ? ": rotating towards the guide" : ": moving away from the nearest obstacle"));
   }
 }
 
@@ -268,12 +277,27 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
     }
     mode_ = Mode::kTrack;
   } else if (mode_ == Mode::kBackOff) {
+    // Away from the nearest obstacle: turn until the heading or its reverse (whichever is
+    // nearer) points down the clearance's slope, then drive that way. The footprint here is
+    // the robot's own radius: a robot pinned inside the margin must still be able to leave.
+    const Vec2 away(std::cos(away_heading_rad_), std::sin(away_heading_rad_));
+    const Vec2 facing(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+    const double sign = away.dot(facing) >= 0.0 ? 1.0 : -1.0;
+    const double error = AngleDifference(std::atan2(sign * away.y(), sign * away.x()), pose.yaw_rad);
+    if (!away_aligned_ && std::abs(error) > 0.3 && t_s - mode_started_s_ < config_.rotate_max_s) {
+      return Twist2{0.0, std::copysign(0.5 * config_.dwa.limits.max_yaw_rate_radps, error)};
+    }
+    if (!away_aligned_) {
+      away_aligned_ = true;
+      mode_start_p_m_ = pose.p_m;
+      away_sign_ = sign;
+    }
     const double moved = (pose.p_m - mode_start_p_m_).norm();
-    const Twist2 reverse{-config_.back_off_speed_mps, 0.0};
-    const Rollout behind = Simulate(pose, reverse, RolloutConfig{0.5, 0.05, config_.dwa.rollout.radius_m}, clearance);
-    const bool clear = std::isinf(behind.distance_to_collision_m);
-    const double max_s = config_.back_off_m / config_.back_off_speed_mps + 1.0;
-    if (moved < config_.back_off_m && clear && t_s - mode_started_s_ < max_s) return reverse;
+    const Twist2 drive{away_sign_ * config_.back_off_speed_mps, 0.0};
+    const Rollout ahead = Simulate(pose, drive, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01}, clearance);
+    const bool clear = std::isinf(ahead.distance_to_collision_m);
+    const double max_s = config_.rotate_max_s + config_.back_off_m / config_.back_off_speed_mps + 1.0;
+    if (moved < config_.back_off_m && clear && t_s - mode_started_s_ < max_s) return drive;
     mode_ = Mode::kTrack;
   }
   if (t_s - last_progress_s_ > config_.progress_timeout_s) {
@@ -298,6 +322,29 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   context.max_speed_mps = config_.dwa.limits.max_speed_mps;
   context.clearance_horizon_m = config_.clearance_horizon_m;
   last_dwa_ = dwa_.Plan(pose, twist, context, clearance);
+  // Escape: a robot at rest inside the DWA's footprint margin (pushed, sensed late, or where
+  // the clearance's lower bound reads up to half a window-cell diagonal short) finds every
+  // move "in collision" (at most turning on the spot is left) and would stay frozen. Then, and only then, the footprint shrinks for
+  // this cycle to what the robot has now (never below the robot itself), so that any move
+  // that gets no closer is allowed.
+  const auto can_drive = [](const DwaResult& r) {
+    for (std::size_t k = 0; k < r.candidates.size(); ++k) {
+      if (std::isfinite(r.totals[k]) && r.candidates[k].command.v_mps != 0.0) return true;
+    }
+    return false;
+  };
+  if (!can_drive(last_dwa_) && std::abs(twist.v_mps) < 0.05) {
+    const double blur = 0.5 * std::sqrt(2.0) * window_.resolution_m();
+    const double footprint = std::clamp(window_.Clearance(pose.p_m) - blur - kEscapeSlackM,
+                                        config_.robot_radius_m, config_.dwa.rollout.radius_m);
+    if (footprint < config_.dwa.rollout.radius_m) {
+      DwaResult escape = dwa_.Plan(pose, twist, context, clearance, footprint);
+      if (can_drive(escape)) {
+        last_dwa_ = std::move(escape);
+        ++escapes_;
+      }
+    }
+  }
   if (!last_dwa_.stoppable) ++non_stoppable_cycles_;
   history_.push_back(Sample{t_s, pose.p_m, last_dwa_.command.w_radps});
   while (!history_.empty() && t_s - history_.front().t_s > config_.oscillation_window_s) history_.erase(history_.begin());

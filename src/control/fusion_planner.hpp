@@ -13,7 +13,9 @@
 ///              past it along the path), the guide no farther than lookahead_m along the path;
 ///              DWA picks (v, w). A progress checker (no progress over progress_timeout_s) and
 ///              an oscillation detector (the turn direction flips often while the robot stays
-///              put) start a recovery: clear the sensed cells and replan, rotate towards the
+///              put) start a recovery. A robot at rest that the DWA would leave frozen inside
+///              its footprint margin may move with a footprint shrunk to what it has (an
+///              "escape", counted): clear the sensed cells and replan, rotate towards the
 ///              guide, back off. After max_recoveries in a row without progress it gives up
 ///              (stuck()).
 /// Every decision is logged as an event. `global_planner = "none"` is the pure-DWA baseline:
@@ -53,12 +55,12 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
 
 struct FusionConfig {
   std::string global_planner = "improved";  ///< a planning::GridPlannerNames() name, or "none"
-  /// The global planner inflates the map by this (at least the DWA footprint's radius, or the
-  /// planner takes passages the DWA refuses); also how near a sensed cell blocks the path.
+  /// The robot's own radius: the DWA's footprint (dwa.rollout.radius_m, the radius plus a
+  /// margin) shrinks towards it, never below, when the robot is already inside the margin.
   double robot_radius_m = 0.2;
-  /// Tried first: a path whose cells all keep this clearance (the smoothing's safety distance),
-  /// so that the DWA is not left to thread a gap exactly its own width; robot_radius_m only
-  /// where no such path exists.
+  /// The global planner inflates the map by this first: a path whose cells all keep this
+  /// clearance (the smoothing's safety distance), so that the DWA is not left to thread a gap
+  /// exactly its own width; by the DWA's footprint only where no such path exists.
   double preferred_inflation_m = 0.3;
   planning::SmoothingConfig smoothing;       ///< safety_distance_m: radius + kSafetyMarginM
   double path_spacing_m = 0.1;               ///< the followed path's sample spacing, > 0
@@ -80,7 +82,7 @@ struct FusionConfig {
   double oscillation_radius_m = 0.3;         ///< ... while the robot moved less than this
   int max_recoveries = 6;                    ///< in a row without progress, then stuck()
   double rotate_max_s = 3.0;                 ///< recovery: rotation in place, at most this long
-  double back_off_m = 0.3;                   ///< recovery: reverse this far ...
+  double back_off_m = 0.3;                   ///< recovery: move away this far ...
   double back_off_speed_mps = 0.2;           ///< ... at this speed
 };
 
@@ -122,6 +124,8 @@ class FusionPlanner {
   int replans() const { return replans_; }
   int recoveries() const { return recoveries_; }
   int non_stoppable_cycles() const { return non_stoppable_cycles_; }
+  /// Cycles that moved only because the footprint shrank (see Control()).
+  int escapes() const { return escapes_; }
   /// Length of the followed path left from the robot's closest point on it, m.
   double remaining_m() const;
 
@@ -158,6 +162,7 @@ class FusionPlanner {
   int recoveries_ = 0;
   int recoveries_in_a_row_ = 0;
   int non_stoppable_cycles_ = 0;
+  int escapes_ = 0;
   bool stuck_ = false;
   bool rebaseline_ = true;  ///< a new path: the next cycle sets the progress baseline
   // Progress and oscillation.
@@ -173,6 +178,9 @@ class FusionPlanner {
   Mode mode_ = Mode::kTrack;
   double mode_started_s_ = 0.0;
   Vec2 mode_start_p_m_ = Vec2::Zero();
+  double away_heading_rad_ = 0.0;  ///< kBackOff: the direction up the clearance
+  bool away_aligned_ = false;      ///< kBackOff: turned, now driving
+  double away_sign_ = 1.0;         ///< kBackOff: forwards (1) or backwards (-1)
 };
 
 }  // namespace navbed::control

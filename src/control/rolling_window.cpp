@@ -38,6 +38,26 @@ RollingWindow::Lookup RollingWindow::LookupOf(const map::OccupancyGrid& grid, co
                 grid.height(), field.distances_m().data()};
 }
 
+std::optional<Cell> CellBeyond(const map::OccupancyGrid& grid, const Vec2& hit_m, const Vec2& direction,
+                               bool* on_edge) {
+  const double res = grid.resolution_m();
+  const Vec2 local = (hit_m - grid.origin_m()) / res;
+  const double tolerance = 0.01;  // of a cell
+  bool edge = false;
+  const auto axis = [&](double x, double d) {
+    const double nearest = std::round(x);
+    if (std::abs(x - nearest) < tolerance && d != 0.0) {
+      edge = true;
+      return static_cast<int>(nearest) - (d < 0.0 ? 1 : 0);
+    }
+    return static_cast<int>(std::floor(x));
+  };
+  const Cell cell{axis(local.x(), direction.x()), axis(local.y(), direction.y())};
+  if (on_edge) *on_edge = edge;
+  if (!grid.InBounds(cell)) return std::nullopt;
+  return cell;
+}
+
 const map::OccupancyGrid& RollingWindow::grid() const {
   if (!grid_stale_) return grid_;
   grid_stale_ = false;
@@ -78,7 +98,8 @@ void RollingWindow::Update(const ScanView& scan) {
   // Hits: a point just beyond each return, inside the obstacle that reflected it.
   unknown_cells_.clear();
   sensed_points_m_.clear();
-  std::vector<Cell> sensed;  // fine cells
+  std::vector<Cell> sensed;     // fine cells
+  std::vector<Cell> edge_hits;  // known cells of returns on an edge (see below)
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
     const double range = (*scan.ranges_m)[b];
     if (!(range < scan.max_range_m)) continue;
@@ -86,13 +107,20 @@ void RollingWindow::Update(const ScanView& scan) {
     // Explained by the known map: the return lies on (or within the tolerance of) a known
     // obstacle. A beam grazing a wall at a shallow angle returns just off its face.
     if (fine_lookup_.At(end, 0.0) <= config_.known_tolerance_m) continue;
-    const Vec2 hit = end + 0.25 * res * directions_[b];  // inside the obstacle that reflected it
-    const auto fine = fine_known_.CellContaining(hit);
+    const auto fine = CellBeyond(fine_known_, end, directions_[b]);
     if (!fine || fine_known_.IsBlocked(*fine)) continue;
-    unknown_cells_.push_back(*known_.CellContaining(hit));
+    bool on_edge = false;
+    const auto known_cell = CellBeyond(known_, end, directions_[b], &on_edge);
+    if (known_cell) (on_edge ? edge_hits : unknown_cells_).push_back(*known_cell);
     const Cell in_window{fine->i - i0_, fine->j - j0_};
     if (in_window.i < 0 || in_window.j < 0 || in_window.i >= cells || in_window.j >= cells) continue;
     sensed.push_back(*fine);
+  }
+  // A return on a cell's edge or corner is as likely its neighbour's: such a cell counts only
+  // with a second return in this scan.
+  std::sort(edge_hits.begin(), edge_hits.end());
+  for (std::size_t k = 0; k + 1 < edge_hits.size(); ++k) {
+    if (edge_hits[k] == edge_hits[k + 1]) unknown_cells_.push_back(edge_hits[k]);
   }
   std::sort(unknown_cells_.begin(), unknown_cells_.end());
   unknown_cells_.erase(std::unique(unknown_cells_.begin(), unknown_cells_.end()), unknown_cells_.end());

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -49,6 +50,15 @@ struct ScanView {
   double max_range_m = 0.0;
 };
 
+/// The cell of `grid` a lidar return at `hit_m` along `direction` (unit, from the sensor) came
+/// from: the one containing the point, except that on (within 1% of a cell of) a cell edge it
+/// is the cell beyond that edge along the beam. A beam grazing an obstacle's face returns a
+/// point on the face; nudging it along the beam would leave it outside, in the free cell next
+/// to the obstacle. `on_edge` (optional) tells whether the edge rule decided. nullopt off the
+/// grid.
+std::optional<Cell> CellBeyond(const map::OccupancyGrid& grid, const Vec2& hit_m, const Vec2& direction,
+                               bool* on_edge = nullptr);
+
 class RollingWindow {
  public:
   /// Computes the known map's fine field (O(map cells x subdivision^2), once). `known` is
@@ -73,7 +83,8 @@ class RollingWindow {
     return d;
   }
   /// Cells of the known map (its own indexing) hit by the latest scan while free on the known
-  /// map: the unknown obstacles, sorted and without duplicates.
+  /// map: the unknown obstacles, sorted and without duplicates. A cell whose only return lies
+  /// on its edge or corner (CellBeyond's edge rule) needs a second return to count.
   const std::vector<Cell>& unknown_cells() const { return unknown_cells_; }
   /// Window cells (fine lattice, world frame centres) hit by the latest scan where the known map
   /// is free: what the scan added to the known map.

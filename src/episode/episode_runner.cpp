@@ -44,9 +44,7 @@ double Percentile(std::vector<double> values, double q) {
 control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   control::FusionConfig config;
   config.global_planner = s.planner.global;
-  // The global planner inflates by the DWA's footprint, not the bare radius: a passage the
-  // planner takes must be one the DWA accepts.
-  config.robot_radius_m = s.robot.radius_m + kFootprintMarginM;
+  config.robot_radius_m = s.robot.radius_m;
   config.smoothing.safety_distance_m = s.robot.radius_m + planning::kSafetyMarginM;
   config.preferred_inflation_m = config.smoothing.safety_distance_m;
   control::DwaConfig& dwa = config.dwa;
@@ -63,6 +61,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   // The horizon covers at least the braking time at top speed.
   dwa.rollout = control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
                                        0.05, s.robot.radius_m + kFootprintMarginM};
+  dwa.robot_radius_m = s.robot.radius_m;
   dwa.weights = control::DwaWeights{s.planner.dwa.heading, s.planner.dwa.velocity,
                                     s.planner.dwa.path, s.planner.dwa.clearance};
   if (s.planner.local == "dwa_traditional") {
@@ -77,6 +76,8 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   // (and so the size of the sensed cells' field) need not reach farther.
   config.window.reach_m = config.clearance_horizon_m + dwa.rollout.radius_m + 0.05;
   dwa.rollout.saturation_m = config.clearance_horizon_m;
+  config.window.size_m = s.planner.window.size_m;
+  config.window.resolution_m = s.planner.window.resolution_m;
   config.window.known_tolerance_m = std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
   return config;
 }

@@ -168,6 +168,18 @@ struct DwaWeights {
   }
 };
 
+/// The rolling window (control/rolling_window.hpp).
+struct WindowSpec {
+  double size_m = 6.0;         ///< side of the square window
+  double resolution_m = 0.05;  ///< its cell size (the map's when that is finer)
+
+  template <typename V>
+  void Visit(V& v) {
+    v("size_m", size_m, NumberRule::Between(0.5, 100.0));
+    v("resolution_m", resolution_m, NumberRule::Between(0.005, 10.0));
+  }
+};
+
 struct PlannerConfig {
   /// Global planner by name (DESIGN.md "Planner names"); none gives pure DWA to the goal.
   std::string global = "improved";
@@ -175,12 +187,14 @@ struct PlannerConfig {
   /// (the path weight dropped, the other three rescaled to sum 1), for the paper's comparison.
   std::string local = "dwa";
   DwaWeights dwa;
+  WindowSpec window;
 
   template <typename V>
   void Visit(V& v) {
     v("global", global, ChoiceRule{"bfs", "dijkstra", "astar", "improved", "theta", "jps", "none"});
     v("local", local, ChoiceRule{"dwa", "dwa_traditional"});
     v("dwa", dwa);
+    v("window", window);
   }
 };
 

@@ -15,28 +15,57 @@ namespace {
 TEST(RollingWindow, FusesTheKnownMapWithTheScan) {
   map::OccupancyGrid known(20, 20, 1.0);
   for (int j = 0; j < 20; ++j) known.SetBlocked(Cell{8, j}, true);  // a known wall, x in [8, 9]
-  // The robot at (10.5, 10.5) facing +x; one beam ahead hits something at x = 12 (unknown).
+  // The robot at (10.5, 10.5) facing +x; one beam ahead hits something at x = 12.25 (unknown).
   const std::vector<double> angles{0.0, kPi};
-  const std::vector<double> ranges{1.5, 1.5};  // ahead: unknown box; behind: the known wall
+  const std::vector<double> ranges{1.75, 1.5};  // ahead: unknown box; behind: the known wall
   RollingWindow window(known, RollingWindowConfig{6.0, 0.1, 2.0});
   window.Update(ScanView{Pose2{Vec2(10.5, 10.5), 0.0}, &angles, &ranges, 6.0});
   ASSERT_EQ(window.unknown_cells().size(), 1u);
   EXPECT_EQ(window.unknown_cells()[0], (Cell{12, 10}));
   // The window spans x, y in [7.5, 13.5]: the hit and the known wall are both in it.
-  const auto hit = window.grid().CellContaining(Vec2(12.02, 10.5));
+  const auto hit = window.grid().CellContaining(Vec2(12.25, 10.5));
   const auto wall = window.grid().CellContaining(Vec2(8.5, 10.5));
   ASSERT_TRUE(hit && wall);
   EXPECT_TRUE(window.grid().IsBlocked(*hit));
   EXPECT_TRUE(window.grid().IsBlocked(*wall));
-  // Clearance from the robot's centre: 1.5 m to the hit, as a lower bound within one window
-  // cell diagonal (the point lies off the window's cell centres).
+  // Clearance from the robot's centre: 1.5 m to the known wall (the hit's window cell is 1.7 m
+  // away), as a lower bound within one window cell diagonal (the point lies off the window's
+  // cell centres); nearer the hit, the hit.
   EXPECT_LE(window.Clearance(Vec2(10.5, 10.5)), 1.5 + 1e-9);
   EXPECT_GE(window.Clearance(Vec2(10.5, 10.5)), 1.5 - 0.1 * std::sqrt(2.0) - 1e-9);
+  EXPECT_NEAR(window.Clearance(Vec2(11.85, 10.55)), 0.35, 1e-9);  // a cell centre, to x = 12.2
   // Outside the window only the known map counts: at the fine cell centre (0.45, 0.45) the
   // nearest obstacle is the closed border, 0.45 m away; far from everything, the cap.
   EXPECT_NEAR(window.Clearance(Vec2(0.45, 0.45)), 0.45, 1e-12);
   EXPECT_DOUBLE_EQ(window.Clearance(Vec2(4.05, 10.05)), 2.0);
   EXPECT_DOUBLE_EQ(window.Clearance(Vec2(-1.0, 3.0)), 0.0);  // outside the map: blocked
+}
+
+// Returns on a cell edge belong to the cell beyond it along the beam, even for a beam that
+// grazes the face: the obstacle is where the beam was going.
+TEST(CellBeyond, EdgesBelongToTheCellAhead) {
+  const map::OccupancyGrid grid(10, 10, 1.0);
+  const Vec2 up_and_right = Vec2(1.0, 0.01).normalized();  // grazing a horizontal face
+  EXPECT_EQ(*CellBeyond(grid, Vec2(3.4, 7.0), up_and_right), (Cell{3, 7}));
+  EXPECT_EQ(*CellBeyond(grid, Vec2(3.4, 7.0), Vec2(1.0, -0.01).normalized()), (Cell{3, 6}));
+  EXPECT_EQ(*CellBeyond(grid, Vec2(5.0, 2.5), Vec2(-1.0, 0.0)), (Cell{4, 2}));
+  EXPECT_EQ(*CellBeyond(grid, Vec2(5.0, 2.5), Vec2(1.0, 0.0)), (Cell{5, 2}));
+  EXPECT_EQ(*CellBeyond(grid, Vec2(5.5, 2.5), Vec2(-1.0, 0.0)), (Cell{5, 2}));  // inside a cell
+  EXPECT_FALSE(CellBeyond(grid, Vec2(10.0, 2.5), Vec2(1.0, 0.0)));
+}
+
+// A lone return on a cell's edge does not make the cell an unknown obstacle; two do.
+TEST(RollingWindow, EdgeReturnsNeedASecond) {
+  const map::OccupancyGrid known(20, 20, 1.0);
+  RollingWindow window(known);
+  const std::vector<double> one_angle{0.0}, one_range{1.5};  // from x = 10.5: x = 12.0, an edge
+  window.Update(ScanView{Pose2{Vec2(10.5, 10.5), 0.0}, &one_angle, &one_range, 6.0});
+  EXPECT_TRUE(window.unknown_cells().empty());
+  const double a = std::atan2(0.2, 1.5);  // a second return on the same face, at y = 10.7
+  const std::vector<double> two_angles{0.0, a}, two_ranges{1.5, std::hypot(1.5, 0.2)};
+  window.Update(ScanView{Pose2{Vec2(10.5, 10.5), 0.0}, &two_angles, &two_ranges, 6.0});
+  ASSERT_EQ(window.unknown_cells().size(), 1u);
+  EXPECT_EQ(window.unknown_cells()[0], (Cell{12, 10}));
 }
 
 // A beam that returns nothing marks nothing; the known map alone remains.

@@ -1,0 +1,106 @@
+// The regression suite (issue "Fusion navigation"): every scenario in scenarios/ over seeds
+// 1..20 arrives without a collision, keeps a clearance margin, commands the wheels within
+// their limits and, where every obstacle is static, never has a cycle in which it could not
+// stop; and the paper family (random 20x20 maps with 3 to 8 unknown obstacles on the path)
+// arrives collision-free in at least 99% of 200 seeded episodes, the failures listed.
+// Episodes run on two threads (each owns its world and streams, so results do not depend on
+// it).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "episode/episode_runner.hpp"
+#include "episode/world_builder.hpp"
+#include "scenario/scenario_io.hpp"
+
+namespace navbed::episode {
+namespace {
+
+const std::string kScenarios = std::string(NAVBED_SOURCE_DIR) + "/scenarios/";
+
+/// Surface clearance every arrival must keep from everything, m (the robot's footprint margin
+/// in the DWA is 0.05 m; this leaves room for moving bodies, which do not avoid the robot).
+constexpr double kClearanceMarginM = 0.02;
+
+std::vector<EpisodeResult> RunSeeds(const scenario::LoadedScenario& loaded, std::uint64_t first,
+                                    std::uint64_t last) {
+  std::vector<EpisodeResult> results(last - first + 1);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next++) < results.size();) results[k] = RunEpisode(loaded, first + k);
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+  return results;
+}
+
+class EveryScenario : public testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScenario, ArrivesSafelyOnSeeds1To20) {
+  const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenarios + GetParam());
+  const scenario::Scenario& s = loaded.scenario;
+  const sim::RobotSpec robot = RobotSpecFor(s);
+  const bool all_static = s.dynamic_obstacles.empty();
+  for (const EpisodeResult& r : RunSeeds(loaded, 1, 20)) {
+    SCOPED_TRACE(GetParam() + " seed " + std::to_string(r.seed));
+    EXPECT_EQ(r.outcome, "arrived");
+    EXPECT_EQ(r.collisions, 0);
+    EXPECT_GT(r.min_clearance_m, kClearanceMarginM);
+    if (all_static) {
+      EXPECT_EQ(r.non_stoppable_cycles, 0);
+    }
+    for (const TraceRow& row : r.trace) {
+      ASSERT_LE(std::abs(row.cmd_v_mps), s.robot.max_speed_mps + 1e-9) << "t = " << row.t_s;
+      ASSERT_LE(std::abs(row.cmd_w_radps), s.robot.max_yaw_rate_radps + 1e-9) << "t = " << row.t_s;
+      ASSERT_LE(std::abs(row.wheel_left_radps), robot.motors.max_wheel_speed_radps + 1e-9);
+      ASSERT_LE(std::abs(row.wheel_right_radps), robot.motors.max_wheel_speed_radps + 1e-9);
+    }
+  }
+}
+
+std::vector<std::string> ScenarioFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
+    if (entry.path().extension() == ".yaml") {
+      files.push_back(std::filesystem::relative(entry.path(), kScenarios).string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, testing::ValuesIn(ScenarioFiles()),
+                         [](const testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param.substr(0, param.param.size() - 5);
+                           std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+                           return name;
+                         });
+
+TEST(PaperFamily, AtLeast99PercentCollisionFreeArrivalsOver200Seeds) {
+  const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenarios + "paper/random_20x20.yaml");
+  const std::vector<EpisodeResult> results = RunSeeds(loaded, 1, 200);
+  int good = 0;
+  std::ostringstream failures;
+  for (const EpisodeResult& r : results) {
+    if (r.outcome == "arrived" && r.collisions == 0) {
+      ++good;
+    } else {
+      failures << " seed " << r.seed << ": " << r.outcome << " (" << r.collisions << " collisions);";
+    }
+  }
+  RecordProperty("arrivals", good);
+  std::printf("paper family: %d of 200 collision-free arrivals;%s\n", good, failures.str().c_str());
+  EXPECT_GE(good, 198) << "failures:" << failures.str();
+}
+
+}  // namespace
+}  // namespace navbed::episode
