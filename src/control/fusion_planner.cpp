@@ -188,19 +188,20 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
   }
 }
 
-bool FusionPlanner::Oscillating(const Pose2& pose, double t_s) const {
-  if (history_.empty() || t_s - history_.front().t_s < 0.9 * config_.oscillation_window_s) return false;
-  int flips = 0;
+bool Oscillating(const std::vector<CommandSample>& history, double now_s, const Vec2& p_m,
+                 double window_s, int flips, double radius_m) {
+  if (history.empty() || now_s - history.front().t_s < 0.9 * window_s) return false;
+  int count = 0;
   double last_sign = 0.0;
   double spread = 0.0;
-  for (const Sample& s : history_) {
-    spread = std::max(spread, (s.p_m - pose.p_m).norm());
+  for (const CommandSample& s : history) {
+    spread = std::max(spread, (s.p_m - p_m).norm());
     if (std::abs(s.w_radps) < 0.1) continue;
     const double sign = s.w_radps > 0 ? 1.0 : -1.0;
-    if (last_sign != 0.0 && sign != last_sign) ++flips;
+    if (last_sign != 0.0 && sign != last_sign) ++count;
     last_sign = sign;
   }
-  return flips >= config_.oscillation_flips && spread < config_.oscillation_radius_m;
+  return count >= flips && spread < radius_m;
 }
 
 void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::string& reason) {
@@ -303,7 +304,8 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   if (t_s - last_progress_s_ > config_.progress_timeout_s) {
     StartRecovery(pose, t_s, "no progress for " + std::to_string(static_cast<int>(config_.progress_timeout_s)) + " s");
     if (stuck_ || mode_ != Mode::kTrack) return Twist2{0.0, 0.0};
-  } else if (Oscillating(pose, t_s)) {
+  } else if (Oscillating(history_, t_s, pose.p_m, config_.oscillation_window_s,
+                         config_.oscillation_flips, config_.oscillation_radius_m)) {
     StartRecovery(pose, t_s, "oscillation");
     if (stuck_ || mode_ != Mode::kTrack) return Twist2{0.0, 0.0};
   }
@@ -346,7 +348,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
     }
   }
   if (!last_dwa_.stoppable) ++non_stoppable_cycles_;
-  history_.push_back(Sample{t_s, pose.p_m, last_dwa_.command.w_radps});
+  history_.push_back(CommandSample{t_s, pose.p_m, last_dwa_.command.w_radps});
   while (!history_.empty() && t_s - history_.front().t_s > config_.oscillation_window_s) history_.erase(history_.begin());
   return last_dwa_.command;
 }

@@ -53,6 +53,19 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m);
 
+/// One control cycle as the oscillation detector remembers it.
+struct CommandSample {
+  double t_s;
+  Vec2 p_m;
+  double w_radps;
+};
+
+/// The oscillation detector: over `history` (oldest first, spanning at least 90% of
+/// `window_s` before `now_s`) the commanded turn changed direction at least `flips` times
+/// (turns slower than 0.1 rad/s ignored) while the robot stayed within `radius_m` of `p_m`.
+bool Oscillating(const std::vector<CommandSample>& history, double now_s, const Vec2& p_m,
+                 double window_s, int flips, double radius_m);
+
 struct FusionConfig {
   std::string global_planner = "improved";  ///< a planning::GridPlannerNames() name, or "none"
   /// The robot's own radius: the DWA's footprint (dwa.rollout.radius_m, the radius plus a
@@ -142,7 +155,6 @@ class FusionPlanner {
  private:
   void Log(double t_s, std::string kind, std::string detail);
   void StartRecovery(const Pose2& pose, double t_s, const std::string& reason);
-  bool Oscillating(const Pose2& pose, double t_s) const;
 
   map::OccupancyGrid known_;
   Vec2 goal_m_;
@@ -168,12 +180,7 @@ class FusionPlanner {
   // Progress and oscillation.
   double best_remaining_m_ = 0.0;
   double last_progress_s_ = 0.0;
-  struct Sample {
-    double t_s;
-    Vec2 p_m;
-    double w_radps;
-  };
-  std::vector<Sample> history_;  ///< the last oscillation_window_s of commands
+  std::vector<CommandSample> history_;  ///< the last oscillation_window_s of commands
   // Recovery.
   Mode mode_ = Mode::kTrack;
   double mode_started_s_ = 0.0;

@@ -4,7 +4,8 @@
 //  - what the same episodes cost without planning: the world (physics + lidar) stepped for as
 //    long with the wheels held, so the planner's share is the difference.
 //
-//   build/release/tools/bench/episode_bench [SEEDS]   (default 20 seeds per scenario)
+//   build/release/tools/bench/episode_bench [SEEDS [SCENARIO...]]   (default 20 seeds; the
+//   scenarios below, relative to scenarios/)
 
 #include <algorithm>
 #include <chrono>
@@ -55,11 +56,15 @@ double WorldOnlySeconds(const scenario::LoadedScenario& loaded, std::uint64_t se
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::string root = NAVBED_SOURCE_DIR "/scenarios/";
+  std::vector<std::string> names{"paper/fusion_unknown_obstacles.yaml", "paper/random_20x20.yaml",
+                                 "paper/static_20x20.yaml", "dynamic/crossing_paths.yaml",
+                                 "corridor/oncoming.yaml", "maps/arena_diagonal.yaml",
+                                 "maps/berlin_city.yaml", "maps/warehouse_crossing.yaml"};
+  if (argc > 2) names.assign(argv + 2, argv + argc);
   std::printf("| scenario | episodes | arrived | sim s (mean) | RTF median | RTF min | cycle mean ms | "
-              "cycle p99 ms (worst episode) | world-only RTF | planner share |\n");
+              "cycle p99 ms (median / worst episode) | world-only RTF | planner share |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const char* name : {"paper/fusion_unknown_obstacles.yaml", "paper/static_20x20.yaml",
-                           "dynamic/moving_and_appearing.yaml", "maps/arena_diagonal.yaml"}) {
+  for (const std::string& name : names) {
     const scenario::LoadedScenario loaded = scenario::LoadScenario(root + name);
     std::vector<double> rtf, cycle_mean, cycle_p99;
     double sim_total = 0.0, wall_total = 0.0, world_total = 0.0;
@@ -76,10 +81,11 @@ int main(int argc, char** argv) {
     }
     double mean_cycle = 0.0;
     for (double m : cycle_mean) mean_cycle += m / static_cast<double>(cycle_mean.size());
-    std::printf("| %s | %d | %d | %.1f | %.0f | %.0f | %.3f | %.3f | %.0f | %.0f %% |\n", name, seeds, arrived,
-                sim_total / seeds, Quantile(rtf, 0.5), Quantile(rtf, 0.0), mean_cycle,
-                *std::max_element(cycle_p99.begin(), cycle_p99.end()), sim_total / world_total,
-                100.0 * (wall_total - world_total) / wall_total);
+    std::printf("| %s | %d | %d | %.1f | %.0f | %.0f | %.3f | %.3f / %.3f | %.0f | %.0f %% |\n", name.c_str(),
+                seeds, arrived, sim_total / seeds, Quantile(rtf, 0.5), Quantile(rtf, 0.0), mean_cycle,
+                Quantile(cycle_p99, 0.5), *std::max_element(cycle_p99.begin(), cycle_p99.end()),
+                sim_total / world_total, 100.0 * (wall_total - world_total) / wall_total);
+    std::fflush(stdout);
   }
   return 0;
 }

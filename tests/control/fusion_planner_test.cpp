@@ -1,0 +1,146 @@
+#include "control/fusion_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace navbed::control {
+namespace {
+
+// A 20 m x 10 m room of 1 m cells, start on the left, goal on the right, nothing in between.
+struct Room {
+  map::OccupancyGrid known{20, 10, 1.0};
+  Pose2 start{Vec2(1.5, 5.5), 0.0};
+  Vec2 goal{18.5, 5.5};
+  FusionConfig config;
+  Room() {
+    config.dwa.rollout = RolloutConfig{1.5, 0.05, 0.25};
+    config.dwa.robot_radius_m = 0.2;
+  }
+};
+
+// Distance from p to the square of cell c (1 m cells from the origin).
+double ToCell(const Vec2& p, Cell c) {
+  const Vec2 q = p.cwiseMax(Vec2(c.i, c.j)).cwiseMin(Vec2(c.i + 1, c.j + 1));
+  return (p - q).norm();
+}
+
+std::size_t Count(const std::vector<FusionEvent>& events, const std::string& kind) {
+  return static_cast<std::size_t>(std::count_if(events.begin(), events.end(), [&](const FusionEvent& e) { return e.kind == kind; }));
+}
+
+// A scan that finds an obstacle on the path makes the planner mark it and replan around it:
+// the new path keeps the footprint's radius from the sensed cell. A later scan whose beam
+// passes through the cell clears it again.
+TEST(FusionPlanner, ReplansAroundASensedCellAndClearsItWhenSeenFree) {
+  Room room;
+  FusionPlanner fusion(room.known, room.goal, room.config);
+  ASSERT_TRUE(fusion.Start(room.start, 0.0));
+  const Cell blocker{8, 5};
+  EXPECT_LT(std::min_element(fusion.path_m().begin(), fusion.path_m().end(),
+                             [&](const Vec2& a, const Vec2& b) { return ToCell(a, blocker) < ToCell(b, blocker); })
+                ->y(), 6.0);  // the first path runs through the cell's row
+  // Two returns inside the cell's face, from (3.5, 5.5).
+  const Pose2 sensor{Vec2(3.5, 5.5), 0.0};
+  const std::vector<double> angles{std::atan2(0.2, 4.6), std::atan2(-0.2, 4.6)};
+  const std::vector<double> ranges{std::hypot(4.6, 0.2), std::hypot(4.6, 0.2)};
+  fusion.OnScan(ScanView{sensor, &angles, &ranges, 6.0}, 1.0);
+  EXPECT_TRUE(fusion.planning_map().IsBlocked(blocker));
+  EXPECT_EQ(fusion.replans(), 1);
+  EXPECT_EQ(Count(fusion.events(), "replan"), 1u);
+  for (const Vec2& p : fusion.path_m()) EXPECT_GE(ToCell(p, blocker), 0.25 - 1e-9) << p.transpose();
+  // Seen free: the beams now run to their maximum range through the cell.
+  const std::vector<double> far{6.0, 6.0};
+  fusion.OnScan(ScanView{sensor, &angles, &far, 6.0}, 1.1);
+  EXPECT_FALSE(fusion.planning_map().IsBlocked(blocker));
+}
+
+// With the robot held still the progress checker starts a recovery every progress_timeout_s,
+// cycling through the three behaviours, and gives up after max_recoveries in a row.
+TEST(FusionPlanner, RecoversThenGivesUpWithoutProgress) {
+  Room room;
+  room.config.progress_timeout_s = 2.0;
+  room.config.max_recoveries = 4;
+  FusionPlanner fusion(room.known, room.goal, room.config);
+  ASSERT_TRUE(fusion.Start(room.start, 0.0));
+  const std::vector<double> angles{0.0}, ranges{6.0};
+  double t = 0.0;
+  for (; t < 30.0 && !fusion.stuck(); t += 0.1) {
+    fusion.OnScan(ScanView{room.start, &angles, &ranges, 6.0}, t);
+    fusion.Control(room.start, Twist2{0.0, 0.0}, t);
+  }
+  ASSERT_TRUE(fusion.stuck());
+  EXPECT_EQ(fusion.recoveries(), 5);  // four, and the fifth that finds the limit passed
+  std::vector<std::string> details;
+  for (const FusionEvent& e : fusion.events()) {
+    if (e.kind == "recovery") details.push_back(e.detail);
+  }
+  ASSERT_EQ(details.size(), 4u);
+  EXPECT_NE(details[0].find("cleared the sensed cells"), std::string::npos) << details[0];
+  EXPECT_NE(details[1].find("rotating towards the guide"), std::string::npos) << details[1];
+  EXPECT_NE(details[2].find("moving away"), std::string::npos) << details[2];
+  EXPECT_NE(details[3].find("cleared the sensed cells"), std::string::npos) << details[3];
+  EXPECT_EQ(Count(fusion.events(), "stuck"), 1u);
+  // The first came once progress_timeout_s had passed without progress.
+  const auto first = std::find_if(fusion.events().begin(), fusion.events().end(),
+                                  [](const FusionEvent& e) { return e.kind == "recovery"; });
+  EXPECT_GT(first->t_s, 2.0);
+  EXPECT_LE(first->t_s, 2.0 + 0.1 + 1e-9);
+  const Twist2 after = fusion.Control(room.start, Twist2{0.0, 0.0}, t);
+  EXPECT_EQ(after.v_mps, 0.0);
+  EXPECT_EQ(after.w_radps, 0.0);
+}
+
+// Driving along the path is progress: no recovery.
+TEST(FusionPlanner, ProgressAlongThePathStartsNoRecovery) {
+  Room room;
+  room.config.progress_timeout_s = 2.0;
+  FusionPlanner fusion(room.known, room.goal, room.config);
+  ASSERT_TRUE(fusion.Start(room.start, 0.0));
+  for (double t = 0.0; t < 15.0; t += 0.1) {
+    fusion.Control(Pose2{Vec2(1.5 + 1.0 * t, 5.5), 0.0}, Twist2{1.0, 0.0}, t);
+  }
+  EXPECT_EQ(fusion.recoveries(), 0);
+  EXPECT_FALSE(fusion.stuck());
+}
+
+// The oscillation detector on hand-made histories: left-right-left in place is oscillation;
+// the same turns while driving a metre, too few flips, or too short a history are not.
+TEST(Oscillating, FlipsInPlaceWithinTheWindow) {
+  std::vector<CommandSample> in_place, driving, few;
+  for (int k = 0; k < 40; ++k) {
+    const double t = 0.1 * k, w = (k / 4) % 2 == 0 ? 0.5 : -0.5;  // flips every 0.4 s: 9 flips
+    in_place.push_back({t, Vec2(1.0, 1.0), w});
+    driving.push_back({t, Vec2(1.0 + 0.025 * k, 1.0), w});
+    few.push_back({t, Vec2(1.0, 1.0), k < 20 ? 0.5 : -0.5});
+  }
+  EXPECT_TRUE(Oscillating(in_place, 4.0, Vec2(1.0, 1.0), 4.0, 8, 0.3));
+  EXPECT_FALSE(Oscillating(driving, 4.0, Vec2(2.0, 1.0), 4.0, 8, 0.3));
+  EXPECT_FALSE(Oscillating(few, 4.0, Vec2(1.0, 1.0), 4.0, 8, 0.3));
+  EXPECT_FALSE(Oscillating({in_place.begin() + 20, in_place.end()}, 4.0, Vec2(1.0, 1.0), 4.0, 4, 0.3));
+}
+
+// global_planner "none" is pure DWA: the path is the goal alone and the guide is the goal.
+TEST(FusionPlanner, NoneDrivesStraightAtTheGoal) {
+  Room room;
+  room.config.global_planner = "none";
+  FusionPlanner fusion(room.known, room.goal, room.config);
+  ASSERT_TRUE(fusion.Start(room.start, 0.0));
+  ASSERT_EQ(fusion.path_m().size(), 1u);
+  fusion.Control(room.start, Twist2{0.0, 0.0}, 0.0);
+  EXPECT_EQ(fusion.guide_point_m(), room.goal);
+  EXPECT_GT(fusion.last_dwa().command.v_mps, 0.0);  // sets off towards it
+}
+
+// No path on the known map: Start fails and says so.
+TEST(FusionPlanner, WallBetweenStartAndGoalIsNoPath) {
+  Room room;
+  for (int j = 0; j < 10; ++j) room.known.SetBlocked(Cell{10, j}, true);
+  FusionPlanner fusion(room.known, room.goal, room.config);
+  EXPECT_FALSE(fusion.Start(room.start, 0.0));
+  EXPECT_EQ(Count(fusion.events(), "no_path"), 1u);
+}
+
+}  // namespace
+}  // namespace navbed::control
