@@ -24,13 +24,19 @@ navbed_module(sim
           sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
   DEPS navbed_map PkgConfig::BULLET)
 
+# The only module that includes GL: OSMesa alone (never -lGL beside it), libpng, and the
+# ffmpeg program at run time.
+navbed_module(render
+  SOURCES render/font.cpp render/image_io.cpp render/renderer.cpp render/scene.cpp
+  DEPS navbed_map PkgConfig::OSMESA PNG::PNG)
+
 navbed_module(episode
   SOURCES episode/episode_io.cpp episode/episode_runner.cpp episode/world_builder.cpp
-  DEPS navbed_scenario navbed_sim navbed_control nlohmann_json::nlohmann_json)
+  DEPS navbed_scenario navbed_sim navbed_control navbed_render nlohmann_json::nlohmann_json)
 
 add_executable(navbed cli/main.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
                cli/scen_command.cpp
                cli/validate_command.cpp)
-target_link_libraries(navbed PRIVATE navbed_episode navbed_scenario navbed_planning navbed_sim CLI11::CLI11
+target_link_libraries(navbed PRIVATE navbed_episode navbed_render navbed_scenario navbed_planning navbed_sim CLI11::CLI11
                       nlohmann_json::nlohmann_json navbed_options)
 target_compile_definitions(navbed PRIVATE NAVBED_VERSION="${PROJECT_VERSION}")

@@ -84,6 +84,7 @@ int Main(int argc, char** argv) {
 
   navbed::cli::RunOptions run;
   std::uint64_t run_seed = 0;
+  double run_snapshot_at = 0.0;
   CLI::App* run_command = app.add_subcommand("run", "Run one episode headless");
   run_command->add_option("scenario", run.scenario, "Scenario .yaml")->required();
   CLI::Option* seed_option = run_command->add_option("--seed", run_seed, "Episode seed (default: the scenario's)");
@@ -91,6 +92,26 @@ int Main(int argc, char** argv) {
   run_command->add_option("--trace", run.trace_file, "Write one CSV row per control cycle");
   run_command->add_option("--set", run.overrides, "Override a scenario key");
   run_command->add_flag("--require-arrival", run.require_arrival, "Exit 1 unless the robot arrived");
+  run_command->add_option("--video", run.video_file, "Write an H.264 MP4 of the episode (needs ffmpeg)");
+  run_command->add_option("--view", run.view, "top (orthographic, the paper's style) or chase");
+  run_command->add_option("--size", run.size, "Frame size WxH, even numbers (default 1280x720)");
+  run_command->add_option("--fps", run.fps, "Video frames per second (default 30)");
+  run_command->add_option("--speed", run.speed, "Seconds of sim time per second of video (default 1)");
+  run_command->add_option("--snapshot", run.snapshot_file, "Write the final frame as PNG");
+  CLI::Option* snapshot_at = run_command->add_option("--snapshot-at", run_snapshot_at,
+                                                      "Take the snapshot at this sim time instead, s");
+  run_command->add_option("--figure", run.figure_file,
+                          "Write the paper's Figure 5: four panels (before, bypassing, after, arrived)");
+
+  navbed::cli::RenderOptions render;
+  std::uint64_t render_seed = 0;
+  CLI::App* render_command = app.add_subcommand("render", "Draw a scenario's initial state with its global plan");
+  render_command->add_option("scenario", render.scenario, "Scenario .yaml")->required();
+  render_command->add_option("--png", render.png_file, "The PNG to write")->required();
+  CLI::Option* render_seed_option = render_command->add_option("--seed", render_seed, "Episode seed");
+  render_command->add_option("--view", render.view, "top or chase");
+  render_command->add_option("--size", render.size, "Image size WxH (default 1280x720)");
+  render_command->add_option("--set", render.overrides, "Override a scenario key");
 
   try {
     app.parse(argc, argv);
@@ -103,7 +124,12 @@ int Main(int argc, char** argv) {
   if (plan_command->parsed()) return navbed::cli::RunPlan(plan);
   if (run_command->parsed()) {
     if (seed_option->count() > 0) run.seed = run_seed;
+    if (snapshot_at->count() > 0) run.snapshot_at_s = run_snapshot_at;
     return navbed::cli::RunRun(run);
+  }
+  if (render_command->parsed()) {
+    if (render_seed_option->count() > 0) render.seed = render_seed;
+    return navbed::cli::RunRender(render);
   }
   return kExitUsage;
 }

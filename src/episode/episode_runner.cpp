@@ -82,7 +82,8 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   return config;
 }
 
-EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uint64_t seed) {
+EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uint64_t seed,
+                         const EpisodeObserver* observer) {
   const auto wall_started = Clock::now();
   // A random map is drawn for this seed; every other map is the file's.
   std::optional<scenario::LoadedScenario> drawn;
@@ -158,6 +159,69 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
   std::uint64_t hash = kFnv1aOffset;
   result.outcome = "timeout";
 
+  // Frames for an observer: what the world and the planner hold now, as plain data.
+  std::vector<bool> ever_sensed(result.unknown_cells.size(), false);
+  std::vector<Vec2> executed;
+  const auto scene_input = [&](const std::string& outcome) {
+    render::SceneInput in;
+    const sim::WorldSnapshot snap = world->Snapshot();
+    in.origin_m = known.origin_m();
+    in.resolution_m = known.resolution_m();
+    in.width = known.width();
+    in.height = known.height();
+    in.static_rects = snap.static_rectangles;
+    in.unknown_cells = result.unknown_cells;
+    in.unknown_sensed = ever_sensed;
+    in.time_s = snap.time_s;
+    in.robot = snap.robot_pose;
+    in.robot_radius_m = s.robot.radius_m;
+    in.speed_mps = snap.robot_twist.v_mps;
+    for (std::size_t k = 0; k < snap.moving_bodies.size() && k < s.dynamic_obstacles.size(); ++k) {
+      const sim::MovingBodyState& b = snap.moving_bodies[k];
+      if (b.present) in.bodies.push_back({b.position_m, b.velocity_mps, b.radius_m, b.box});
+    }
+    if (snap.last_scan) {
+      in.scan_pose = snap.last_scan->pose;
+      in.beam_angles_rad = snap.last_scan->angles_rad;
+      in.beam_ranges_m = snap.last_scan->ranges_m;
+      in.max_range_m = snap.last_scan->max_range_m;
+    }
+    in.start_m = start.p_m;
+    in.goal_m = goal_m;
+    if (fusion.path_m().size() > 1) in.global_path_m = fusion.path_m();
+    for (const planning::KeyPoint& k : fusion.key_points()) in.key_points_m.push_back(k.p_m);
+    const control::DwaResult& dwa = fusion.last_dwa();
+    for (std::size_t k = 0; k < dwa.candidates.size(); ++k) {
+      render::CandidateView c;
+      c.points_m.push_back(in.robot.p_m);
+      for (const Pose2& p : dwa.candidates[k].poses) c.points_m.push_back(p.p_m);
+      c.total = k < dwa.totals.size() ? dwa.totals[k] : std::numeric_limits<double>::infinity();
+      in.candidates.push_back(std::move(c));
+    }
+    in.chosen = dwa.chosen;
+    const map::OccupancyGrid& window = fusion.window().grid();
+    if (window.cell_count() > 0) {
+      in.window_lo_m = window.origin_m();
+      in.window_hi_m = window.origin_m() + window.resolution_m() * Vec2(window.width(), window.height());
+    }
+    in.executed_m = executed;
+    in.outcome = outcome;
+    return in;
+  };
+  double next_frame_s = 0.0;
+  std::size_t next_at = 0;
+  const auto frames_due = [&] {
+    if (!observer || !observer->on_frame) return;
+    const double now = world->time_s() + 1e-9;
+    while (observer->frame_period_s > 0.0 && next_frame_s <= now) {
+      observer->on_frame(scene_input(""), true);
+      next_frame_s += observer->frame_period_s;
+    }
+    while (next_at < observer->at_times_s.size() && observer->at_times_s[next_at] <= now) {
+      observer->on_frame(scene_input(""), false);
+      ++next_at;
+    }
+  };
   double scan_ms = 0.0;  // the window update, counted into the next control cycle
   for (std::int64_t step = 0; step < max_steps; ++step) {
     if (step % steps_per_scan == 0) {
@@ -167,6 +231,13 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
       fusion.OnScan(control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m},
                     world->time_s());
       scan_ms += std::chrono::duration<double, std::milli>(Clock::now() - update_started).count();
+      if (observer) {
+        for (const Cell& c : fusion.window().unknown_cells()) {
+          for (std::size_t k = 0; k < result.unknown_cells.size(); ++k) {
+            if (result.unknown_cells[k] == c) ever_sensed[k] = true;
+          }
+        }
+      }
     }
     if (step % steps_per_control == 0) {
       const auto cycle_started = Clock::now();
@@ -179,6 +250,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
       scan_ms = 0.0;
       cycle_clearance.push_back(world->robot_clearance_m());
       cycle_twist.push_back(twist);
+      if (observer) executed.push_back(pose.p_m);
       result.trace.push_back(TraceRow{world->time_s(), pose.p_m.x(), pose.p_m.y(), pose.yaw_rad,
                                       twist.v_mps, twist.w_radps, world->motors().left_radps(),
                                       world->motors().right_radps(), command.v_mps,
@@ -188,7 +260,9 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
         break;
       }
     }
+    if (step == 0) frames_due();  // t = 0: after the first scan and control cycle
     world->Step();
+    frames_due();
     const Pose2 pose = world->robot_pose();
     result.path_length_m += (pose.p_m - previous).norm();
     previous = pose.p_m;
@@ -208,6 +282,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     }
   }
   copy_events();
+  if (observer && observer->on_end) observer->on_end(scene_input(result.outcome));
   result.events.push_back({world->time_s(), result.outcome, ""});
   result.collision_events = world->collisions();
   result.collisions = static_cast<int>(world->collisions().size());

@@ -11,10 +11,12 @@
 /// same world.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "control/fusion_planner.hpp"
+#include "render/scene.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/world.hpp"
 
@@ -79,7 +81,19 @@ struct EpisodeResult {
 /// dwa_traditional` drops the path term and rescales the rest), wheels and rolling window.
 control::FusionConfig FusionConfigFor(const scenario::Scenario& scenario);
 
-/// Runs the episode of `loaded` with `seed`. Deterministic apart from the wall-time fields.
-EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed);
+/// Frames of an episode for the renderer, on the sim clock (so a video is the same whatever
+/// the machine's speed): on_frame at t = 0, period, 2 period, ... (when period > 0) and at
+/// each of at_times_s, and on_end with the final state.
+struct EpisodeObserver {
+  double frame_period_s = 0.0;
+  std::vector<double> at_times_s;  ///< sorted
+  std::function<void(const render::SceneInput&, bool periodic)> on_frame;
+  std::function<void(const render::SceneInput&)> on_end;
+};
+
+/// Runs the episode of `loaded` with `seed`. Deterministic apart from the wall-time fields;
+/// an observer changes nothing in the run.
+EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                         const EpisodeObserver* observer = nullptr);
 
 }  // namespace navbed::episode

@@ -1,0 +1,166 @@
+#include "render/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/angles.hpp"
+
+namespace navbed::render {
+namespace {
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// Green (best) to red (worst) through yellow.
+Rgba ScoreColour(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  const auto channel = [](double x) { return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(x, 0.0, 1.0))); };
+  return Rgba{channel(2.0 * t), channel(2.0 * (1.0 - t)) , 0, 110};
+}
+
+}  // namespace
+
+std::size_t Scene::Count(Kind kind) const {
+  std::size_t n = 0;
+  for (const Box& b : boxes) n += b.kind == kind;
+  for (const Disc& d : discs) n += d.kind == kind;
+  for (const Line& l : lines) n += l.kind == kind;
+  for (const Fan& f : fans) n += f.kind == kind;
+  return n;
+}
+
+std::vector<Vec2> StarRim(const Vec2& centre_m, double r) {
+  std::vector<Vec2> rim;
+  for (int k = 0; k <= 10; ++k) {
+    const double angle = kPi / 2 + k * kPi / 5;
+    const double radius = k % 2 == 0 ? r : 0.4 * r;
+    rim.push_back(centre_m + radius * Vec2(std::cos(angle), std::sin(angle)));
+  }
+  return rim;
+}
+
+Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
+  Scene scene;
+  const double res = in.resolution_m;
+  scene.world_lo_m = in.origin_m;
+  scene.world_hi_m = in.origin_m + res * Vec2(in.width, in.height);
+  scene.robot = in.robot;
+  // Grid lines: one per cell edge, inside the map.
+  if (options.grid_lines) {
+    for (int i = 0; i <= in.width; ++i) {
+      const double x = in.origin_m.x() + i * res;
+      scene.lines.push_back({Kind::kGridLine, {Vec2(x, scene.world_lo_m.y()), Vec2(x, scene.world_hi_m.y())},
+                             colours::kGridLine, 1.0, false});
+    }
+    for (int j = 0; j <= in.height; ++j) {
+      const double y = in.origin_m.y() + j * res;
+      scene.lines.push_back({Kind::kGridLine, {Vec2(scene.world_lo_m.x(), y), Vec2(scene.world_hi_m.x(), y)},
+                             colours::kGridLine, 1.0, false});
+    }
+  }
+  // The map's closed border.
+  {
+    const Vec2 lo = scene.world_lo_m, hi = scene.world_hi_m;
+    scene.lines.push_back({Kind::kBorder, {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y()), lo}, colours::kBorder, 2.0, false});
+  }
+  // Static obstacles: the merged rectangles.
+  if (in.static_rects) {
+    for (const map::CellRect& r : *in.static_rects) {
+      const Vec2 lo = in.origin_m + res * Vec2(r.i0, r.j0), hi = in.origin_m + res * Vec2(r.i1, r.j1);
+      scene.boxes.push_back({Kind::kStatic, 0.5 * (lo + hi), 0.5 * (hi - lo), 0.0, 0.5, colours::kStatic, false});
+    }
+  }
+  // Unknown obstacles: grey once sensed, outlined before.
+  for (std::size_t k = 0; k < in.unknown_cells.size(); ++k) {
+    const Cell c = in.unknown_cells[k];
+    const bool sensed = k < in.unknown_sensed.size() && in.unknown_sensed[k];
+    const Vec2 centre = in.origin_m + res * Vec2(c.i + 0.5, c.j + 0.5);
+    scene.boxes.push_back({sensed ? Kind::kUnknownSensed : Kind::kUnknownHidden, centre, Vec2(0.5 * res, 0.5 * res),
+                           0.0, 0.5, sensed ? colours::kUnknownSensed : colours::kUnknownHidden, !sensed});
+  }
+  // The rolling window.
+  if ((in.window_hi_m - in.window_lo_m).minCoeff() > 0.0) {
+    const Vec2 lo = in.window_lo_m, hi = in.window_hi_m;
+    scene.lines.push_back({Kind::kWindow, {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y()), lo}, colours::kWindow, 1.5, true});
+  }
+  // Lidar beams and hits.
+  if (options.beams) {
+    for (std::size_t b = 0; b < in.beam_ranges_m.size() && b < in.beam_angles_rad.size(); ++b) {
+      const double angle = in.scan_pose.yaw_rad + in.beam_angles_rad[b];
+      const Vec2 end = in.scan_pose.p_m + in.beam_ranges_m[b] * Vec2(std::cos(angle), std::sin(angle));
+      if (b % 4 == 0) scene.lines.push_back({Kind::kBeam, {in.scan_pose.p_m, end}, colours::kBeam, 1.0, false});
+      if (in.beam_ranges_m[b] < in.max_range_m) {
+        scene.discs.push_back({Kind::kHit, end, 0.04, 0.0, colours::kHit, false});
+      }
+    }
+  }
+  // The global path and its key points.
+  if (in.global_path_m.size() > 1) {
+    scene.lines.push_back({Kind::kGlobalPath, in.global_path_m, colours::kGlobalPath, 2.0, true});
+  }
+  for (const Vec2& p : in.key_points_m) {
+    scene.fans.push_back({Kind::kKeyPoint, p, StarRim(p, 0.25), colours::kKeyPoint});
+  }
+  // DWA candidates coloured by score, the chosen one on top.
+  if (options.candidates) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const CandidateView& c : in.candidates) {
+      if (std::isfinite(c.total)) lo = std::min(lo, c.total), hi = std::max(hi, c.total);
+    }
+    for (std::size_t k = 0; k < in.candidates.size(); ++k) {
+      const CandidateView& c = in.candidates[k];
+      if (!std::isfinite(c.total) || c.points_m.size() < 2 || static_cast<int>(k) == in.chosen) continue;
+      const double t = hi > lo ? (c.total - lo) / (hi - lo) : 0.0;
+      scene.lines.push_back({Kind::kCandidate, c.points_m, ScoreColour(t), 1.0, false});
+    }
+  }
+  if (in.chosen >= 0 && in.chosen < static_cast<int>(in.candidates.size()) &&
+      in.candidates[static_cast<std::size_t>(in.chosen)].points_m.size() > 1) {
+    scene.lines.push_back({Kind::kChosen, in.candidates[static_cast<std::size_t>(in.chosen)].points_m,
+                           colours::kChosen, 3.0, false});
+  }
+  if (in.executed_m.size() > 1) scene.lines.push_back({Kind::kExecuted, in.executed_m, colours::kExecuted, 2.5, false});
+  // Moving bodies with their velocity arrows.
+  for (const BodyView& b : in.bodies) {
+    if (b.box) {
+      scene.boxes.push_back({Kind::kMoving, b.position_m, Vec2(b.radius_m, b.radius_m), 0.0, 0.5, colours::kMoving, false});
+    } else {
+      scene.discs.push_back({Kind::kMoving, b.position_m, b.radius_m, 0.5, colours::kMoving, false});
+    }
+    const double speed = b.velocity_mps.norm();
+    if (speed > 1e-6) {
+      const Vec2 tip = b.position_m + b.velocity_mps * (1.0 + b.radius_m / speed);
+      const Vec2 dir = b.velocity_mps / speed, side(-dir.y(), dir.x());
+      scene.lines.push_back({Kind::kVelocity, {b.position_m, tip}, colours::kVelocity, 2.0, false});
+      scene.fans.push_back({Kind::kVelocity, tip, {tip + 0.15 * dir, tip - 0.1 * dir + 0.1 * side, tip - 0.1 * dir - 0.1 * side, tip + 0.15 * dir}, colours::kVelocity});
+    }
+  }
+  // Start and goal.
+  {
+    const Vec2 s = in.start_m;
+    const double r = 0.35;
+    std::vector<Vec2> rim;
+    for (int k = 0; k <= 3; ++k) {
+      const double angle = kPi / 2 + k * 2 * kPi / 3;
+      rim.push_back(s + r * Vec2(std::cos(angle), std::sin(angle)));
+    }
+    scene.fans.push_back({Kind::kStart, s, rim, colours::kStart});
+    scene.discs.push_back({Kind::kGoal, in.goal_m, 0.35, 0.0, colours::kGoal, true});
+  }
+  // The robot on top: a disc and its heading.
+  scene.discs.push_back({Kind::kRobot, in.robot.p_m, in.robot_radius_m, 0.3, colours::kRobot, false});
+  const Vec2 heading(std::cos(in.robot.yaw_rad), std::sin(in.robot.yaw_rad));
+  scene.lines.push_back({Kind::kRobotHeading, {in.robot.p_m, in.robot.p_m + in.robot_radius_m * heading},
+                         colours::kRobotHeading, 2.0, false});
+  // The text overlay.
+  scene.overlay.push_back("t " + Format("%.1f", in.time_s) + " s   v " + Format("%.2f", in.speed_mps) + " m/s");
+  if (!in.outcome.empty()) scene.overlay.push_back(in.outcome);
+  return scene;
+}
+
+}  // namespace navbed::render
