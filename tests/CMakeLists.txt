@@ -58,3 +58,8 @@ navbed_test(control_test
   SOURCES control/dwa_test.cpp control/fusion_planner_test.cpp control/rolling_window_test.cpp
   DEPS navbed_control
   LABELS control)
+navbed_test(render_test
+  SOURCES render/render_test.cpp
+  DEPS navbed_render
+  LABELS render)
+add_dependencies(render_test navbed)

@@ -13,27 +13,14 @@
 #include <random>
 #include <sstream>
 
+#include "cli/run_navbed.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult RunNavbed(const std::string& arguments) {
-  const std::string command =
-      "timeout 60 '" + std::string(NAVBED_BINARY) + "' " + arguments + " 2>&1";
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
-}
+using navbed::testing_support::RunNavbed;
+using navbed::testing_support::RunResult;
 
 class ValidateCli : public ::testing::Test {
  protected:

@@ -1,0 +1,32 @@
+#pragma once
+// Runs the navbed binary (NAVBED_BINARY) under `timeout`, so that a hang becomes exit 124,
+// with stdout and stderr captured together. For the end-to-end tests.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace navbed::testing_support {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+/// `wrapper` runs navbed under another command (say "env PATH=/x").
+inline RunResult RunNavbed(const std::string& arguments, const std::string& wrapper = "") {
+  const std::string command =
+      "timeout 120 " + wrapper + " '" + std::string(NAVBED_BINARY) + "' " + arguments + " 2>&1";
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+}  // namespace navbed::testing_support
