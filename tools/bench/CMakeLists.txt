@@ -15,3 +15,7 @@ target_compile_definitions(world_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOUR
 add_executable(episode_bench episode_bench.cpp)
 target_link_libraries(episode_bench PRIVATE navbed_episode navbed_options)
 target_compile_definitions(episode_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE navbed_episode navbed_render navbed_options)
+target_compile_definitions(render_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
