@@ -63,3 +63,8 @@ navbed_test(render_test
   DEPS navbed_render
   LABELS render)
 add_dependencies(render_test navbed)
+navbed_test(batch_test
+  SOURCES episode/batch_test.cpp
+  DEPS navbed_episode
+  LABELS "episode;batch")
+add_dependencies(batch_test navbed)

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/plan_command.hpp"
+#include "cli/batch_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scen_command.hpp"
 #include "cli/validate_command.hpp"
@@ -113,6 +114,22 @@ int Main(int argc, char** argv) {
   render_command->add_option("--size", render.size, "Image size WxH (default 1280x720)");
   render_command->add_option("--set", render.overrides, "Override a scenario key");
 
+  navbed::cli::BatchCliOptions batch;
+  CLI::App* batch_command = app.add_subcommand("batch", "Run scenarios x seeds x variants on a worker pool into JSON Lines");
+  batch_command->add_option("scenarios", batch.scenarios, "Scenario .yaml files")->required();
+  batch_command->add_option("--seeds", batch.seeds, "Seed range A-B (default 1-10)");
+  batch_command->add_option("--jobs", batch.jobs, "Worker threads (default: the number of cores)");
+  batch_command->add_option("--vary", batch.vary, "key=v1,v2,...: run every value (cross product over --vary)");
+  batch_command->add_option("--set", batch.overrides, "Override a scenario key in every job");
+  batch_command->add_option("--shard", batch.shard, "K/N: run every N-th job starting at K");
+  batch_command->add_option("--out", batch.out, "The JSON Lines file (appended; resumable)")->required();
+  navbed::cli::ReportCliOptions report;
+  CLI::App* report_command = app.add_subcommand("report", "Statistics of batch results, one row per group");
+  report_command->add_option("files", report.files, "JSON Lines files from navbed batch")->required();
+  report_command->add_option("--group-by", report.group_by, "A record field (scenario, variant.KEY, ...); repeatable");
+  report_command->add_option("--format", report.format, "md, csv or json");
+  report_command->add_option("--pair", report.pair, "KEY=A,B: paired comparison of two variants on the same seeds");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -127,6 +144,8 @@ int Main(int argc, char** argv) {
     if (snapshot_at->count() > 0) run.snapshot_at_s = run_snapshot_at;
     return navbed::cli::RunRun(run);
   }
+  if (batch_command->parsed()) return navbed::cli::RunBatchCommand(batch);
+  if (report_command->parsed()) return navbed::cli::RunReportCommand(report);
   if (render_command->parsed()) {
     if (render_seed_option->count() > 0) render.seed = render_seed;
     return navbed::cli::RunRender(render);

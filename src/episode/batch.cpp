@@ -1,0 +1,223 @@
+#include "episode/batch.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "core/error.hpp"
+#include "episode/episode_io.hpp"
+#include "episode/episode_runner.hpp"
+#include "scenario/scenario_io.hpp"
+
+namespace navbed::episode {
+namespace {
+
+[[noreturn]] void Fail(const std::string& where, const std::string& value, const std::string& rule) {
+  throw InputError(Problem{SourceLocation{where, 0, 0}, "", value, rule});
+}
+
+std::string Join(const std::vector<std::string>& parts, const char* separator) {
+  std::string out;
+  for (std::size_t k = 0; k < parts.size(); ++k) out += (k ? separator : "") + parts[k];
+  return out;
+}
+
+// The time-optimal traversal of a path of length L from rest to rest under speed v and
+// acceleration a: a trapezoid, or a triangle when L < v^2 / a.
+double TimeOptimal(double length_m, double v, double a) {
+  if (length_m <= 0.0) return 0.0;
+  if (length_m >= v * v / a) return length_m / v + v / a;
+  return 2.0 * std::sqrt(length_m / a);
+}
+
+// The keys of the complete lines of `path`; a trailing partial line is cut off.
+std::set<std::string> ReadDone(const std::string& path) {
+  std::set<std::string> done;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return done;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t end = text.rfind('\n');
+  const std::size_t complete = end == std::string::npos ? 0 : end + 1;
+  if (complete != text.size()) {
+    if (::truncate(path.c_str(), static_cast<off_t>(complete)) != 0) {
+      Fail(path, "", std::string("cannot cut off its partial last line: ") + std::strerror(errno));
+    }
+  }
+  std::istringstream lines(text.substr(0, complete));
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    if (line.empty()) continue;
+    const nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
+    if (record.is_discarded() || !record.contains("job_key")) {
+      throw InputError(Problem{SourceLocation{path, number, 1}, "", "", "not a navbed batch record; refusing to append to it"});
+    }
+    done.insert(record["job_key"].get<std::string>());
+  }
+  return done;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary) {
+  std::vector<std::vector<std::string>> variants{{}};
+  for (const std::string& entry : vary) {
+    const std::size_t eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 >= entry.size()) Fail("--vary", entry, "must be key=v1,v2,...");
+    const std::string key = entry.substr(0, eq);
+    std::vector<std::string> values;
+    std::stringstream list(entry.substr(eq + 1));
+    for (std::string value; std::getline(list, value, ',');) {
+      if (value.empty()) Fail("--vary", entry, "has an empty value");
+      values.push_back(value);
+    }
+    std::vector<std::vector<std::string>> next;
+    for (const auto& base : variants) {
+      for (const std::string& value : values) {
+        std::vector<std::string> v = base;
+        v.push_back(key + "=" + value);
+        next.push_back(std::move(v));
+      }
+    }
+    variants = std::move(next);
+  }
+  return variants;
+}
+
+std::vector<BatchJob> PlanJobs(const BatchOptions& options) {
+  const auto variants = Variants(options.vary);
+  std::vector<BatchJob> jobs;
+  for (std::size_t s = 0; s < options.scenarios.size(); ++s) {
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      for (std::uint64_t seed = options.first_seed; seed <= options.last_seed; ++seed) {
+        BatchJob job{jobs.size(), s, v, seed, ""};
+        job.key = options.scenarios[s] + "|" + Join(variants[v], ";") + "|" + std::to_string(seed);
+        jobs.push_back(std::move(job));
+      }
+    }
+  }
+  return jobs;
+}
+
+std::pair<std::uint64_t, std::uint64_t> ParseSeedRange(const std::string& text) {
+  unsigned long long a = 0, b = 0;
+  char extra = 0;
+  const int n = std::sscanf(text.c_str(), "%llu-%llu%c", &a, &b, &extra);
+  if (n == 1 && text.find('-') == std::string::npos) b = a;
+  else if (n != 2) Fail("--seeds", text, "must be A-B (or one seed)");
+  if (b < a || b - a >= 10'000'000) Fail("--seeds", text, "must be A-B with A <= B and at most 10 million seeds");
+  return {a, b};
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  int k = -1, n = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 0 || k >= n) {
+    Fail("--shard", text, "must be K/N with 0 <= K < N");
+  }
+  return {k, n};
+}
+
+BatchProgress RunBatch(const BatchOptions& options, const std::function<void(const BatchProgress&)>& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  if (options.scenarios.empty()) Fail("batch", "", "needs at least one scenario");
+  if (options.out.empty()) Fail("--out", "", "is required");
+  const auto variants = Variants(options.vary);
+  // Load every (scenario, variant) once, before anything runs: a bad file or key stops the
+  // batch at once.
+  std::vector<std::vector<scenario::LoadedScenario>> loaded(options.scenarios.size());
+  for (std::size_t s = 0; s < options.scenarios.size(); ++s) {
+    for (const auto& variant : variants) {
+      std::vector<scenario::Override> overrides;
+      for (const std::string& text : options.overrides) overrides.push_back({text});
+      for (const std::string& text : variant) overrides.push_back({text});
+      loaded[s].push_back(scenario::LoadScenario(options.scenarios[s], overrides));
+    }
+  }
+  const std::set<std::string> done = ReadDone(options.out);
+  std::vector<BatchJob> todo;
+  BatchProgress counts;
+  for (BatchJob& job : PlanJobs(options)) {
+    if (static_cast<int>(job.number % static_cast<std::size_t>(options.shards)) != options.shard) continue;
+    if (done.count(job.key)) {
+      ++counts.skipped;
+      continue;
+    }
+    todo.push_back(std::move(job));
+  }
+  counts.total = todo.size();
+  const int fd = ::open(options.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) Fail(options.out, "", std::string("cannot open for appending: ") + std::strerror(errno));
+  std::mutex lock;
+  std::atomic<std::size_t> next{0};
+  std::string error;
+  const auto work = [&] {
+    for (std::size_t k; (k = next++) < todo.size();) {
+      const BatchJob& job = todo[k];
+      const scenario::LoadedScenario& scenario_file = loaded[job.scenario][job.variant];
+      EpisodeResult r;
+      try {
+        r = RunEpisode(scenario_file, job.seed);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> guard(lock);
+        if (error.empty()) error = job.key + ": " + e.what();
+        next = todo.size();
+        return;
+      }
+      nlohmann::json record = nlohmann::json::parse(EpisodeJson(r, -1));
+      record["job"] = job.number;
+      record["job_key"] = job.key;
+      record["scenario_file"] = options.scenarios[job.scenario];
+      nlohmann::json variant = nlohmann::json::object();
+      for (const std::string& setting : variants[job.variant]) {
+        const std::size_t eq = setting.find('=');
+        variant[setting.substr(0, eq)] = setting.substr(eq + 1);
+      }
+      record["variant"] = variant;
+      const scenario::RobotConfig& robot = scenario_file.scenario.robot;
+      record["t_star_s"] = TimeOptimal(r.shortest_path_m, robot.max_speed_mps, robot.max_accel_mps2);
+      const std::string line = record.dump(-1) + "\n";
+      std::lock_guard<std::mutex> guard(lock);
+      // One write of the whole line on an O_APPEND descriptor: a killed run leaves at most a
+      // partial last line, which the next run cuts off.
+      std::size_t written = 0;
+      while (written < line.size()) {
+        const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+          if (error.empty()) error = options.out + ": cannot write: " + std::strerror(errno);
+          next = todo.size();
+          return;
+        }
+        written += static_cast<std::size_t>(n);
+      }
+      ++counts.done;
+      if (r.outcome != "arrived" || r.collisions > 0) ++counts.failed;
+      counts.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (progress) progress(counts);
+    }
+  };
+  const int threads = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  ::close(fd);
+  if (!error.empty()) throw InputError(Problem{SourceLocation{"batch", 0, 0}, "", "", error});
+  return counts;
+}
+
+}  // namespace navbed::episode

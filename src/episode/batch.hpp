@@ -1,0 +1,62 @@
+#pragma once
+/// Batch runs (`navbed batch`): the cross product of scenario files, seeds and variants, on a
+/// pool of worker threads, each finished episode appended to a JSON Lines file as one complete
+/// line. Every episode owns its world and its seeded streams, so the records do not depend on
+/// the number of workers or on the order they finish in (only the line order does).
+///
+/// Jobs are numbered scenario-major, then variant, then seed; a shard K/N runs the jobs whose
+/// number is K modulo N. A record carries `job`, `job_key` (scenario file | variant | seed),
+/// `scenario_file`, `variant` (its key=value settings) and `t_star_s` (the time-optimal
+/// traversal of the shortest path under the robot's speed and acceleration limits) beside the
+/// episode's own fields. Resuming: jobs whose key is already in the output are skipped, and a
+/// last line without its newline (a killed run) is cut off first.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace navbed::episode {
+
+struct BatchOptions {
+  std::vector<std::string> scenarios;
+  std::uint64_t first_seed = 1, last_seed = 1;
+  int jobs = 0;                                  ///< worker threads; 0: the number of cores
+  std::vector<std::string> vary;                 ///< "key=v1,v2,..." each
+  std::vector<std::string> overrides;            ///< "key=value" for every job
+  std::string out;                               ///< the JSON Lines file
+  int shard = 0, shards = 1;                     ///< run jobs with number % shards == shard
+};
+
+struct BatchJob {
+  std::size_t number = 0;
+  std::size_t scenario = 0;  ///< index into BatchOptions::scenarios
+  std::size_t variant = 0;   ///< index into the variants
+  std::uint64_t seed = 0;
+  std::string key;           ///< scenario file | variant text | seed
+};
+
+/// The variants of `vary` ("key=v1,v2" each): their cross product, each a list of
+/// "key=value" overrides; one empty variant when there is nothing to vary. InputError for a
+/// malformed entry (naming --vary).
+std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary);
+
+/// Every job of the batch, in number order (before sharding).
+std::vector<BatchJob> PlanJobs(const BatchOptions& options);
+
+/// "12-40" or "7"; InputError naming --seeds otherwise.
+std::pair<std::uint64_t, std::uint64_t> ParseSeedRange(const std::string& text);
+/// "K/N" with 0 <= K < N; InputError naming --shard otherwise.
+std::pair<int, int> ParseShard(const std::string& text);
+
+struct BatchProgress {
+  std::size_t done = 0, total = 0, failed = 0, skipped = 0;
+  double elapsed_s = 0.0;
+};
+
+/// Runs the batch. `progress` (optional) is called after every finished episode, from the
+/// thread that finished it, under the writer's lock. Returns the counts at the end.
+BatchProgress RunBatch(const BatchOptions& options,
+                       const std::function<void(const BatchProgress&)>& progress = {});
+
+}  // namespace navbed::episode

@@ -1,0 +1,246 @@
+#include "episode/report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/file_io.hpp"
+#include "episode/statistics.hpp"
+
+namespace navbed::episode {
+namespace {
+
+using Json = nlohmann::json;
+
+// The value of `path` ("variant.planner.global") in a record as text; "variant" alone is the
+// whole variant.
+std::string Field(const Json& record, const std::string& path) {
+  const Json* node = &record;
+  std::stringstream parts(path);
+  for (std::string part; std::getline(parts, part, '.');) {
+    if (!node->is_object() || !node->contains(part)) {
+      // variant keys contain dots themselves: try the rest of the path as one key
+      const std::size_t at = path.find(part);
+      const std::string rest = path.substr(at);
+      if (node->is_object() && node->contains(rest)) {
+        node = &(*node)[rest];
+        break;
+      }
+      return "";
+    }
+    node = &(*node)[part];
+  }
+  if (node->is_string()) return node->get<std::string>();
+  if (node->is_object() && node->empty()) return "-";
+  return node->dump();
+}
+
+double Number(const Json& record, const char* key) {
+  return record.contains(key) && record[key].is_number() ? record[key].get<double>() : 0.0;
+}
+
+bool Success(const Json& r) { return r.value("outcome", "") == "arrived" && Number(r, "collisions") == 0; }
+
+std::string Fixed(double v, int decimals) {
+  if (std::isnan(v)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  return text;
+}
+
+std::string Rate(const Interval& i) {
+  if (std::isnan(i.estimate)) return "-";
+  return Fixed(100 * i.estimate, 1) + " % [" + Fixed(100 * i.lo, 1) + ", " + Fixed(100 * i.hi, 1) + "]";
+}
+
+std::vector<Json> Load(const std::vector<std::string>& files) {
+  std::vector<Json> records;
+  for (const std::string& file : files) {
+    std::istringstream in(ReadFileOrThrow(file));
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      if (line.empty()) continue;
+      Json record = Json::parse(line, nullptr, false);
+      if (record.is_discarded() || !record.is_object() || !record.contains("outcome")) {
+        throw InputError(Problem{SourceLocation{file, number, 1}, "", "", "not a navbed result record"});
+      }
+      records.push_back(std::move(record));
+    }
+  }
+  return records;
+}
+
+struct Row {
+  std::vector<std::string> group;
+  Json values = Json::object();
+};
+
+}  // namespace
+
+std::string Report(const ReportOptions& options) {
+  if (options.format != "md" && options.format != "csv" && options.format != "json") {
+    throw InputError(Problem{SourceLocation{"--format", 0, 0}, "", options.format, "must be md, csv or json"});
+  }
+  const std::vector<Json> records = Load(options.files);
+  const std::vector<std::string> keys = options.group_by.empty() ? std::vector<std::string>{"scenario", "variant"} : options.group_by;
+  std::map<std::vector<std::string>, std::vector<const Json*>> groups;
+  for (const Json& r : records) {
+    std::vector<std::string> group;
+    for (const std::string& key : keys) group.push_back(Field(r, key));
+    groups[group].push_back(&r);
+  }
+  std::vector<Row> rows;
+  for (const auto& [group, members] : groups) {
+    const int n = static_cast<int>(members.size());
+    int successes = 0, collisions = 0, timeouts = 0, non_stoppable = 0;
+    std::vector<double> times, lengths, efficiencies, clearances, sct, jerk;
+    double replans = 0, worst_p99 = 0;
+    for (const Json* r : members) {
+      const bool ok = Success(*r);
+      successes += ok;
+      collisions += Number(*r, "collisions") > 0;
+      timeouts += r->value("outcome", "") == "timeout";
+      non_stoppable += static_cast<int>(Number(*r, "non_stoppable_cycles"));
+      const double t = Number(*r, "time_s"), t_star = Number(*r, "t_star_s");
+      if (ok) {
+        times.push_back(t);
+        lengths.push_back(Number(*r, "path_length_m"));
+        efficiencies.push_back(Number(*r, "path_efficiency"));
+      }
+      sct.push_back(ok && t_star > 0 ? t_star / std::max(t, t_star) : 0.0);
+      clearances.push_back(Number(*r, "min_clearance_m"));
+      jerk.push_back(Number(*r, "linear_jerk_sq_integral"));
+      replans += Number(*r, "replans");
+      worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
+    }
+    const auto mean = [](const std::vector<double>& v) {
+      if (v.empty()) return std::nan("");
+      double s = 0;
+      for (double x : v) s += x;
+      return s / static_cast<double>(v.size());
+    };
+    std::sort(clearances.begin(), clearances.end());
+    const Interval success = Wilson(successes, n), collision = Wilson(collisions, n), timeout = Wilson(timeouts, n);
+    const Interval time = BootstrapMean(times);
+    Row row{group, Json::object()};
+    row.values["episodes"] = n;
+    row.values["success"] = {success.estimate, success.lo, success.hi};
+    row.values["collision"] = {collision.estimate, collision.lo, collision.hi};
+    row.values["timeout"] = {timeout.estimate, timeout.lo, timeout.hi};
+    row.values["time_s"] = {time.estimate, time.lo, time.hi};
+    row.values["sct"] = mean(sct);
+    row.values["path_length_m"] = mean(lengths);
+    row.values["path_efficiency"] = mean(efficiencies);
+    row.values["min_clearance_p5_m"] = clearances.empty() ? std::nan("") : clearances[static_cast<std::size_t>(0.05 * (clearances.size() - 1))];
+    row.values["linear_jerk_sq_integral"] = mean(jerk);
+    row.values["control_ms_p99_worst"] = worst_p99;
+    row.values["replans_mean"] = n ? replans / n : 0.0;
+    row.values["non_stoppable_cycles"] = non_stoppable;
+    rows.push_back(std::move(row));
+  }
+  // The paired comparison.
+  Json paired = nullptr;
+  if (!options.pair.empty()) {
+    const std::size_t eq = options.pair.find('='), comma = options.pair.find(',');
+    if (eq == std::string::npos || comma == std::string::npos || comma < eq) {
+      throw InputError(Problem{SourceLocation{"--pair", 0, 0}, "", options.pair, "must be KEY=A,B"});
+    }
+    const std::string key = options.pair.substr(0, eq), a = options.pair.substr(eq + 1, comma - eq - 1),
+                      b = options.pair.substr(comma + 1);
+    // Match on scenario file, seed and every other variant setting.
+    const auto match_key = [&](const Json& r) {
+      Json variant = r.value("variant", Json::object());
+      variant.erase(key);
+      return r.value("scenario_file", r.value("scenario", "")) + "|" + variant.dump() + "|" + std::to_string(r.value("seed", 0ull));
+    };
+    std::map<std::string, const Json*> first, second;
+    for (const Json& r : records) {
+      const std::string value = Field(r, "variant." + key);
+      if (value == a) first[match_key(r)] = &r;
+      if (value == b) second[match_key(r)] = &r;
+    }
+    int both = 0, only_a = 0, only_b = 0, neither = 0;
+    std::vector<double> differences;
+    for (const auto& [k, ra] : first) {
+      const auto it = second.find(k);
+      if (it == second.end()) continue;
+      const bool sa = Success(*ra), sb = Success(*it->second);
+      both += sa && sb, only_a += sa && !sb, only_b += !sa && sb, neither += !sa && !sb;
+      if (sa && sb) differences.push_back(Number(*it->second, "time_s") - Number(*ra, "time_s"));
+    }
+    const Interval diff = BootstrapMean(differences);
+    paired = {{"key", key}, {"a", a}, {"b", b}, {"pairs", both + only_a + only_b + neither}, {"both", both},
+              {"only_a", only_a}, {"only_b", only_b}, {"neither", neither}, {"mcnemar_p", McNemarExactP(only_a, only_b)},
+              {"time_difference_s", {diff.estimate, diff.lo, diff.hi}}};
+  }
+  std::ostringstream out;
+  if (options.format == "json") {
+    Json all = Json::array();
+    for (const Row& row : rows) {
+      Json object = row.values;
+      for (std::size_t k = 0; k < keys.size(); ++k) object[keys[k]] = row.group[k];
+      all.push_back(object);
+    }
+    Json doc = {{"groups", all}};
+    if (!paired.is_null()) doc["paired"] = paired;
+    out << doc.dump(2) << "\n";
+    return out.str();
+  }
+  const std::vector<std::string> headers{"episodes", "success (95% CI)", "collision", "timeout", "time to goal s (95% CI)",
+                                         "SCT", "path m", "efficiency", "min clearance p5 m", "jerk", "cycle p99 ms",
+                                         "replans", "non-stoppable"};
+  const auto cells = [](const Json& v) {
+    const auto triple = [](const Json& t) { return Interval{t[0].get<double>(), t[1].get<double>(), t[2].get<double>()}; };
+    const Interval time = triple(v["time_s"]);
+    const auto number = [](const Json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };
+    return std::vector<std::string>{
+        std::to_string(v["episodes"].get<int>()), Rate(triple(v["success"])), Rate(triple(v["collision"])),
+        Rate(triple(v["timeout"])),
+        std::isnan(time.estimate) ? "-" : Fixed(time.estimate, 1) + " [" + Fixed(time.lo, 1) + ", " + Fixed(time.hi, 1) + "]",
+        Fixed(number(v["sct"]), 3), Fixed(number(v["path_length_m"]), 1), Fixed(number(v["path_efficiency"]), 3),
+        Fixed(number(v["min_clearance_p5_m"]), 3), Fixed(number(v["linear_jerk_sq_integral"]), 1),
+        Fixed(number(v["control_ms_p99_worst"]), 3), Fixed(number(v["replans_mean"]), 1),
+        std::to_string(v["non_stoppable_cycles"].get<int>())};
+  };
+  if (options.format == "csv") {
+    for (const std::string& k : keys) out << k << ",";
+    for (std::size_t k = 0; k < headers.size(); ++k) out << '"' << headers[k] << '"' << (k + 1 < headers.size() ? "," : "\n");
+    for (const Row& row : rows) {
+      for (const std::string& g : row.group) out << '"' << g << "\",";
+      const auto c = cells(row.values);
+      for (std::size_t k = 0; k < c.size(); ++k) out << '"' << c[k] << '"' << (k + 1 < c.size() ? "," : "\n");
+    }
+    return out.str();
+  }
+  out << "|";
+  for (const std::string& k : keys) out << " " << k << " |";
+  for (const std::string& h : headers) out << " " << h << " |";
+  out << "\n|";
+  for (std::size_t k = 0; k < keys.size() + headers.size(); ++k) out << "---|";
+  out << "\n";
+  for (const Row& row : rows) {
+    out << "|";
+    for (const std::string& g : row.group) out << " " << g << " |";
+    for (const std::string& c : cells(row.values)) out << " " << c << " |";
+    out << "\n";
+  }
+  if (!paired.is_null()) {
+    out << "\nPaired on scenario and seed, " << paired["key"].get<std::string>() << " = " << paired["a"].get<std::string>()
+        << " (A) against " << paired["b"].get<std::string>() << " (B): " << paired["pairs"].get<int>() << " pairs, both arrived "
+        << paired["both"].get<int>() << ", only A " << paired["only_a"].get<int>() << ", only B " << paired["only_b"].get<int>()
+        << ", neither " << paired["neither"].get<int>() << "; McNemar exact p = " << Fixed(paired["mcnemar_p"].get<double>(), 4)
+        << "; time B - A over pairs both arrived: " << Fixed(paired["time_difference_s"][0].get<double>(), 2) << " s ["
+        << Fixed(paired["time_difference_s"][1].get<double>(), 2) << ", " << Fixed(paired["time_difference_s"][2].get<double>(), 2)
+        << "]\n";
+  }
+  return out.str();
+}
+
+}  // namespace navbed::episode

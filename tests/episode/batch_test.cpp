@@ -1,0 +1,158 @@
+// Batch runs and their statistics (issue "Batch experiments"): records independent of the
+// number of workers and of sharding, resume after SIGKILL without a lost or doubled job or a
+// partial line, and the statistics against known values.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "cli/run_navbed.hpp"
+#include "episode/statistics.hpp"
+
+namespace navbed::episode {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using testing_support::RunNavbed;
+
+const std::string kScenario = std::string(NAVBED_SOURCE_DIR) + "/scenarios/paper/fusion_unknown_obstacles.yaml";
+// Short episodes: 6 s of sim time each.
+const std::string kBatch = "batch '" + kScenario + "' --seeds 1-6 --vary planner.local=dwa,dwa_traditional --set sim.time_limit_s=6";
+
+// Records by job, without the wall-time fields.
+std::map<int, Json> Records(const std::vector<fs::path>& files) {
+  std::map<int, Json> out;
+  for (const fs::path& file : files) {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+      Json r = Json::parse(line);
+      for (const char* wall : {"wall_s", "real_time_factor", "control_ms_mean", "control_ms_p99"}) r.erase(wall);
+      const int job = r["job"].get<int>();
+      EXPECT_EQ(out.count(job), 0u) << "job " << job << " twice";
+      out[job] = r;
+    }
+  }
+  return out;
+}
+
+class BatchCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("navbed_batch_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Out(const char* name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(BatchCli, OneWorkerOrTwoGiveTheSameRecords) {
+  ASSERT_EQ(RunNavbed(kBatch + " --jobs 1 --out '" + Out("one.jsonl") + "'").exit_code, 0);
+  ASSERT_EQ(RunNavbed(kBatch + " --jobs 2 --out '" + Out("two.jsonl") + "'").exit_code, 0);
+  const auto one = Records({Out("one.jsonl")}), two = Records({Out("two.jsonl")});
+  ASSERT_EQ(one.size(), 12u);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one.at(0)["variant"]["planner.local"], "dwa");
+  EXPECT_EQ(one.at(6)["variant"]["planner.local"], "dwa_traditional");
+}
+
+TEST_F(BatchCli, ThreeShardsMergedEqualTheWholeRun) {
+  ASSERT_EQ(RunNavbed(kBatch + " --out '" + Out("all.jsonl") + "'").exit_code, 0);
+  std::vector<fs::path> shards;
+  for (int k = 0; k < 3; ++k) {
+    const std::string file = Out(("shard" + std::to_string(k) + ".jsonl").c_str());
+    ASSERT_EQ(RunNavbed(kBatch + " --shard " + std::to_string(k) + "/3 --jobs 1 --out '" + file + "'").exit_code, 0);
+    shards.push_back(file);
+  }
+  EXPECT_EQ(Records(shards), Records({Out("all.jsonl")}));
+}
+
+TEST_F(BatchCli, KilledMidwayThenResumedRunsEveryJobOnce) {
+  const std::string out = Out("resume.jsonl");
+  const std::string command = "exec '" + std::string(NAVBED_BINARY) + "' " + kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "' 2>/dev/null";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Kill it once some but not all lines are there.
+  for (int k = 0; k < 600; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (std::count(text.begin(), text.end(), '\n') >= 3) break;
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  // Simulate the worst case as well: a half-written last line.
+  { std::ofstream(out, std::ios::app) << "{\"job\": 99, \"trunc"; }
+  const auto resumed = RunNavbed(kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("already in"), std::string::npos) << resumed.output;
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const auto records = Records({out});  // fails on a doubled job or a bad line
+  EXPECT_EQ(records.size(), 12u);
+}
+
+// Known Wilson 95 % intervals (z = 1.96): 0/10 [0, 0.2775], 5/10 [0.2366, 0.7634], 10/10
+// [0.7225, 1] (Newcombe 1998, computed by hand from the closed form).
+TEST(Statistics, WilsonIntervalsOfKnownTables) {
+  const Interval none = Wilson(0, 10), half = Wilson(5, 10), all = Wilson(10, 10);
+  EXPECT_NEAR(none.lo, 0.0, 1e-12);
+  EXPECT_NEAR(none.hi, 0.27753, 1e-4);
+  EXPECT_NEAR(half.lo, 0.23659, 1e-4);
+  EXPECT_NEAR(half.hi, 0.76341, 1e-4);
+  EXPECT_NEAR(all.lo, 0.72247, 1e-4);
+  EXPECT_NEAR(all.hi, 1.0, 1e-12);
+}
+
+// The bootstrap of a mean: a constant sample has a point interval; 1..100 (mean 50.5, sd
+// 29.01) has about mean +- 1.96 sd / sqrt(100) = [44.8, 56.2]; the same seed gives the same
+// interval, another seed a slightly different one.
+TEST(Statistics, BootstrapMeanOnFixedSamples) {
+  const Interval constant = BootstrapMean(std::vector<double>(20, 3.5), 500, 1);
+  EXPECT_EQ(constant.lo, 3.5);
+  EXPECT_EQ(constant.hi, 3.5);
+  std::vector<double> ramp;
+  for (int k = 1; k <= 100; ++k) ramp.push_back(k);
+  const Interval a = BootstrapMean(ramp, 4000, 7), b = BootstrapMean(ramp, 4000, 7), c = BootstrapMean(ramp, 4000, 8);
+  EXPECT_DOUBLE_EQ(a.estimate, 50.5);
+  EXPECT_NEAR(a.lo, 50.5 - 1.96 * 29.011 / 10, 0.7);
+  EXPECT_NEAR(a.hi, 50.5 + 1.96 * 29.011 / 10, 0.7);
+  EXPECT_EQ(a.lo, b.lo);
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_NE(a.lo, c.lo);
+  EXPECT_TRUE(std::isnan(BootstrapMean({}).estimate));
+}
+
+// McNemar's exact test on hand-made tables: 10 against 2 discordant pairs gives
+// 2 (C(12,0) + C(12,1) + C(12,2)) / 2^12 = 158 / 4096; 0 against 6 gives 2 / 64; a balanced
+// table gives 1.
+TEST(Statistics, McNemarOnHandMadeTables) {
+  EXPECT_NEAR(McNemarExactP(10, 2), 158.0 / 4096.0, 1e-12);
+  EXPECT_NEAR(McNemarExactP(2, 10), 158.0 / 4096.0, 1e-12);
+  EXPECT_NEAR(McNemarExactP(0, 6), 2.0 / 64.0, 1e-12);
+  EXPECT_EQ(McNemarExactP(5, 5), 1.0);
+  EXPECT_EQ(McNemarExactP(0, 0), 1.0);
+}
+
+}  // namespace
+}  // namespace navbed::episode
