@@ -17,8 +17,11 @@ int RunBatchCommand(const BatchCliOptions& options) {
   std::tie(batch.shard, batch.shards) = episode::ParseShard(options.shard);
   batch.jobs = options.jobs;
   batch.vary = options.vary;
+  batch.variants = options.variants;
   batch.overrides = options.overrides;
   batch.out = options.out;
+  batch.videos_of = options.videos_of;
+  batch.video_dir = options.video_dir;
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   double last_line_s = 0.0;
   const auto show = [&](const episode::BatchProgress& p) {
@@ -47,6 +50,7 @@ int RunReportCommand(const ReportCliOptions& options) {
   report.group_by = options.group_by;
   report.format = options.format;
   report.pair = options.pair;
+  report.plots_dir = options.plots_dir;
   std::cout << episode::Report(report);
   return 0;
 }

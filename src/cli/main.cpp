@@ -120,15 +120,19 @@ int Main(int argc, char** argv) {
   batch_command->add_option("--seeds", batch.seeds, "Seed range A-B (default 1-10)");
   batch_command->add_option("--jobs", batch.jobs, "Worker threads (default: the number of cores)");
   batch_command->add_option("--vary", batch.vary, "key=v1,v2,...: run every value (cross product over --vary)");
+  batch_command->add_option("--variant", batch.variants, "'k1=v1;k2=v2': a named combination of settings; repeatable");
   batch_command->add_option("--set", batch.overrides, "Override a scenario key in every job");
   batch_command->add_option("--shard", batch.shard, "K/N: run every N-th job starting at K");
   batch_command->add_option("--out", batch.out, "The JSON Lines file (appended; resumable)")->required();
+  batch_command->add_option("--videos-of", batch.videos_of, "failures: render every episode that did not arrive");
+  batch_command->add_option("--video-dir", batch.video_dir, "Where --videos-of writes its MP4s");
   navbed::cli::ReportCliOptions report;
   CLI::App* report_command = app.add_subcommand("report", "Statistics of batch results, one row per group");
   report_command->add_option("files", report.files, "JSON Lines files from navbed batch")->required();
   report_command->add_option("--group-by", report.group_by, "A record field (scenario, variant.KEY, ...); repeatable");
   report_command->add_option("--format", report.format, "md, csv or json");
   report_command->add_option("--pair", report.pair, "KEY=A,B: paired comparison of two variants on the same seeds");
+  report_command->add_option("--plots", report.plots_dir, "Also write SVG charts into this folder");
 
   try {
     app.parse(argc, argv);

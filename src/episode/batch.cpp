@@ -10,6 +10,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <mutex>
 #include <set>
@@ -19,6 +22,8 @@
 #include "core/error.hpp"
 #include "episode/episode_io.hpp"
 #include "episode/episode_runner.hpp"
+#include "render/image_io.hpp"
+#include "render/renderer.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace navbed::episode {
@@ -72,8 +77,20 @@ std::set<std::string> ReadDone(const std::string& path) {
 
 }  // namespace
 
-std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary) {
-  std::vector<std::vector<std::string>> variants{{}};
+std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary,
+                                              const std::vector<std::string>& named) {
+  std::vector<std::vector<std::string>> variants;
+  for (const std::string& entry : named) {
+    std::vector<std::string> settings;
+    std::stringstream list(entry);
+    for (std::string setting; std::getline(list, setting, ';');) {
+      const std::size_t eq = setting.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 >= setting.size()) Fail("--variant", entry, "must be k1=v1;k2=v2");
+      settings.push_back(setting);
+    }
+    variants.push_back(std::move(settings));
+  }
+  if (variants.empty()) variants.push_back({});
   for (const std::string& entry : vary) {
     const std::size_t eq = entry.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 >= entry.size()) Fail("--vary", entry, "must be key=v1,v2,...");
@@ -98,7 +115,7 @@ std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& v
 }
 
 std::vector<BatchJob> PlanJobs(const BatchOptions& options) {
-  const auto variants = Variants(options.vary);
+  const auto variants = Variants(options.vary, options.variants);
   std::vector<BatchJob> jobs;
   for (std::size_t s = 0; s < options.scenarios.size(); ++s) {
     for (std::size_t v = 0; v < variants.size(); ++v) {
@@ -131,11 +148,31 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {k, n};
 }
 
+void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t seed, const std::string& path) {
+  render::VideoWriter video(path, 1280, 720, 30.0);
+  render::Renderer renderer(1280, 720);
+  EpisodeObserver observer;
+  observer.frame_period_s = 1.0 / 30.0;
+  observer.on_frame = [&](const render::SceneInput& in, bool) {
+    video.Write(renderer.Draw(render::BuildScene(in), render::ViewMode::kTop));
+  };
+  RunEpisode(loaded, seed, &observer);
+  video.Finish();
+}
+
 BatchProgress RunBatch(const BatchOptions& options, const std::function<void(const BatchProgress&)>& progress) {
   const auto started = std::chrono::steady_clock::now();
+  if (!options.videos_of.empty() && options.videos_of != "failures") Fail("--videos-of", options.videos_of, "must be failures");
+  if (!options.videos_of.empty()) {
+    if (options.video_dir.empty()) Fail("--video-dir", "", "is required with --videos-of");
+    if (render::FindOnPath("ffmpeg").empty()) Fail("--videos-of", "", "needs the ffmpeg program on PATH (Debian package ffmpeg)");
+    std::error_code ignored;
+    std::filesystem::create_directories(options.video_dir, ignored);
+    if (!std::filesystem::is_directory(options.video_dir)) Fail("--video-dir", options.video_dir, "cannot make this folder");
+  }
   if (options.scenarios.empty()) Fail("batch", "", "needs at least one scenario");
   if (options.out.empty()) Fail("--out", "", "is required");
-  const auto variants = Variants(options.vary);
+  const auto variants = Variants(options.vary, options.variants);
   // Load every (scenario, variant) once, before anything runs: a bad file or key stops the
   // batch at once.
   std::vector<std::vector<scenario::LoadedScenario>> loaded(options.scenarios.size());
@@ -162,6 +199,7 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   const int fd = ::open(options.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) Fail(options.out, "", std::string("cannot open for appending: ") + std::strerror(errno));
   std::mutex lock;
+  std::vector<std::size_t> failures;  // indices into todo
   std::atomic<std::size_t> next{0};
   std::string error;
   const auto work = [&] {
@@ -205,7 +243,10 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
         written += static_cast<std::size_t>(n);
       }
       ++counts.done;
-      if (r.outcome != "arrived" || r.collisions > 0) ++counts.failed;
+      if (r.outcome != "arrived" || r.collisions > 0) {
+        ++counts.failed;
+        failures.push_back(k);
+      }
       counts.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (progress) progress(counts);
     }
@@ -217,6 +258,20 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   for (std::thread& t : pool) t.join();
   ::close(fd);
   if (!error.empty()) throw InputError(Problem{SourceLocation{"batch", 0, 0}, "", "", error});
+  // Failure videos, one after another (one GL context) and in job order.
+  if (!options.videos_of.empty()) {
+    std::sort(failures.begin(), failures.end());
+    for (std::size_t k : failures) {
+      const BatchJob& job = todo[k];
+      std::string name = std::filesystem::path(options.scenarios[job.scenario]).stem().string() + "_" +
+                         (variants[job.variant].empty() ? std::string("base") : Join(variants[job.variant], "_")) +
+                         "_seed" + std::to_string(job.seed);
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.') ch = '-';
+      }
+      WriteEpisodeVideo(loaded[job.scenario][job.variant], job.seed, options.video_dir + "/" + name + ".mp4");
+    }
+  }
   return counts;
 }
 

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.hpp"
+
 namespace navbed::episode {
 
 struct BatchOptions {
@@ -23,10 +25,20 @@ struct BatchOptions {
   std::uint64_t first_seed = 1, last_seed = 1;
   int jobs = 0;                                  ///< worker threads; 0: the number of cores
   std::vector<std::string> vary;                 ///< "key=v1,v2,..." each
+  /// Named combinations instead of (or crossed with) --vary: "k1=v1;k2=v2" each.
+  std::vector<std::string> variants;
   std::vector<std::string> overrides;            ///< "key=value" for every job
   std::string out;                               ///< the JSON Lines file
   int shard = 0, shards = 1;                     ///< run jobs with number % shards == shard
+  /// "failures": after the batch, render a video of every episode that did not arrive
+  /// collision-free into video_dir, named <scenario>_<variant>_seed<N>.mp4 (replay any of
+  /// them with `navbed run SCENARIO --seed N --set ...`). Empty: none.
+  std::string videos_of;
+  std::string video_dir;
 };
+
+/// Renders one episode to an MP4 (top view, 1280x720, 30 fps, real time).
+void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t seed, const std::string& path);
 
 struct BatchJob {
   std::size_t number = 0;
@@ -36,10 +48,11 @@ struct BatchJob {
   std::string key;           ///< scenario file | variant text | seed
 };
 
-/// The variants of `vary` ("key=v1,v2" each): their cross product, each a list of
-/// "key=value" overrides; one empty variant when there is nothing to vary. InputError for a
+/// The variants: each of `variants` ("k1=v1;k2=v2"; none: one empty variant) crossed with the
+/// values of every `vary` entry ("key=v1,v2"), each a list of "key=value" overrides. InputError for a
 /// malformed entry (naming --vary).
-std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary);
+std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary,
+                                              const std::vector<std::string>& variants = {});
 
 /// Every job of the batch, in number order (before sharding).
 std::vector<BatchJob> PlanJobs(const BatchOptions& options);

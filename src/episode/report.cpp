@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -80,7 +81,125 @@ std::vector<Json> Load(const std::vector<std::string>& files) {
 struct Row {
   std::vector<std::string> group;
   Json values = Json::object();
+  std::vector<double> times;                                ///< over the successes
+  std::map<std::size_t, std::pair<int, int>> by_obstacles;  ///< count -> (successes, episodes)
 };
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '<') out += "&lt;";
+    else if (ch == '>') out += "&gt;";
+    else if (ch == '&') out += "&amp;";
+    else out += ch;
+  }
+  return out;
+}
+
+const char* const kPalette[] = {"#1f5fd0", "#e07000", "#109050", "#c02040", "#7040b0", "#808000", "#008080", "#a05030"};
+
+// success.svg: one bar per group with its Wilson interval.
+std::string SuccessChart(const std::vector<Row>& rows) {
+  const int bar = 28, left = 260, width = 760, height = 60 + bar * static_cast<int>(rows.size()) + 40;
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
+      << "<text x='10' y='20' font-size='14'>Success (arrived, no collision) with 95% Wilson interval</text>\n";
+  const double scale = (width - left - 30) / 100.0;
+  for (int t = 0; t <= 100; t += 20) {
+    const double x = left + t * scale;
+    svg << "<line x1='" << x << "' y1='40' x2='" << x << "' y2='" << height - 30 << "' stroke='#ddd'/>"
+        << "<text x='" << x << "' y='" << height - 12 << "' text-anchor='middle'>" << t << "%</text>\n";
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Json& s = rows[k].values["success"];
+    const double y = 50 + bar * static_cast<double>(k);
+    std::string label;
+    for (const std::string& g : rows[k].group) label += (label.empty() ? "" : " / ") + g;
+    svg << "<text x='" << left - 8 << "' y='" << y + 15 << "' text-anchor='end'>" << Escape(label) << "</text>"
+        << "<rect x='" << left << "' y='" << y + 4 << "' width='" << 100 * s[0].get<double>() * scale << "' height='" << bar - 10
+        << "' fill='" << kPalette[k % 8] << "'/>"
+        << "<line x1='" << left + 100 * s[1].get<double>() * scale << "' y1='" << y + 9 << "' x2='" << left + 100 * s[2].get<double>() * scale
+        << "' y2='" << y + 9 << "' stroke='black' stroke-width='2'/>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+// time.svg: box (quartiles), median and whiskers (min, max) of the time to goal per group.
+std::string TimeChart(const std::vector<Row>& rows) {
+  double hi = 1.0;
+  for (const Row& r : rows) {
+    for (double t : r.times) hi = std::max(hi, t);
+  }
+  const int bar = 28, left = 260, width = 760, height = 60 + bar * static_cast<int>(rows.size()) + 40;
+  const double scale = (width - left - 30) / hi;
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
+      << "<text x='10' y='20' font-size='14'>Time to goal over the successes, s (box: quartiles, line: median, whiskers: range)</text>\n";
+  const double step = hi > 100 ? 20 : 10;
+  for (double t = 0; t <= hi; t += step) {
+    const double x = left + t * scale;
+    svg << "<line x1='" << x << "' y1='40' x2='" << x << "' y2='" << height - 30 << "' stroke='#ddd'/>"
+        << "<text x='" << x << "' y='" << height - 12 << "' text-anchor='middle'>" << t << "</text>\n";
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::vector<double> t = rows[k].times;
+    const double y = 50 + bar * static_cast<double>(k);
+    std::string label;
+    for (const std::string& g : rows[k].group) label += (label.empty() ? "" : " / ") + g;
+    svg << "<text x='" << left - 8 << "' y='" << y + 15 << "' text-anchor='end'>" << Escape(label) << "</text>\n";
+    if (t.empty()) continue;
+    std::sort(t.begin(), t.end());
+    const auto q = [&](double p) { return t[static_cast<std::size_t>(p * static_cast<double>(t.size() - 1))]; };
+    const auto x = [&](double v) { return left + v * scale; };
+    svg << "<line x1='" << x(t.front()) << "' y1='" << y + 12 << "' x2='" << x(t.back()) << "' y2='" << y + 12 << "' stroke='black'/>"
+        << "<rect x='" << x(q(0.25)) << "' y='" << y + 4 << "' width='" << x(q(0.75)) - x(q(0.25)) << "' height='" << bar - 10
+        << "' fill='" << kPalette[k % 8] << "' stroke='black'/>"
+        << "<line x1='" << x(q(0.5)) << "' y1='" << y + 4 << "' x2='" << x(q(0.5)) << "' y2='" << y + bar - 6
+        << "' stroke='white' stroke-width='2'/>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+// success_by_obstacles.svg: success rate against the number of unknown obstacles, a line per group.
+std::string ObstacleChart(const std::vector<Row>& rows) {
+  std::size_t most = 1;
+  for (const Row& r : rows) {
+    if (!r.by_obstacles.empty()) most = std::max(most, r.by_obstacles.rbegin()->first);
+  }
+  const int left = 60, right = 240, top = 40, width = 760, height = 380;
+  const double sx = (width - left - right) / static_cast<double>(most), sy = (height - top - 50) / 100.0;
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
+      << "<text x='10' y='20' font-size='14'>Success rate against the number of unknown obstacles on the path</text>\n";
+  for (int p = 0; p <= 100; p += 20) {
+    const double y = height - 50 - p * sy;
+    svg << "<line x1='" << left << "' y1='" << y << "' x2='" << width - right << "' y2='" << y << "' stroke='#ddd'/>"
+        << "<text x='" << left - 6 << "' y='" << y + 4 << "' text-anchor='end'>" << p << "%</text>\n";
+  }
+  for (std::size_t c = 0; c <= most; ++c) {
+    svg << "<text x='" << left + c * sx << "' y='" << height - 32 << "' text-anchor='middle'>" << c << "</text>\n";
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::string points;
+    for (const auto& [count, tally] : rows[k].by_obstacles) {
+      const double x = left + count * sx, y = height - 50 - 100.0 * tally.first / tally.second * sy;
+      points += std::to_string(x) + "," + std::to_string(y) + " ";
+      svg << "<circle cx='" << x << "' cy='" << y << "' r='3' fill='" << kPalette[k % 8] << "'/>";
+    }
+    std::string label;
+    for (const std::string& g : rows[k].group) label += (label.empty() ? "" : " / ") + g;
+    svg << "<polyline points='" << points << "' fill='none' stroke='" << kPalette[k % 8] << "' stroke-width='2'/>"
+        << "<text x='" << width - right + 10 << "' y='" << top + 16 * static_cast<double>(k) + 10 << "' fill='" << kPalette[k % 8]
+        << "'>" << Escape(label) << "</text>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
 
 }  // namespace
 
@@ -99,13 +218,16 @@ std::string Report(const ReportOptions& options) {
   std::vector<Row> rows;
   for (const auto& [group, members] : groups) {
     const int n = static_cast<int>(members.size());
-    int successes = 0, collisions = 0, timeouts = 0, non_stoppable = 0;
+    int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0;
     std::vector<double> times, lengths, efficiencies, clearances, sct, jerk;
     double replans = 0, worst_p99 = 0;
     for (const Json* r : members) {
       const bool ok = Success(*r);
       successes += ok;
       collisions += Number(*r, "collisions") > 0;
+      bool fault = false;
+      for (const Json& e : r->value("collision_events", Json::array())) fault = fault || e.value("robot_at_fault", false);
+      at_fault += fault;
       timeouts += r->value("outcome", "") == "timeout";
       non_stoppable += static_cast<int>(Number(*r, "non_stoppable_cycles"));
       const double t = Number(*r, "time_s"), t_star = Number(*r, "t_star_s");
@@ -128,12 +250,22 @@ std::string Report(const ReportOptions& options) {
     };
     std::sort(clearances.begin(), clearances.end());
     const Interval success = Wilson(successes, n), collision = Wilson(collisions, n), timeout = Wilson(timeouts, n);
+    const Interval fault = Wilson(at_fault, n);
     const Interval time = BootstrapMean(times);
-    Row row{group, Json::object()};
+    Row row;
+    row.group = group;
     row.values["episodes"] = n;
     row.values["success"] = {success.estimate, success.lo, success.hi};
     row.values["collision"] = {collision.estimate, collision.lo, collision.hi};
     row.values["timeout"] = {timeout.estimate, timeout.lo, timeout.hi};
+    row.values["collision_at_fault"] = {fault.estimate, fault.lo, fault.hi};
+    row.times = times;
+    for (const Json* r : members) {
+      const std::size_t obstacles = r->value("unknown_cells", Json::array()).size();
+      auto& [k, total] = row.by_obstacles[obstacles];
+      k += Success(*r);
+      ++total;
+    }
     row.values["time_s"] = {time.estimate, time.lo, time.hi};
     row.values["sct"] = mean(sct);
     row.values["path_length_m"] = mean(lengths);
@@ -180,6 +312,17 @@ std::string Report(const ReportOptions& options) {
               {"only_a", only_a}, {"only_b", only_b}, {"neither", neither}, {"mcnemar_p", McNemarExactP(only_a, only_b)},
               {"time_difference_s", {diff.estimate, diff.lo, diff.hi}}};
   }
+  if (!options.plots_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.plots_dir, error);
+    if (!std::filesystem::is_directory(options.plots_dir)) {
+      throw InputError(Problem{SourceLocation{"--plots", 0, 0}, "", options.plots_dir, "cannot make this folder"});
+    }
+    const std::string dir = options.plots_dir + "/";
+    WriteFileAtomically(dir + "success.svg", SuccessChart(rows));
+    WriteFileAtomically(dir + "time.svg", TimeChart(rows));
+    WriteFileAtomically(dir + "success_by_obstacles.svg", ObstacleChart(rows));
+  }
   std::ostringstream out;
   if (options.format == "json") {
     Json all = Json::array();
@@ -193,7 +336,7 @@ std::string Report(const ReportOptions& options) {
     out << doc.dump(2) << "\n";
     return out.str();
   }
-  const std::vector<std::string> headers{"episodes", "success (95% CI)", "collision", "timeout", "time to goal s (95% CI)",
+  const std::vector<std::string> headers{"episodes", "success (95% CI)", "collision", "at fault", "timeout", "time to goal s (95% CI)",
                                          "SCT", "path m", "efficiency", "min clearance p5 m", "jerk", "cycle p99 ms",
                                          "replans", "non-stoppable"};
   const auto cells = [](const Json& v) {
@@ -202,7 +345,7 @@ std::string Report(const ReportOptions& options) {
     const auto number = [](const Json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };
     return std::vector<std::string>{
         std::to_string(v["episodes"].get<int>()), Rate(triple(v["success"])), Rate(triple(v["collision"])),
-        Rate(triple(v["timeout"])),
+        Rate(triple(v["collision_at_fault"])), Rate(triple(v["timeout"])),
         std::isnan(time.estimate) ? "-" : Fixed(time.estimate, 1) + " [" + Fixed(time.lo, 1) + ", " + Fixed(time.hi, 1) + "]",
         Fixed(number(v["sct"]), 3), Fixed(number(v["path_length_m"]), 1), Fixed(number(v["path_efficiency"]), 3),
         Fixed(number(v["min_clearance_p5_m"]), 3), Fixed(number(v["linear_jerk_sq_integral"]), 1),

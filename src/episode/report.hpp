@@ -6,7 +6,8 @@
 /// success x t* / max(t, t*), t* the time-optimal traversal of the shortest path), which does
 /// not hide failures; path length and efficiency; the 5th percentile of the minimum
 /// clearance; integrated squared jerk; the worst control-cycle p99; replans; non-stoppable
-/// cycles. A paired comparison of two variants on the same scenario and seed adds McNemar's
+/// cycles; the share of episodes with a collision the robot was at fault for (it moved into
+/// the obstacle), beside all collisions. A paired comparison of two variants on the same scenario and seed adds McNemar's
 /// exact test for success and the mean paired time difference with a bootstrap interval.
 
 #include <string>
@@ -21,6 +22,10 @@ struct ReportOptions {
   std::vector<std::string> group_by;
   std::string format = "md";  ///< md | csv | json
   std::string pair;           ///< "KEY=A,B": compare variant KEY = A against KEY = B
+  /// When set, also writes SVG charts there: success.svg (success rate with its interval per
+  /// group), time.svg (time to goal per group: box and whiskers over the successes) and
+  /// success_by_obstacles.svg (success rate against the number of unknown obstacles).
+  std::string plots_dir;
 };
 
 /// The report as text. InputError for a file that is missing or not JSON Lines (naming its

@@ -17,8 +17,8 @@ namespace navbed::scenario {
 
 /// Where the known map comes from: inline `rows` or a `file`, exactly one of them.
 /// A map drawn from the episode seed (the paper's "randomly changing environment"): each cell
-/// blocked with probability `blocked`, the start's and goal's cells and the fixed unknown
-/// cells forced free, redrawn until a robot of the scenario's radius can get from start to
+/// blocked with probability `blocked`, the start's and goal's cells, the fixed unknown cells
+/// and each moving obstacle's starting cell forced free, redrawn until a robot of the scenario's radius can get from start to
 /// goal (scenario::KnownMapForSeed).
 struct RandomMapSpec {
   int width = 0;        ///< cells; 0: no random map

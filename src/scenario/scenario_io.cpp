@@ -363,6 +363,11 @@ std::optional<map::OccupancyGrid> DrawRandomMap(const Scenario& s, Rng& rng) {
   for (const Cell& cell : s.unknown_obstacles.cells) {
     if (grid.InBounds(cell)) grid.SetBlocked(cell, false);
   }
+  // And where each moving obstacle starts, so that none starts inside a wall.
+  for (const DynamicObstacleSpec& o : s.dynamic_obstacles) {
+    const Vec2 at = o.motion.type == "waypoints" && !o.motion.points_m.empty() ? o.motion.points_m.front() : o.motion.position_m;
+    if (const auto cell = grid.CellContaining(at)) grid.SetBlocked(*cell, false);
+  }
   const auto start = grid.CellContaining(Vec2(s.start.x_m, s.start.y_m));
   const auto goal = grid.CellContaining(Vec2(s.goal.x_m, s.goal.y_m));
   if (!start || !goal) return grid;  // the geometry checks report it

@@ -112,6 +112,25 @@ TEST_F(BatchCli, KilledMidwayThenResumedRunsEveryJobOnce) {
   EXPECT_EQ(records.size(), 12u);
 }
 
+// Failures get a video each (here every episode times out: 2 s of sim time), and the
+// report's --plots writes its three charts.
+TEST_F(BatchCli, FailureVideosAndPlots) {
+  const auto r = RunNavbed("batch '" + kScenario + "' --seeds 1-2 --set sim.time_limit_s=2 --videos-of failures --video-dir '" +
+                           Out("videos") + "' --out '" + Out("f.jsonl") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "videos" / "fusion_unknown_obstacles_base_seed1.mp4"));
+  EXPECT_TRUE(fs::exists(dir_ / "videos" / "fusion_unknown_obstacles_base_seed2.mp4"));
+  const auto report = RunNavbed("report '" + Out("f.jsonl") + "' --plots '" + Out("plots") + "'");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_NE(report.output.find("| 2 | 0.0 % [0.0, 65.8]"), std::string::npos) << report.output;  // Wilson 0/2
+  for (const char* chart : {"success.svg", "time.svg", "success_by_obstacles.svg"}) {
+    std::ifstream in(dir_ / "plots" / chart);
+    std::string head(4, ' ');
+    in.read(head.data(), 4);
+    EXPECT_EQ(head, "<svg") << chart;
+  }
+}
+
 // Known Wilson 95 % intervals (z = 1.96): 0/10 [0, 0.2775], 5/10 [0.2366, 0.7634], 10/10
 // [0.7225, 1] (Newcombe 1998, computed by hand from the closed form).
 TEST(Statistics, WilsonIntervalsOfKnownTables) {
