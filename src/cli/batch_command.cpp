@@ -1,6 +1,9 @@
 #include "cli/batch_command.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cstdio>
 #include <iostream>
@@ -9,6 +12,12 @@
 #include "episode/report.hpp"
 
 namespace navbed::cli {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void OnInterrupt(int) { g_interrupted = 1; }
+
+}  // namespace
 
 int RunBatchCommand(const BatchCliOptions& options) {
   episode::BatchOptions batch;
@@ -37,8 +46,19 @@ int RunBatchCommand(const BatchCliOptions& options) {
       std::fprintf(stderr, "batch: %zu/%zu done, %.1f episodes/s, ETA %.0f s, %zu failures\n", p.done, p.total, rate, eta, p.failed);
     }
   };
-  const episode::BatchProgress end = episode::RunBatch(batch, show);
+  // Ctrl-C (or SIGTERM) stops taking new jobs; the running ones finish and are written.
+  struct sigaction action {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  const episode::BatchProgress end = episode::RunBatch(batch, show, [] { return g_interrupted != 0; });
   if (terminal) std::fprintf(stderr, "\n");
+  if (end.interrupted) {
+    std::fprintf(stderr, "batch: interrupted after %zu of %zu episodes; every finished one is in %s; run the same "
+                 "command again to resume\n", end.done, end.total, options.out.c_str());
+    return 130;
+  }
   std::fprintf(stderr, "batch: %zu episodes run, %zu already in %s, %zu did not arrive collision-free, %.1f s\n",
                end.done, end.skipped, options.out.c_str(), end.failed, end.elapsed_s);
   return 0;

@@ -160,7 +160,9 @@ void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t see
   video.Finish();
 }
 
-BatchProgress RunBatch(const BatchOptions& options, const std::function<void(const BatchProgress&)>& progress) {
+BatchProgress RunBatch(const BatchOptions& options, const std::function<void(const BatchProgress&)>& progress,
+                       const std::function<bool()>& stop) {
+  const auto stop_requested = [&stop] { return stop && stop(); };
   const auto started = std::chrono::steady_clock::now();
   if (!options.videos_of.empty() && options.videos_of != "failures") Fail("--videos-of", options.videos_of, "must be failures");
   if (!options.videos_of.empty()) {
@@ -203,7 +205,7 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   std::atomic<std::size_t> next{0};
   std::string error;
   const auto work = [&] {
-    for (std::size_t k; (k = next++) < todo.size();) {
+    for (std::size_t k; !stop_requested() && (k = next++) < todo.size();) {
       const BatchJob& job = todo[k];
       const scenario::LoadedScenario& scenario_file = loaded[job.scenario][job.variant];
       EpisodeResult r;
@@ -258,8 +260,9 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   for (std::thread& t : pool) t.join();
   ::close(fd);
   if (!error.empty()) throw InputError(Problem{SourceLocation{"batch", 0, 0}, "", "", error});
+  counts.interrupted = stop_requested() && counts.done < counts.total;
   // Failure videos, one after another (one GL context) and in job order.
-  if (!options.videos_of.empty()) {
+  if (!options.videos_of.empty() && !counts.interrupted) {
     std::sort(failures.begin(), failures.end());
     for (std::size_t k : failures) {
       const BatchJob& job = todo[k];

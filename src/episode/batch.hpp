@@ -65,11 +65,15 @@ std::pair<int, int> ParseShard(const std::string& text);
 struct BatchProgress {
   std::size_t done = 0, total = 0, failed = 0, skipped = 0;
   double elapsed_s = 0.0;
+  bool interrupted = false;  ///< `stop` said so before every job ran
 };
 
 /// Runs the batch. `progress` (optional) is called after every finished episode, from the
-/// thread that finished it, under the writer's lock. Returns the counts at the end.
+/// thread that finished it, under the writer's lock. `stop` (optional) is asked before each
+/// job: once it says true no new job starts, the running ones finish and are written, and
+/// the counts say `interrupted` (running the same batch again resumes). Returns the counts.
 BatchProgress RunBatch(const BatchOptions& options,
-                       const std::function<void(const BatchProgress&)>& progress = {});
+                       const std::function<void(const BatchProgress&)>& progress = {},
+                       const std::function<bool()>& stop = {});
 
 }  // namespace navbed::episode

@@ -112,6 +112,42 @@ TEST_F(BatchCli, KilledMidwayThenResumedRunsEveryJobOnce) {
   EXPECT_EQ(records.size(), 12u);
 }
 
+// SIGINT stops taking new jobs: the running ones are written, the exit status is 130, the
+// message says how to resume, and resuming completes the batch with every job once.
+TEST_F(BatchCli, InterruptedThenResumed) {
+  const std::string out = Out("int.jsonl");
+  const std::string args = kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "'";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string command = "exec '" + std::string(NAVBED_BINARY) + "' " + args + " 2>'" + Out("stderr.txt") + "'";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int k = 0; k < 600; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (std::count(text.begin(), text.end(), '\n') >= 2) break;
+  }
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  std::ifstream err(Out("stderr.txt"));
+  const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  if (WEXITSTATUS(status) == 130) {
+    EXPECT_NE(message.find("run the same command again to resume"), std::string::npos) << message;
+  } else {
+    EXPECT_EQ(WEXITSTATUS(status), 0) << message;  // it had already finished
+  }
+  const std::size_t before = Records({out}).size();
+  const auto resumed = RunNavbed(args);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(Records({out}).size(), 12u);
+  EXPECT_LE(before, 12u);
+}
+
 // Failures get a video each (here every episode times out: 2 s of sim time), and the
 // report's --plots writes its three charts.
 TEST_F(BatchCli, FailureVideosAndPlots) {
