@@ -56,6 +56,27 @@ class BatchCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Out(const char* name) const { return (dir_ / name).string(); }
+  // Starts `navbed ARGS` (stderr to `stderr_file`), waits until `out` has `lines` lines,
+  // sends `signal` and returns the wait status.
+  int SignalOnceLinesAreThere(const std::string& args, const std::string& out, long lines, int signal,
+                              const std::string& stderr_file) {
+    const pid_t child = ::fork();
+    if (child == 0) {
+      const std::string command = "exec '" + std::string(NAVBED_BINARY) + "' " + args + " 2>'" + stderr_file + "'";
+      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    for (int k = 0; k < 600; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::ifstream in(out);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (std::count(text.begin(), text.end(), '\n') >= lines) break;
+    }
+    ::kill(child, signal);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return status;
+  }
   fs::path dir_;
 };
 
@@ -82,23 +103,8 @@ TEST_F(BatchCli, ThreeShardsMergedEqualTheWholeRun) {
 
 TEST_F(BatchCli, KilledMidwayThenResumedRunsEveryJobOnce) {
   const std::string out = Out("resume.jsonl");
-  const std::string command = "exec '" + std::string(NAVBED_BINARY) + "' " + kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "' 2>/dev/null";
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Kill it once some but not all lines are there.
-  for (int k = 0; k < 600; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::ifstream in(out);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (std::count(text.begin(), text.end(), '\n') >= 3) break;
-  }
-  ::kill(child, SIGKILL);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  SignalOnceLinesAreThere(kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "'", out, 3, SIGKILL, "/dev/null");
   // Simulate the worst case as well: a half-written last line.
   { std::ofstream(out, std::ios::app) << "{\"job\": 99, \"trunc"; }
   const auto resumed = RunNavbed(kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "'");
@@ -117,22 +123,7 @@ TEST_F(BatchCli, KilledMidwayThenResumedRunsEveryJobOnce) {
 TEST_F(BatchCli, InterruptedThenResumed) {
   const std::string out = Out("int.jsonl");
   const std::string args = kBatch + " --set sim.time_limit_s=20 --jobs 2 --out '" + out + "'";
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const std::string command = "exec '" + std::string(NAVBED_BINARY) + "' " + args + " 2>'" + Out("stderr.txt") + "'";
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  for (int k = 0; k < 600; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::ifstream in(out);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (std::count(text.begin(), text.end(), '\n') >= 2) break;
-  }
-  ::kill(child, SIGINT);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  const int status = SignalOnceLinesAreThere(args, out, 2, SIGINT, Out("stderr.txt"));
   ASSERT_TRUE(WIFEXITED(status));
   std::ifstream err(Out("stderr.txt"));
   const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
