@@ -75,11 +75,7 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
   const auto search = planning::MakeGridPlanner(planner);
   planning::PlanResult result;
   for (const double radius : inflation_radii_m) {
-    // Plan on the map inflated by the radius, so every path cell fits the robot.
-    map::OccupancyGrid inflated = map::Inflate(map, field, radius);
-    inflated.SetBlocked(*start, false);
-    if (map.IsFree(*goal)) inflated.SetBlocked(*goal, false);
-    result = search->Plan(inflated, planning::PlanRequest{*start, *goal, {}});
+    result = planning::PlanForDisc(*search, map, field, *start, *goal, radius);
     if (result.status == planning::PlanStatus::kSuccess) break;
   }
   if (result.status != planning::PlanStatus::kSuccess) return std::nullopt;
@@ -188,7 +184,7 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
   }
 }
 
-bool Oscillating(const std::vector<CommandSample>& history, double now_s, const Vec2& p_m,
+bool Oscillating(const std::deque<CommandSample>& history, double now_s, const Vec2& p_m,
                  double window_s, int flips, double radius_m) {
   if (history.empty() || now_s - history.front().t_s < 0.9 * window_s) return false;
   int count = 0;
@@ -326,9 +322,9 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   last_dwa_ = dwa_.Plan(pose, twist, context, clearance);
   // Escape: a robot at rest inside the DWA's footprint margin (pushed, sensed late, or where
   // the clearance's lower bound reads up to half a window-cell diagonal short) finds every
-  // move "in collision" (at most turning on the spot is left) and would stay frozen. Then, and only then, the footprint shrinks for
-  // this cycle to what the robot has now (never below the robot itself), so that any move
-  // that gets no closer is allowed.
+  // move "in collision" (at most turning on the spot is left) and would stay frozen. Then,
+  // and only then, the footprint shrinks for this cycle to what the robot has now (never
+  // below the robot itself), so that any move that gets no closer is allowed.
   const auto can_drive = [](const DwaResult& r) {
     for (std::size_t k = 0; k < r.candidates.size(); ++k) {
       if (std::isfinite(r.totals[k]) && r.candidates[k].command.v_mps != 0.0) return true;
@@ -349,7 +345,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   }
   if (!last_dwa_.stoppable) ++non_stoppable_cycles_;
   history_.push_back(CommandSample{t_s, pose.p_m, last_dwa_.command.w_radps});
-  while (!history_.empty() && t_s - history_.front().t_s > config_.oscillation_window_s) history_.erase(history_.begin());
+  while (!history_.empty() && t_s - history_.front().t_s > config_.oscillation_window_s) history_.pop_front();
   return last_dwa_.command;
 }
 

@@ -24,6 +24,7 @@
 /// No Bullet and no clock: it takes poses, twists, scans and times, so it can drive a real
 /// robot. Deterministic.
 
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,7 +64,7 @@ struct CommandSample {
 /// The oscillation detector: over `history` (oldest first, spanning at least 90% of
 /// `window_s` before `now_s`) the commanded turn changed direction at least `flips` times
 /// (turns slower than 0.1 rad/s ignored) while the robot stayed within `radius_m` of `p_m`.
-bool Oscillating(const std::vector<CommandSample>& history, double now_s, const Vec2& p_m,
+bool Oscillating(const std::deque<CommandSample>& history, double now_s, const Vec2& p_m,
                  double window_s, int flips, double radius_m);
 
 struct FusionConfig {
@@ -180,7 +181,7 @@ class FusionPlanner {
   // Progress and oscillation.
   double best_remaining_m_ = 0.0;
   double last_progress_s_ = 0.0;
-  std::vector<CommandSample> history_;  ///< the last oscillation_window_s of commands
+  std::deque<CommandSample> history_;  ///< the last oscillation_window_s of commands
   // Recovery.
   Mode mode_ = Mode::kTrack;
   double mode_started_s_ = 0.0;

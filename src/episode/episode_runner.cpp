@@ -26,10 +26,8 @@ constexpr double kFootprintMarginM = 0.05;
 /// The shortest collision-free path on `truth` for a disc of `radius_m`: Theta* on the map
 /// inflated by the radius, m; 0 when there is none.
 double ShortestPathM(const map::OccupancyGrid& truth, Cell start, Cell goal, double radius_m) {
-  map::OccupancyGrid search = map::Inflate(truth, radius_m);
-  search.SetBlocked(start, false);
-  if (truth.IsFree(goal)) search.SetBlocked(goal, false);
-  const planning::PlanResult r = planning::MakeGridPlanner("theta")->Plan(search, planning::PlanRequest{start, goal, {}});
+  const planning::PlanResult r = planning::PlanForDisc(*planning::MakeGridPlanner("theta"), truth,
+                                                      map::DistanceField(truth), start, goal, radius_m);
   return r.status == planning::PlanStatus::kSuccess ? r.length_cells * truth.resolution_m() : 0.0;
 }
 

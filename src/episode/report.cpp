@@ -19,27 +19,19 @@ namespace {
 
 using Json = nlohmann::json;
 
-// The value of `path` ("variant.planner.global") in a record as text; "variant" alone is the
-// whole variant.
+// The value of a record field as text: a top-level key, "variant" (the whole variant), or
+// "variant.KEY" (one setting; KEY is itself dotted, like "planner.global").
 std::string Field(const Json& record, const std::string& path) {
-  const Json* node = &record;
-  std::stringstream parts(path);
-  for (std::string part; std::getline(parts, part, '.');) {
-    if (!node->is_object() || !node->contains(part)) {
-      // variant keys contain dots themselves: try the rest of the path as one key
-      const std::size_t at = path.find(part);
-      const std::string rest = path.substr(at);
-      if (node->is_object() && node->contains(rest)) {
-        node = &(*node)[rest];
-        break;
-      }
-      return "";
-    }
-    node = &(*node)[part];
-  }
-  if (node->is_string()) return node->get<std::string>();
-  if (node->is_object() && node->empty()) return "-";
-  return node->dump();
+  const std::string prefix = "variant.";
+  const bool setting = path.rfind(prefix, 0) == 0;
+  const std::string key = setting ? path.substr(prefix.size()) : path;
+  const Json* scope = &record;
+  if (setting) scope = record.contains("variant") ? &record["variant"] : nullptr;
+  if (!scope || !scope->is_object() || !scope->contains(key)) return "";
+  const Json& node = (*scope)[key];
+  if (node.is_string()) return node.get<std::string>();
+  if (node.is_object() && node.empty()) return "-";
+  return node.dump();
 }
 
 double Number(const Json& record, const char* key) {

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "map/distance_field.hpp"
 #include "planning/grid_search.hpp"
 
 namespace navbed::planning {
@@ -52,5 +53,11 @@ const std::vector<std::string>& GridPlannerNames();
 /// five directions are defined on the eight-neighbourhood).
 std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
                                                Connectivity connectivity = Connectivity::kEight);
+
+/// Plans for a disc of `radius_m`: on `map` inflated by the radius (`field` is map's distance
+/// field), with the start cell freed (the robot is where it is, even if close to a wall) and
+/// the goal cell freed when it is free on `map`.
+PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
+                       const map::DistanceField& field, Cell start, Cell goal, double radius_m);
 
 }  // namespace navbed::planning

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 namespace navbed::control {
 namespace {
@@ -108,7 +109,7 @@ TEST(FusionPlanner, ProgressAlongThePathStartsNoRecovery) {
 // The oscillation detector on hand-made histories: left-right-left in place is oscillation;
 // the same turns while driving a metre, too few flips, or too short a history are not.
 TEST(Oscillating, FlipsInPlaceWithinTheWindow) {
-  std::vector<CommandSample> in_place, driving, few;
+  std::deque<CommandSample> in_place, driving, few;
   for (int k = 0; k < 40; ++k) {
     const double t = 0.1 * k, w = (k / 4) % 2 == 0 ? 0.5 : -0.5;  // flips every 0.4 s: 9 flips
     in_place.push_back({t, Vec2(1.0, 1.0), w});
