@@ -36,6 +36,68 @@ TEST(ReachableWindow, IsTheReachableBoxClampedToTheLimits) {
   EXPECT_NEAR(samples[10].w_radps, 0.0, 1e-12);  // the middle of an odd count is w = 0
 }
 
+// The whole window against the brute force: with a wall 0.8 m ahead and the wheels' own limits,
+// a sample survives exactly when it is in Vt and Vs (the grid over the reachable box), its
+// rim speeds are within the wheel speed and within a period's ramp of the current ones
+// (computed here from v -+ w b / 2), and its footprint stays off the wall over the horizon.
+// Of the rest, those that cannot stop before the wall are dropped as Vd ("admissible"), the
+// others by the clearance critic's contact veto.
+TEST(DwaPlanner, SurvivorsAreTheBruteForceIntersectionOfVtVsVdAndTheWheels) {
+  DwaConfig config;
+  config.limits.wheel_base_m = 0.3;
+  config.limits.max_wheel_speed_mps = 1.0;
+  config.limits.max_wheel_accel_mps2 = 1.0;
+  config.rollout = RolloutConfig{1.5, 0.05, 0.2};
+  config.weights = DwaWeights{0.0, 1.0, 0.0, 0.0};  // no critic vetoes apart from contact
+  CriticContext context;
+  context.pose = Pose2{Vec2(0, 0), 0.0};
+  context.guide_point_m = Vec2(5, 0);
+  int all_admissible = 0, all_contact = 0;
+  for (const Twist2 current : {Twist2{0.9, 0.0}, Twist2{0.5, 0.8}, Twist2{0.2, -1.5}}) {
+    const DwaResult r = DwaPlanner(config).Plan(context.pose, current, context, WallAt(0.8));
+    int wheels = 0, admissible = 0, contact = 0;
+    for (std::size_t k = 0; k < r.candidates.size(); ++k) {
+      const Twist2 s = r.candidates[k].command;
+      const double left = s.v_mps - 0.15 * s.w_radps, right = s.v_mps + 0.15 * s.w_radps;
+      const double left_now = current.v_mps - 0.15 * current.w_radps, right_now = current.v_mps + 0.15 * current.w_radps;
+      const bool feasible = std::abs(left) <= 1.0 + 1e-9 && std::abs(right) <= 1.0 + 1e-9 &&
+                            std::abs(left - left_now) <= 0.1 + 1e-9 && std::abs(right - right_now) <= 0.1 + 1e-9;
+      if (!feasible) {
+        ++wheels;
+        EXPECT_TRUE(std::isinf(r.totals[k]));
+        EXPECT_TRUE(r.candidates[k].poses.empty());
+        continue;
+      }
+      // Vd by brute force: the arc travelled before the footprint (0.2 m) touches x = 0.8,
+      // sampled as the rollout samples it, against holding 0.1 s then braking along the arc.
+      double free_travel = std::numeric_limits<double>::infinity();
+      for (int step = 1; step <= 30; ++step) {
+        const double t = 0.05 * step, yaw = s.w_radps * t;
+        const double x = std::abs(s.w_radps) < 1e-9 ? s.v_mps * t : s.v_mps / s.w_radps * std::sin(yaw);
+        if (0.8 - x - 0.2 <= 0.0) {
+          free_travel = s.v_mps * 0.05 * (step - 1);
+          break;
+        }
+      }
+      const double stop = std::max(s.v_mps / 1.0, std::abs(s.w_radps) / 3.0);
+      const bool vd = std::isinf(free_travel) || s.v_mps * (0.1 + 0.5 * stop) <= free_travel + 1e-12;
+      admissible += !vd;
+      contact += vd && !std::isinf(free_travel);
+      EXPECT_EQ(std::isfinite(r.totals[k]), std::isinf(free_travel)) << s.v_mps << " " << s.w_radps;
+    }
+    EXPECT_EQ(r.dropped[0].first, "wheels");
+    EXPECT_EQ(r.dropped[0].second, wheels);
+    EXPECT_EQ(r.dropped[1].second, admissible);
+    EXPECT_EQ(r.dropped[5].first, "clearance");
+    EXPECT_EQ(r.dropped[5].second, contact);
+    EXPECT_GT(wheels, 0);
+    all_admissible += admissible;
+    all_contact += contact;
+  }
+  EXPECT_GT(all_admissible, 0);  // every reason is exercised
+  EXPECT_GT(all_contact, 0);
+}
+
 // Vd against the brute force: on straight rollouts towards a wall 1 m ahead, a sample is
 // admissible exactly when holding it for the 0.1 s period and then braking at 0.5 m/s^2 ends
 // within d, the analytic free travel (the wall less the radius, down to the last clear step):
