@@ -14,6 +14,7 @@ option(NAVBED_WERROR "Treat compiler warnings as errors" OFF)
 option(NAVBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NAVBED_BUILD_TESTS "Build the test suite" ON)
 option(NAVBED_BUILD_BENCH "Build the benchmarks in tools/bench" ON)
+option(NAVBED_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; preset fuzz)" OFF)
 
 # --- Dependencies: Debian 12 packages only (see README "Dependencies"). ---------------------
 find_package(PkgConfig REQUIRED)
@@ -43,6 +44,14 @@ if(NAVBED_SANITIZE)
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(navbed_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(NAVBED_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NAVBED_FUZZ needs clang (libFuzzer): use the preset 'fuzz'")
+  endif()
+  target_compile_options(navbed_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(navbed_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 # navbed_module(NAME SOURCES... DEPS targets...): one library per module of DESIGN.md. The
 # link graph is the layer graph: a module can only include what it links.
@@ -60,6 +69,9 @@ if(NAVBED_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(NAVBED_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(NAVBED_BUILD_BENCH)
   find_package(benchmark CONFIG REQUIRED)

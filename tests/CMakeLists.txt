@@ -68,3 +68,7 @@ navbed_test(batch_test
   DEPS navbed_episode
   LABELS "episode;batch")
 add_dependencies(batch_test navbed)
+navbed_test(fuzz_corpus_test
+  SOURCES fuzz/corpus_replay_test.cpp fuzz/fuzz_targets.cpp
+  DEPS navbed_map navbed_scenario
+  LABELS fuzz)

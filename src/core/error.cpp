@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "core/text.hpp"
+
 namespace navbed {
 namespace {
 
@@ -33,7 +35,9 @@ std::string Problem::ToString() const {
     if (!value.empty()) text += " = " + value;
   }
   text += ": " + rule;
-  return text;
+  // A key or file name from the input can hold any byte (YAML allows quoted keys with line
+  // breaks): escape them all, so that a problem is always one line.
+  return QuoteForMessage(text, std::string::npos);
 }
 
 InputError::InputError(std::vector<Problem> problems)

@@ -29,7 +29,8 @@ struct Problem {
   std::string value;  ///< e.g. "-0.5"
   std::string rule;   ///< e.g. "must be > 0"
 
-  /// "where: field = value: rule", leaving out the parts that are empty.
+  /// "where: field = value: rule", leaving out the parts that are empty, with control bytes
+  /// escaped (\x0a): always one line, whatever the input held.
   std::string ToString() const;
 };
 

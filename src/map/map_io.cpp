@@ -340,18 +340,22 @@ RosMapSpec ReadRosMapSpec(const YamlDocument& document) {
 
 }  // namespace
 
-OccupancyGrid LoadRosMap(const std::string& yaml_path, const RosMapOptions& options) {
-  const YamlDocument document = LoadYamlFile(yaml_path);
-  const RosMapSpec spec = ReadRosMapSpec(document);
+namespace {
+
+/// The image file a ROS map's YAML names, relative to the YAML's folder; only PGM is read.
+std::string RosImagePath(const YamlDocument& document, const RosMapSpec& spec) {
   namespace fs = std::filesystem;
-  const fs::path image_path = fs::path(yaml_path).parent_path() / spec.image;
+  const fs::path image_path = fs::path(document.path).parent_path() / spec.image;
   const std::string extension = image_path.extension().string();
   if (extension != ".pgm" && extension != ".PGM") {
-    throw InputError(Problem{Locate(yaml_path, document.root["image"]), "image", spec.image,
+    throw InputError(Problem{Locate(document.path, document.root["image"]), "image", spec.image,
                              "only PGM images (P5 or P2) are supported"});
   }
-  const std::string image_file = image_path.string();
-  const PgmImage image = ParsePgm(ReadFileOrThrow(image_file), image_file);
+  return image_path.string();
+}
+
+OccupancyGrid RosGridFromImage(const RosMapSpec& spec, const PgmImage& image,
+                               const RosMapOptions& options) {
   OccupancyGrid grid(image.width, image.height, spec.resolution_m, spec.origin_m);
   const double max_value = image.max_value;
   for (int row = 0; row < image.height; ++row) {
@@ -369,6 +373,22 @@ OccupancyGrid LoadRosMap(const std::string& yaml_path, const RosMapOptions& opti
     }
   }
   return grid;
+}
+
+}  // namespace
+
+OccupancyGrid LoadRosMap(const std::string& yaml_path, const RosMapOptions& options) {
+  const YamlDocument document = LoadYamlFile(yaml_path);
+  const RosMapSpec spec = ReadRosMapSpec(document);
+  const std::string image_file = RosImagePath(document, spec);
+  return RosGridFromImage(spec, ParsePgm(ReadFileOrThrow(image_file), image_file), options);
+}
+
+OccupancyGrid ParseRosMap(const std::string& yaml_text, std::string_view image_bytes,
+                          const std::string& yaml_path, const RosMapOptions& options) {
+  const YamlDocument document = ParseYamlText(yaml_text, yaml_path);
+  const RosMapSpec spec = ReadRosMapSpec(document);
+  return RosGridFromImage(spec, ParsePgm(image_bytes, RosImagePath(document, spec)), options);
 }
 
 OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options) {

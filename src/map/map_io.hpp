@@ -47,6 +47,10 @@ struct RosMapOptions {
 /// unknown. Modes trinary and scale are read alike (scale's intermediate costs become
 /// unknown); raw is rejected. The origin's yaw must be 0 (rotated maps are not supported).
 OccupancyGrid LoadRosMap(const std::string& yaml_path, const RosMapOptions& options = {});
+/// LoadRosMap on bytes in memory: the YAML's text and the bytes of the image it names (the
+/// name is still checked; `yaml_path` names the YAML and anchors the image's name in messages).
+OccupancyGrid ParseRosMap(const std::string& yaml_text, std::string_view image_bytes,
+                          const std::string& yaml_path, const RosMapOptions& options = {});
 
 /// The pixels of a PGM file, top row first, with their maxval.
 struct PgmImage {

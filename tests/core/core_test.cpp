@@ -81,5 +81,14 @@ TEST(Text, StrictParsingAndLineSplitting) {
   EXPECT_EQ(QuoteForMessage("a\nb"), "a\\x0ab");
 }
 
+TEST(Problem, IsOneLineWhateverBytesTheInputHeld) {
+  // A YAML key may be a quoted string with a line break in it (found by fuzz_scenario).
+  const Problem problem{SourceLocation{"a\nb.yaml", 3, 1}, "map.x\ny", "1\r\n2", "unknown key"};
+  const std::string line = problem.ToString();
+  EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+  EXPECT_EQ(line.find('\r'), std::string::npos) << line;
+  EXPECT_EQ(line, "a\\x0ab.yaml:3:1: map.x\\x0ay = 1\\x0d\\x0a2: unknown key");
+}
+
 }  // namespace
 }  // namespace navbed
