@@ -44,7 +44,7 @@ navbed_test(planning_test
 navbed_test(sim_test
   SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/unknown_obstacles_test.cpp
           sim/wheel_motors_test.cpp sim/world_test.cpp
-  DEPS navbed_sim Threads::Threads
+  DEPS navbed_sim navbed_scenario Threads::Threads
   LABELS sim)
 navbed_test(episode_test
   SOURCES episode/episode_runner_test.cpp episode/world_builder_test.cpp

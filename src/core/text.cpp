@@ -1,5 +1,7 @@
 #include "core/text.hpp"
 
+#include <sstream>
+
 #include <charconv>
 #include <cstdio>
 
@@ -71,6 +73,13 @@ std::optional<std::size_t> FindBinaryByte(std::string_view bytes) {
     i += continuation + 1;
   }
   return std::nullopt;
+}
+
+std::string FormatNumber(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
 }
 
 std::string QuoteForMessage(std::string_view text, std::size_t max_chars) {

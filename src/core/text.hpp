@@ -26,6 +26,9 @@ std::vector<std::string_view> SplitWhitespace(std::string_view text);
 /// sequence), or nullopt when it is text.
 std::optional<std::size_t> FindBinaryByte(std::string_view bytes);
 
+/// A number for a message: six significant digits, %g style ("0.25", "1e+06", "nan").
+std::string FormatNumber(double value);
+
 /// `text` shortened to at most `max_chars` with "..." appended, and control bytes escaped, so
 /// that a value quoted in an error message stays on one line.
 std::string QuoteForMessage(std::string_view text, std::size_t max_chars = 40);

@@ -25,6 +25,7 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
       {"scenario", r.scenario},
       {"seed", r.seed},
       {"outcome", r.outcome},
+      {"outcome_detail", r.outcome_detail},
       {"collisions", r.collisions},
       {"time_s", r.time_s},
       {"path_length_m", r.path_length_m},

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/hash.hpp"
 #include "core/rng.hpp"
+#include "core/text.hpp"
 #include "episode/world_builder.hpp"
 #include "map/distance_field.hpp"
 #include "planning/planners.hpp"
@@ -35,6 +37,27 @@ double Percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
   return values[std::min(values.size() - 1, static_cast<std::size_t>(q * static_cast<double>(values.size())))];
+}
+
+/// The first beam of `scan` whose range is not finite, if any.
+std::optional<std::size_t> NonFiniteBeam(const sim::LidarScan& scan) {
+  for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) {
+    if (!std::isfinite(scan.ranges_m[b])) return b;
+  }
+  return std::nullopt;
+}
+
+/// "x = nan" for the first component of the robot's pose or twist that is not finite.
+std::optional<std::string> NonFiniteState(const sim::World& world) {
+  const Pose2 pose = world.robot_pose();
+  const Twist2 twist = world.robot_twist();
+  const std::pair<const char*, double> parts[] = {{"x", pose.p_m.x()}, {"y", pose.p_m.y()},
+                                                  {"yaw", pose.yaw_rad}, {"v", twist.v_mps},
+                                                  {"w", twist.w_radps}};
+  for (const auto& [name, value] : parts) {
+    if (!std::isfinite(value)) return std::string(name) + " = " + FormatNumber(value);
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -143,7 +166,10 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
   lidar.max_range_m = s.lidar.range_m;
   lidar.noise_std_m = s.lidar.noise_std_m;
   lidar.dropout_probability = s.lidar.dropout_probability;
+  lidar.blind_center_rad = s.lidar.blind_center_rad;
+  lidar.blind_width_rad = s.lidar.blind_width_rad;
   Rng lidar_rng = Rng::ForStream(seed, "lidar");
+  Rng scan_dropout_rng = Rng::ForStream(seed, "lidar/scan_dropout");
   const sim::DiffDriveGeometry geometry{s.robot.wheel_radius_m, s.robot.wheel_base_m};
 
   const int steps_per_control = static_cast<int>(std::lround(s.sim.physics_hz / s.sim.control_hz));
@@ -221,13 +247,40 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     }
   };
   double scan_ms = 0.0;  // the window update, counted into the next control cycle
+  // A NaN or inf anywhere ends the episode sim_invalid, naming where it appeared, before it
+  // can reach a metric or turn into another outcome. debug.inject_nan_* puts one there.
+  bool nan_pending = s.debug.inject_nan_into != "none";
+  const auto inject_into = [&](const char* where) {
+    if (!nan_pending || s.debug.inject_nan_into != where ||
+        world->time_s() + 1e-12 < s.debug.inject_nan_at_s) {
+      return false;
+    }
+    nan_pending = false;
+    return true;
+  };
+  const auto invalid = [&](const std::string& what) {
+    result.outcome = "sim_invalid";
+    result.outcome_detail = what + " at t = " + FormatNumber(world->time_s()) + " s";
+  };
   for (std::int64_t step = 0; step < max_steps; ++step) {
     if (step % steps_per_scan == 0) {
-      const sim::LidarScan scan = s.lidar.backend == "bullet" ? world->ScanBullet(lidar, lidar_rng)
-                                                              : world->ScanGrid(lidar, lidar_rng);
+      sim::LidarScan scan = s.lidar.backend == "bullet" ? world->ScanBullet(lidar, lidar_rng)
+                                                        : world->ScanGrid(lidar, lidar_rng);
+      if (inject_into("scan") && !scan.ranges_m.empty()) {
+        scan.ranges_m[0] = std::numeric_limits<double>::quiet_NaN();
+      }
+      if (const auto bad = NonFiniteBeam(scan)) {
+        invalid("non-finite range " + FormatNumber(scan.ranges_m[*bad]) + " in scan beam " + std::to_string(*bad));
+        break;
+      }
+      // A lost scan (lidar.scan_dropout_probability) never reaches the planner; one draw per
+      // scan period whatever the probability, so the stream stays aligned.
+      const bool lost = scan_dropout_rng.Uniform01() < s.lidar.scan_dropout_probability;
       const auto update_started = Clock::now();
-      fusion.OnScan(control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m},
-                    world->time_s());
+      if (!lost) {
+        fusion.OnScan(control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m},
+                      world->time_s());
+      }
       scan_ms += std::chrono::duration<double, std::milli>(Clock::now() - update_started).count();
       if (observer) {
         for (const Cell& c : fusion.window().unknown_cells()) {
@@ -241,7 +294,13 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
       const auto cycle_started = Clock::now();
       const Pose2 pose = world->robot_pose();
       const Twist2 twist = world->robot_twist();
-      const Twist2 command = fusion.Control(pose, twist, world->time_s());
+      Twist2 command = fusion.Control(pose, twist, world->time_s());
+      if (inject_into("command")) command.v_mps = std::numeric_limits<double>::quiet_NaN();
+      if (!std::isfinite(command.v_mps) || !std::isfinite(command.w_radps)) {
+        invalid("non-finite command (v " + FormatNumber(command.v_mps) + " m/s, w " +
+                FormatNumber(command.w_radps) + " rad/s)");
+        break;
+      }
       const auto [left, right] = sim::WheelsFromTwist(geometry, command);
       world->CommandWheels(left, right);
       control_ms.push_back(scan_ms + std::chrono::duration<double, std::milli>(Clock::now() - cycle_started).count());
@@ -260,6 +319,13 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     }
     if (step == 0) frames_due();  // t = 0: after the first scan and control cycle
     world->Step();
+    if (inject_into("state")) {
+      world->SetRobotPose(Pose2{Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0});
+    }
+    if (const auto bad = NonFiniteState(*world)) {
+      invalid("non-finite robot state (" + *bad + ")");
+      break;
+    }
     frames_due();
     const Pose2 pose = world->robot_pose();
     result.path_length_m += (pose.p_m - previous).norm();
@@ -280,8 +346,11 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     }
   }
   copy_events();
-  if (observer && observer->on_end) observer->on_end(scene_input(result.outcome));
-  result.events.push_back({world->time_s(), result.outcome, ""});
+  // A state that is not finite is not drawn.
+  if (observer && observer->on_end && result.outcome != "sim_invalid") {
+    observer->on_end(scene_input(result.outcome));
+  }
+  result.events.push_back({world->time_s(), result.outcome, result.outcome_detail});
   result.collision_events = world->collisions();
   result.collisions = static_cast<int>(world->collisions().size());
   result.time_s = world->time_s();

@@ -42,7 +42,10 @@ inline constexpr double kDangerDistanceM = 0.1;
 struct EpisodeResult {
   std::string scenario;
   std::uint64_t seed = 0;
-  std::string outcome;          ///< arrived | collision | timeout | stuck | no_path
+  /// arrived | collision | timeout | stuck | no_path | sim_invalid (a NaN or inf in a scan,
+  /// a command or the robot's state: the run is void, whatever it would have become)
+  std::string outcome;
+  std::string outcome_detail;   ///< sim_invalid: what was not finite, where and when
   int collisions = 0;
   std::vector<sim::CollisionEvent> collision_events;
   double time_s = 0.0;

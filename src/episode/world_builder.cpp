@@ -17,6 +17,7 @@ sim::RobotSpec RobotSpecFor(const scenario::Scenario& s) {
   robot.motors.latency_s = s.motors.latency_s;
   robot.motors.lag_s = s.motors.lag_s;
   robot.start = Pose2{Vec2(s.start.x_m, s.start.y_m), s.start.yaw_rad};
+  robot.wheel_slip = s.motors.slip;
   return robot;
 }
 
@@ -37,8 +38,9 @@ sim::Motion MotionFor(const scenario::MotionSpec& m, std::uint64_t seed, std::si
 
 std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, std::uint64_t seed) {
   const scenario::Scenario& s = loaded.scenario;
-  auto world = std::make_unique<sim::World>(loaded.grid, sim::WorldConfig{s.sim.physics_hz, 0.5},
-                                            RobotSpecFor(s));
+  sim::RobotSpec robot = RobotSpecFor(s);
+  robot.slip_rng = Rng::ForStream(seed, "wheel_slip");
+  auto world = std::make_unique<sim::World>(loaded.grid, sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
     const scenario::DynamicObstacleSpec& o = s.dynamic_obstacles[k];
     sim::MovingBodySpec body{o.shape == "box", o.radius_m, 0.5, MotionFor(o.motion, seed, k), {}, {}};

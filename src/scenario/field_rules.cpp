@@ -1,19 +1,10 @@
 #include "scenario/field_rules.hpp"
 
 #include <algorithm>
-#include <sstream>
+
+#include "core/text.hpp"
 
 namespace navbed::scenario {
-namespace {
-
-std::string Number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-}  // namespace
-
 std::optional<std::string> NumberRule::Check(double value) const {
   if (!std::isfinite(value)) return "must be a finite number";
   const bool low_ok = min_exclusive ? value > min : value >= min;
@@ -21,11 +12,11 @@ std::optional<std::string> NumberRule::Check(double value) const {
   if (low_ok && high_ok) return std::nullopt;
   const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
   if (has_min && has_max) {
-    return "must be in " + std::string(min_exclusive ? "(" : "[") + Number(min) + ", " +
-           Number(max) + (max_exclusive ? ")" : "]");
+    return "must be in " + std::string(min_exclusive ? "(" : "[") + FormatNumber(min) + ", " +
+           FormatNumber(max) + (max_exclusive ? ")" : "]");
   }
-  if (has_min) return "must be " + std::string(min_exclusive ? "> " : ">= ") + Number(min);
-  return "must be " + std::string(max_exclusive ? "< " : "<= ") + Number(max);
+  if (has_min) return "must be " + std::string(min_exclusive ? "> " : ">= ") + FormatNumber(min);
+  return "must be " + std::string(max_exclusive ? "< " : "<= ") + FormatNumber(max);
 }
 
 std::optional<std::string> ChoiceRule::Check(const std::string& value) const {

@@ -116,6 +116,10 @@ struct MotorsSpec {
   std::optional<double> max_wheel_accel_radps2;  ///< > 0
   double latency_s = 0.0;  ///< command delay, >= 0 (0: off)
   double lag_s = 0.0;      ///< first-order lag time constant, >= 0 (0: off)
+  /// Wheel slip: every physics step each wheel's ground speed is its turning speed times
+  /// (1 - slip u), u uniform in [0, 1) from the stream "wheel_slip"; the encoders see the
+  /// turning speed. In [0, 0.9] (0: off).
+  double slip = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -123,6 +127,7 @@ struct MotorsSpec {
     v("max_wheel_accel_radps2", max_wheel_accel_radps2, NumberRule::Positive());
     v("latency_s", latency_s, NumberRule::Between(0.0, 10.0));
     v("lag_s", lag_s, NumberRule::Between(0.0, 10.0));
+    v("slip", slip, NumberRule::Between(0.0, 0.9));
   }
 };
 
@@ -135,6 +140,13 @@ struct LidarConfig {
   double fov_rad = 6.283185307179586;  ///< field of view, (0, 2 pi]; the default sees all round
   double min_range_m = 0.0;   ///< closer returns read as max range, >= 0
   double dropout_probability = 0.0;  ///< chance a beam returns max range, [0, 1]
+  /// Chance a whole scan is lost (the planner gets nothing that period), [0, 1]; drawn from
+  /// the stream "lidar/scan_dropout".
+  double scan_dropout_probability = 0.0;
+  /// A blinded sector: beams within blind_width_rad / 2 of blind_center_rad (relative to the
+  /// heading) return max range. Width in [0, 2 pi] (0: off).
+  double blind_center_rad = 0.0;
+  double blind_width_rad = 0.0;
   /// grid: exact ray marching (default); bullet: rays through the physics world.
   std::string backend = "grid";
 
@@ -147,6 +159,9 @@ struct LidarConfig {
     v("fov_rad", fov_rad, NumberRule{0.0, 6.283185307179587, true});
     v("min_range_m", min_range_m, NumberRule::NonNegative());
     v("dropout_probability", dropout_probability, NumberRule::Between(0.0, 1.0));
+    v("scan_dropout_probability", scan_dropout_probability, NumberRule::Between(0.0, 1.0));
+    v("blind_center_rad", blind_center_rad, NumberRule::Between(-100.0, 100.0));
+    v("blind_width_rad", blind_width_rad, NumberRule::Between(0.0, 6.283185307179587));
     v("backend", backend, ChoiceRule{"grid", "bullet"});
   }
 };
@@ -278,6 +293,18 @@ struct SimConfig {
   }
 };
 
+/// Fault injection for testing a pipeline's handling of numerical faults: at the first
+/// opportunity at or after inject_nan_at_s, a NaN goes into a scan's first beam, the command's
+/// linear speed, or the robot's pose in the physics world. The episode must end `sim_invalid`.
+struct DebugSpec {
+  std::string inject_nan_into = "none";
+  double inject_nan_at_s = 0.0;
+  template <typename V>
+  void Visit(V& v) {
+    v("inject_nan_into", inject_nan_into, ChoiceRule{"none", "scan", "command", "state"});
+    v("inject_nan_at_s", inject_nan_at_s, NumberRule::NonNegative());
+  }
+};
 /// A whole scenario file. `name` defaults to the file's stem; `seed` is overridden by --seed.
 struct Scenario {
   std::string name;
@@ -292,6 +319,7 @@ struct Scenario {
   UnknownObstaclesSpec unknown_obstacles;
   std::vector<DynamicObstacleSpec> dynamic_obstacles;
   SimConfig sim;
+  DebugSpec debug;
 
   template <typename V>
   void Visit(V& v) {
@@ -307,6 +335,7 @@ struct Scenario {
     v("unknown_obstacles", unknown_obstacles);
     v("dynamic_obstacles", dynamic_obstacles);
     v("sim", sim);
+    v("debug", debug);
   }
 };
 

@@ -24,13 +24,6 @@ std::string Join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
 /// What every reader of one scenario shares: the file, the problems so far, which fields came
 /// from --set, and where each field's value was found (for checks that span several fields).
 struct ReadContext {
@@ -419,6 +412,24 @@ void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& prob
                  "sim.physics_hz (" + FormatNumber(s.sim.physics_hz) +
                      ") must be an integer multiple of it");
   }
+  double obstacle_speed = 0.0;
+  for (const DynamicObstacleSpec& o : s.dynamic_obstacles) {
+    const MotionSpec& m = o.motion;
+    if (m.type == "linear") obstacle_speed = std::max(obstacle_speed, m.velocity_mps.norm());
+    if (m.type == "waypoints" || m.type == "random_walk") {
+      obstacle_speed = std::max(obstacle_speed, m.speed_mps);
+    }
+  }
+  const double step_travel = (MaxRobotSpeedMps(s) + obstacle_speed) / s.sim.physics_hz;
+  if (step_travel > kMaxStepTravelRadii * s.robot.radius_m) {
+    problems.Add(context.WhereField("sim.physics_hz"), "sim.physics_hz",
+                 FormatNumber(s.sim.physics_hz),
+                 "too coarse: at full speed the robot and the fastest obstacle close " +
+                     FormatNumber(step_travel) + " m per step, more than " +
+                     FormatNumber(kMaxStepTravelRadii) + " robot radii (" +
+                     FormatNumber(kMaxStepTravelRadii * s.robot.radius_m) +
+                     " m; contacts could be missed)");
+  }
   const DwaWeights& w = s.planner.dwa;
   if (w.heading + w.velocity + w.path + w.clearance <= 0.0) {
     problems.Add(context.WhereField("planner.dwa"), "planner.dwa", "",
@@ -601,6 +612,12 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
   CheckGeometry(loaded, context, problems);
   problems.ThrowIfAny();
   return loaded;
+}
+
+double MaxRobotSpeedMps(const Scenario& scenario) {
+  return scenario.motors.max_wheel_speed_radps
+             ? *scenario.motors.max_wheel_speed_radps * scenario.robot.wheel_radius_m
+             : scenario.robot.max_speed_mps;
 }
 
 map::OccupancyGrid KnownMapForSeed(const LoadedScenario& loaded, std::uint64_t seed) {

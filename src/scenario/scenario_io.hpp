@@ -33,6 +33,19 @@ LoadedScenario LoadScenario(const std::string& path, const std::vector<Override>
 map::OccupancyGrid KnownMapForSeed(const LoadedScenario& loaded, std::uint64_t seed);
 inline constexpr int kRandomMapAttempts = 1000;
 
+/// The fastest the robot's centre can move: the motors' wheel-speed limit times the wheel
+/// radius when motors.max_wheel_speed_radps is set (the motors may be faster than the planner
+/// assumes), else robot.max_speed_mps.
+double MaxRobotSpeedMps(const Scenario& scenario);
+/// Against tunnelling, validation requires the robot and the fastest moving obstacle closing
+/// on each other at full speed to cover at most this many robot radii per physics step. A disc
+/// of radius r meets any obstacle, however thin and at any angle, over at least 2 r of its
+/// travel, so at half a radius per step at least four steps see the contact. Measured
+/// (tests/sim/world_test.cpp, a one-cell wall at 36 angles): at one radius per step every
+/// contact is seen but Bullet's penetration recovery pushes the robot through the wall in 2 of
+/// 36 directions when it keeps driving; at half a radius, never.
+inline constexpr double kMaxStepTravelRadii = 0.5;
+
 /// The number of unknown obstacles to place on the path for `seed` (random_on_path, or a draw
 /// in [random_on_path, random_on_path_max] from Rng::ForStream(seed, "unknown_obstacles/count")).
 int UnknownObstacleCount(const Scenario& scenario, std::uint64_t seed);

@@ -19,12 +19,18 @@ std::vector<double> BeamAngles(const LidarConfig& config) {
   return angles;
 }
 
-void ApplySensorModel(const LidarConfig& config, std::vector<double>& ranges_m, Rng& rng) {
-  for (double& range : ranges_m) {
+void ApplySensorModel(const LidarConfig& config, const std::vector<double>& angles_rad,
+                      std::vector<double>& ranges_m, Rng& rng) {
+  for (std::size_t b = 0; b < ranges_m.size(); ++b) {
+    double& range = ranges_m[b];
     // Draw in a fixed order per beam whatever the settings, so turning one fault on does
     // not shift the random numbers another fault sees.
     const double noise = rng.Normal(0.0, 1.0);
     const bool dropped = rng.Uniform01() < config.dropout_probability;
+    if (config.blind_width_rad > 0.0 &&
+        std::abs(WrapToPi(angles_rad[b] - config.blind_center_rad)) <= 0.5 * config.blind_width_rad) {
+      range = config.max_range_m;
+    }
     if (range >= config.max_range_m) continue;  // nothing hit: no noise on "no return"
     range += config.noise_std_m * noise;
     if (dropped || range < config.min_range_m) range = config.max_range_m;
@@ -45,7 +51,7 @@ LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, co
     scan.ranges_m.push_back(
         CastRay(grid, pose.p_m, pose.yaw_rad + angle, config.max_range_m, circles, boxes));
   }
-  ApplySensorModel(config, scan.ranges_m, rng);
+  ApplySensorModel(config, scan.angles_rad, scan.ranges_m, rng);
   return scan;
 }
 

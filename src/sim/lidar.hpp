@@ -25,6 +25,10 @@ struct LidarConfig {
   double rate_hz = 10.0;        ///< scans per second, > 0
   double noise_std_m = 0.0;     ///< Gaussian range noise, >= 0
   double dropout_probability = 0.0;  ///< chance a beam returns max range, in [0, 1]
+  /// A blinded sector: beams within blind_width_rad / 2 of blind_center_rad (relative to the
+  /// heading) return max range; width 0 turns it off.
+  double blind_center_rad = 0.0;
+  double blind_width_rad = 0.0;
 };
 
 struct LidarScan {
@@ -44,7 +48,9 @@ LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, co
                    double time_s, const std::vector<CircleShape>& circles,
                    const std::vector<BoxShape>& boxes, Rng& rng);
 
-/// Applies the config's noise, dropout and minimum range to true ranges (in place).
-void ApplySensorModel(const LidarConfig& config, std::vector<double>& ranges_m, Rng& rng);
+/// Applies the config's noise, dropout, blind sector and minimum range to the true ranges of
+/// the beams at `angles_rad` (in place).
+void ApplySensorModel(const LidarConfig& config, const std::vector<double>& angles_rad,
+                      std::vector<double>& ranges_m, Rng& rng);
 
 }  // namespace navbed::sim

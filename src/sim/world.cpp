@@ -209,13 +209,20 @@ struct World::Impl {
       m->motion_state->setWorldTransform(MovingTransform(*m));
     }
     motors.Step(now, dt_s);
-    const Twist2 twist = TwistFromWheels(robot_spec.geometry, motors.left_radps(), motors.right_radps());
-    // Encoders and dead reckoning (midpoint heading over the step).
+    const Twist2 turning = TwistFromWheels(robot_spec.geometry, motors.left_radps(), motors.right_radps());
+    // Encoders and dead reckoning (midpoint heading over the step) see the wheels turn.
     left_angle_rad += motors.left_radps() * dt_s;
     right_angle_rad += motors.right_radps() * dt_s;
-    const double mid_yaw = odometry.yaw_rad + 0.5 * twist.w_radps * dt_s;
-    odometry.p_m += twist.v_mps * dt_s * Vec2(std::cos(mid_yaw), std::sin(mid_yaw));
-    odometry.yaw_rad += twist.w_radps * dt_s;
+    const double mid_yaw = odometry.yaw_rad + 0.5 * turning.w_radps * dt_s;
+    odometry.p_m += turning.v_mps * dt_s * Vec2(std::cos(mid_yaw), std::sin(mid_yaw));
+    odometry.yaw_rad += turning.w_radps * dt_s;
+    // The ground sees them slip.
+    Twist2 twist = turning;
+    if (robot_spec.wheel_slip > 0.0) {
+      const double left = motors.left_radps() * (1.0 - robot_spec.wheel_slip * robot_spec.slip_rng.Uniform01());
+      const double right = motors.right_radps() * (1.0 - robot_spec.wheel_slip * robot_spec.slip_rng.Uniform01());
+      twist = TwistFromWheels(robot_spec.geometry, left, right);
+    }
     const double yaw = Yaw();
     commanded_velocity = btVector3(twist.v_mps * std::cos(yaw), twist.v_mps * std::sin(yaw), 0);
     robot_body->setLinearVelocity(commanded_velocity);
@@ -328,6 +335,13 @@ void World::Step() { impl_->Step(); }
 double World::time_s() const { return impl_->steps * impl_->dt_s; }
 std::int64_t World::steps() const { return impl_->steps; }
 Pose2 World::robot_pose() const { return impl_->Pose(); }
+void World::SetRobotPose(const Pose2& pose) {
+  btTransform transform = impl_->robot_body->getWorldTransform();
+  transform.setOrigin(btVector3(static_cast<btScalar>(pose.p_m.x()), static_cast<btScalar>(pose.p_m.y()),
+                                transform.getOrigin().z()));
+  transform.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(pose.yaw_rad)));
+  impl_->robot_body->setWorldTransform(transform);
+}
 Twist2 World::robot_twist() const {
   const btVector3 v = impl_->robot_body->getLinearVelocity();
   const double yaw = impl_->Yaw();
@@ -408,7 +422,7 @@ LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_he
     }
     scan.ranges_m.push_back(range);
   }
-  ApplySensorModel(config, scan.ranges_m, rng);
+  ApplySensorModel(config, scan.angles_rad, scan.ranges_m, rng);
   impl_->last_scan = scan;
   return scan;
 }

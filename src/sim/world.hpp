@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/rng.hpp"
 #include "map/occupancy_grid.hpp"
 #include "map/rectangles.hpp"
 #include "sim/lidar.hpp"
@@ -36,6 +37,11 @@ struct RobotSpec {
   DiffDriveGeometry geometry;
   WheelMotorConfig motors;
   Pose2 start;                      ///< initial pose in the world frame
+  /// Wheel slip in [0, 1): every step each wheel's ground speed is its turning speed times
+  /// (1 - wheel_slip u), u uniform in [0, 1) from `slip_rng`; the encoders (odometry) see the
+  /// turning speed. 0: no slip, and no draws.
+  double wheel_slip = 0.0;
+  Rng slip_rng{0};
 };
 
 /// One collision: the first physics step of a contact between the robot and another body.
@@ -114,6 +120,9 @@ class World {
   std::int64_t steps() const;
   /// Ground truth from Bullet.
   Pose2 robot_pose() const;
+  /// Moves the robot's body to `pose` (keeping its velocity). For tests and fault injection:
+  /// a NaN here is a numerical blow-up as a physics engine produces one.
+  void SetRobotPose(const Pose2& pose);
   Twist2 robot_twist() const;
   const WheelMotors& motors() const;
   /// Wheel encoders: each wheel's angle turned since the start, rad (left, right).

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "episode/episode_io.hpp"
 #include "scenario/scenario_io.hpp"
 
@@ -32,6 +34,29 @@ TEST(RunEpisode, SameSeedSameRun) {
   EXPECT_EQ(without_wall(a), without_wall(b));
   const EpisodeResult other = RunEpisode(loaded, 4);
   EXPECT_NE(other.unknown_cells, a.unknown_cells);  // the seed does change the experiment
+}
+
+// A NaN in a scan, a command or the robot's state ends the episode sim_invalid at the moment
+// it appears, naming where, and never becomes another outcome; the same run without the
+// NaN arrives.
+TEST(RunEpisode, ANonFiniteValueAnywhereEndsTheRunSimInvalid) {
+  const std::string path = kScenarios + "paper/static_20x20.yaml";
+  ASSERT_EQ(RunEpisode(scenario::LoadScenario(path), 1).outcome, "arrived");
+  const std::pair<const char*, const char*> cases[] = {
+      {"scan", "non-finite range nan in scan beam 0"},
+      {"command", "non-finite command (v nan m/s"},
+      {"state", "non-finite robot state (x = nan)"}};
+  for (const auto& [into, detail] : cases) {
+    const scenario::LoadedScenario loaded = scenario::LoadScenario(
+        path, {{std::string("debug.inject_nan_into=") + into}, {"debug.inject_nan_at_s=2"}});
+    const EpisodeResult r = RunEpisode(loaded, 1);
+    EXPECT_EQ(r.outcome, "sim_invalid") << into;
+    EXPECT_NE(r.outcome_detail.find(detail), std::string::npos) << into << ": " << r.outcome_detail;
+    EXPECT_GE(r.time_s, 2.0) << into;
+    EXPECT_LT(r.time_s, 2.0 + 0.11) << into;  // within a scan or control period of 2 s
+    EXPECT_EQ(r.events.back().kind, "sim_invalid");
+    EXPECT_TRUE(std::isfinite(r.path_length_m) && std::isfinite(r.min_clearance_m)) << into;
+  }
 }
 
 }  // namespace

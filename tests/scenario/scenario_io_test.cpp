@@ -67,7 +67,7 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m)"},
       {"unknown top-level key", With("colour: red\n"), {},
        "t.yaml:10:1: colour: unknown key (known here: name, seed, map, start, goal, robot, "
-       "motors, lidar, planner, unknown_obstacles, dynamic_obstacles, sim)"},
+       "motors, lidar, planner, unknown_obstacles, dynamic_obstacles, sim, debug)"},
       {"number expected", With("robot: {max_speed_mps: fast}\n"), {},
        "t.yaml:10:24: robot.max_speed_mps = fast: must be a number"},
       {"mapping expected", With("robot: 3\n"), {},
@@ -117,6 +117,11 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        "t.yaml:5:8: map.rows = 'x': a cell must be '.' (free), '#' or '@' (blocked)"},
       {"rate multiple", With("sim: {control_hz: 7}\n"), {},
        "t.yaml:10:19: sim.control_hz = 7: sim.physics_hz (240) must be an integer multiple of it"},
+      // 2 m/s at 10 Hz is 0.2 m a step; the limit is half the 0.2 m radius.
+      {"physics step too coarse", With("robot: {max_speed_mps: 2}\nsim: {physics_hz: 10}\n"), {},
+       "t.yaml:11:19: sim.physics_hz = 10: too coarse: at full speed the robot and the fastest "
+       "obstacle close 0.2 m per step, more than 0.5 robot radii (0.1 m; contacts could be "
+       "missed)"},
       {"lidar rate multiple", With("lidar: {rate_hz: 50}\nsim: {physics_hz: 240}\n"), {},
        "t.yaml:10:18: lidar.rate_hz = 50: sim.physics_hz (240) must be an integer multiple of it"},
       {"weights", With("planner: {dwa: {heading: 0, velocity: 0, path: 0, clearance: 0}}\n"), {},

@@ -97,5 +97,33 @@ TEST(Lidar, SeesMovingBodiesButNeverTheRobot) {
   EXPECT_EQ(snapshot.last_scan->ranges_m, dropped.ranges_m);
 }
 
+// A blinded sector: beams within half its width of its centre (relative to the heading, and
+// wrapping through +-pi) read max range; every other beam reads what it reads without it,
+// noise included (the blind sector draws no random numbers).
+TEST(Lidar, BlindSectorReadsMaxRangeAndLeavesTheRestAlone) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  const World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(10.0, 10.0), 0.7}));
+  LidarConfig config;
+  config.beams = 72;  // 5 degrees apart, from -180
+  config.noise_std_m = 0.05;
+  LidarConfig blind = config;
+  blind.blind_center_rad = 3.0;       // behind, a little to the left
+  blind.blind_width_rad = kPi / 2.0;  // 90 degrees: 2.2146 .. 3.7854, i.e. through -pi
+  Rng rng_a(5), rng_b(5);
+  const LidarScan open = ScanGrid(config, grid, world.robot_pose(), 0.0, {}, {}, rng_a);
+  const LidarScan blinded = ScanGrid(blind, grid, world.robot_pose(), 0.0, {}, {}, rng_b);
+  int inside = 0;
+  for (std::size_t b = 0; b < open.ranges_m.size(); ++b) {
+    const double off = std::abs(AngleDifference(open.angles_rad[b], 3.0));
+    if (off <= kPi / 4.0) {
+      ++inside;
+      EXPECT_EQ(blinded.ranges_m[b], config.max_range_m) << b;
+    } else {
+      EXPECT_EQ(blinded.ranges_m[b], open.ranges_m[b]) << b;
+    }
+  }
+  EXPECT_EQ(inside, 18);  // 130..175 and -180..-145 degrees: no beam on an edge
+}
+
 }  // namespace
 }  // namespace navbed::sim

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/angles.hpp"
+#include "scenario/scenario_io.hpp"  // kMaxStepTravelRadii
 
 namespace navbed::sim {
 namespace {
@@ -96,6 +97,83 @@ TEST(World, DrivingIntoAWallIsRecordedAndStops) {
   double turned = 0.0;  // the ramped wheel speed integrated step by step
   for (int step = 1; step <= 10 * 240; ++step) turned += std::min(10.0, 20.0 * step * kDt) * kDt;
   EXPECT_NEAR(world.wheel_angles_rad().first, turned, 1e-9);
+}
+
+// Tunnelling. A robot at the fastest speed scenario validation allows (it covers
+// scenario::kMaxStepTravelRadii radii per physics step; here 0.1 m at 240 Hz, 24 m/s) drives
+// from the middle of a one-cell-thick square ring (0.05 m cells) in 36 directions, 10 degrees
+// apart, meeting the wall head-on, obliquely and at the corners, and keeps pushing for a
+// second: every run records a collision and none ends beyond the ring. At three times that
+// speed Bullet pushes the robot through in some directions, so the check can fail.
+struct RingRun {
+  bool collided = false;
+  bool passed = false;  // the centre got beyond the ring's outer face
+};
+
+RingRun DriveThroughRing(double step_travel_m, double heading_rad) {
+  map::OccupancyGrid grid(200, 200, 0.05);
+  for (int i = 70; i <= 130; ++i) {
+    for (const int j : {70, 130}) {
+      grid.SetBlocked(Cell{i, j}, true);
+      grid.SetBlocked(Cell{j, i}, true);
+    }
+  }
+  const Vec2 centre(5.025, 5.025);  // of cell (100, 100); the ring is 30 cells out
+  const double outer_half_m = 30.5 * 0.05;
+  const double speed_mps = step_travel_m * kHz;
+  RobotSpec spec = Robot(Pose2{centre, heading_rad});
+  spec.motors = WheelMotorConfig{speed_mps / 0.05, 1e7, 0.0, 0.0};  // full speed in one step
+  World world(grid, WorldConfig{kHz, 0.5}, spec);
+  world.CommandWheels(speed_mps / 0.05, speed_mps / 0.05);
+  RingRun run;
+  for (int step = 0; step < 240; ++step) {
+    world.Step();
+    const Vec2 d = (world.robot_pose().p_m - centre).cwiseAbs();
+    run.passed = run.passed || std::max(d.x(), d.y()) > outer_half_m;
+    if (!world.collisions().empty()) run.collided = true;
+  }
+  return run;
+}
+
+TEST(World, NoTunnellingThroughAThinWallAtTheFastestAllowedSpeed) {
+  const double allowed_m = scenario::kMaxStepTravelRadii * 0.2;
+  for (int k = 0; k < 36; ++k) {
+    const double heading = k * 10.0 * kPi / 180.0;
+    const RingRun run = DriveThroughRing(allowed_m, heading);
+    EXPECT_TRUE(run.collided) << k * 10 << " deg";
+    EXPECT_FALSE(run.passed) << k * 10 << " deg";
+  }
+  // Three times as fast, the robot ends beyond the wall in most directions (22 of 36 when
+  // this was written; from six times on, some contacts are not even seen).
+  int passed = 0;
+  for (int k = 0; k < 36; ++k) passed += DriveThroughRing(3.0 * allowed_m, k * 10.0 * kPi / 180.0).passed;
+  EXPECT_GT(passed, 0) << "three times the allowed speed should pass through somewhere";
+}
+
+// Wheel slip s: each wheel's ground speed is its turning speed times (1 - s u), u uniform, so
+// driving straight at 1 m/s for 4 s covers on average (1 - s/2) of the 4 m less the ramp,
+// while the encoders (odometry) see the full turning; with s = 0 nothing changes.
+TEST(World, WheelSlipShortensTheGroundTravelButNotTheOdometry) {
+  const map::OccupancyGrid grid(20, 20, 1.0);
+  double turned_m = 0.0;  // the wheel rims' travel, from the motor ramp rule
+  for (int step = 1; step <= 4 * 240; ++step) turned_m += std::min(1.0, step * kDt) * kDt;
+  for (const double slip : {0.0, 0.4}) {
+    RobotSpec spec = Robot(Pose2{Vec2(2.0, 10.0), 0.0});
+    spec.wheel_slip = slip;
+    spec.slip_rng = Rng(11);
+    World world(grid, WorldConfig{kHz, 0.5}, spec);
+    world.CommandWheels(20.0, 20.0);
+    double ground_m = 0.0;
+    Vec2 previous = world.robot_pose().p_m;
+    for (int step = 1; step <= 4 * 240; ++step) {
+      world.Step();
+      ground_m += (world.robot_pose().p_m - previous).norm();
+      previous = world.robot_pose().p_m;
+    }
+    // Mean of 1 - s u is 1 - s/2; over 960 steps its standard error is ~0.4 %.
+    EXPECT_NEAR(ground_m / turned_m, 1.0 - slip / 2.0, 0.02) << slip;
+    EXPECT_NEAR((world.odometry_pose().p_m - Vec2(2.0, 10.0)).norm(), turned_m, 1e-3) << slip;
+  }
 }
 
 // Near a wall the clearance is the distance to it less the radius, exactly; far from every
