@@ -35,7 +35,7 @@ navbed_module(episode
           episode/statistics.cpp episode/world_builder.cpp
   DEPS navbed_scenario navbed_sim navbed_control navbed_render nlohmann_json::nlohmann_json Threads::Threads)
 
-add_executable(navbed cli/main.cpp cli/batch_command.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
+add_executable(navbed cli/main.cpp cli/batch_command.cpp cli/interrupt.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
                cli/scen_command.cpp
                cli/validate_command.cpp)
 target_link_libraries(navbed PRIVATE navbed_episode navbed_render navbed_scenario navbed_planning navbed_sim CLI11::CLI11

@@ -33,7 +33,7 @@ navbed_test(scenario_test
   SOURCES scenario/scenario_io_test.cpp
   DEPS navbed_scenario)
 navbed_test(cli_test
-  SOURCES cli/validate_cli_test.cpp
+  SOURCES cli/validate_cli_test.cpp cli/run_cli_test.cpp
   DEPS navbed_core
   LABELS cli)
 add_dependencies(cli_test navbed)

@@ -1,23 +1,15 @@
 #include "cli/batch_command.hpp"
 
-#include <signal.h>
 #include <unistd.h>
-
-#include <csignal>
 
 #include <cstdio>
 #include <iostream>
 
+#include "cli/interrupt.hpp"
 #include "episode/batch.hpp"
 #include "episode/report.hpp"
 
 namespace navbed::cli {
-namespace {
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void OnInterrupt(int) { g_interrupted = 1; }
-
-}  // namespace
 
 int RunBatchCommand(const BatchCliOptions& options) {
   episode::BatchOptions batch;
@@ -47,17 +39,13 @@ int RunBatchCommand(const BatchCliOptions& options) {
     }
   };
   // Ctrl-C (or SIGTERM) stops taking new jobs; the running ones finish and are written.
-  struct sigaction action {};
-  action.sa_handler = OnInterrupt;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  const episode::BatchProgress end = episode::RunBatch(batch, show, [] { return g_interrupted != 0; });
+  CatchInterrupts();
+  const episode::BatchProgress end = episode::RunBatch(batch, show, Interrupted);
   if (terminal) std::fprintf(stderr, "\n");
   if (end.interrupted) {
     std::fprintf(stderr, "batch: interrupted after %zu of %zu episodes; every finished one is in %s; run the same "
                  "command again to resume\n", end.done, end.total, options.out.c_str());
-    return 130;
+    return kExitInterrupted;
   }
   std::fprintf(stderr, "batch: %zu episodes run, %zu already in %s, %zu did not arrive collision-free, %.1f s\n",
                end.done, end.skipped, options.out.c_str(), end.failed, end.elapsed_s);

@@ -12,19 +12,16 @@
 #include "core/file_io.hpp"
 #include "episode/episode_io.hpp"
 #include "render/image_io.hpp"
+#include "cli/interrupt.hpp"
 #include "render/renderer.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace navbed::cli {
 namespace {
 
-// Fails before the episode runs when an output's folder does not exist.
+// Fails before the episode runs when an output cannot be written.
 void CheckWritable(const std::string& path, const char* flag) {
-  if (path.empty()) return;
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw InputError(Problem{SourceLocation{flag, 0, 0}, "", path, "its folder does not exist"});
-  }
+  if (!path.empty()) CheckCanWriteOrThrow(path, flag);
 }
 
 struct Size {
@@ -55,8 +52,9 @@ std::vector<std::uint8_t> Tile(const std::vector<std::vector<std::uint8_t>>& pan
 
 // The paper's Figure 5: before the unknown obstacles are added, while bypassing (1 s after the
 // first replan), after bypassing (2 s after the last), and at the end. One run finds the
-// times, a second (the same run: deterministic) draws them.
-void WriteFigure(const std::string& path, const scenario::LoadedScenario& loaded, std::uint64_t seed,
+// times, a second (the same run: deterministic) draws them. False when a Ctrl-C stopped the
+// second run (nothing written then).
+bool WriteFigure(const std::string& path, const scenario::LoadedScenario& loaded, std::uint64_t seed,
                  const episode::EpisodeResult& first, Size panel, render::ViewMode view) {
   double first_replan = -1, last_replan = -1;
   for (const episode::EpisodeEvent& e : first.events) {
@@ -92,8 +90,10 @@ void WriteFigure(const std::string& path, const scenario::LoadedScenario& loaded
     while (panels.size() < 3) draw(in, panels.size());
     draw(in, 3);
   };
-  episode::RunEpisode(loaded, seed, &observer);
+  // Interrupted, it leaves no figure; on_end has not drawn its panel then.
+  if (episode::RunEpisode(loaded, seed, &observer, Interrupted).outcome == "interrupted") return false;
   render::WritePng(path, Tile(panels, panel.width, panel.height), 2 * panel.width, 2 * panel.height);
+  return true;
 }
 
 }  // namespace
@@ -125,6 +125,9 @@ int RunRender(const RenderOptions& options) {
 }
 
 int RunRun(const RunOptions& options) {
+  // Ctrl-C from here on ends the episode at the next control cycle; a partial run is no
+  // result, so nothing is written (the encoder is killed and its hidden partial file removed).
+  CatchInterrupts();
   CheckWritable(options.json_file, "--json");
   CheckWritable(options.trace_file, "--trace");
   CheckWritable(options.video_file, "--video");
@@ -163,7 +166,13 @@ int RunRun(const RunOptions& options) {
   observer.on_end = [&](const render::SceneInput& in) {
     if (!options.snapshot_file.empty() && !options.snapshot_at_s) snapshot = renderer->Draw(render::BuildScene(in), view);
   };
-  const episode::EpisodeResult r = episode::RunEpisode(loaded, seed, rendering ? &observer : nullptr);
+  const episode::EpisodeResult r = episode::RunEpisode(loaded, seed, rendering ? &observer : nullptr, Interrupted);
+  if (r.outcome == "interrupted") {
+    video.reset();
+    std::fprintf(stderr, "run: interrupted at t = %.1f s of the episode; nothing written; run the same command "
+                 "again for the whole episode\n", r.time_s);
+    return kExitInterrupted;
+  }
   if (video) video->Finish();
   if (!options.snapshot_file.empty()) {
     if (snapshot.empty()) {
@@ -172,9 +181,11 @@ int RunRun(const RunOptions& options) {
     }
     render::WritePng(options.snapshot_file, snapshot, size.width, size.height);
   }
+  bool figure_skipped = false;
   if (!options.figure_file.empty()) {
     const Size panel = options.size == "1280x720" ? Size{640, 640} : size;
-    WriteFigure(options.figure_file, loaded, seed, r, panel, view);
+    figure_skipped = !WriteFigure(options.figure_file, loaded, seed, r, panel, view);
+    if (figure_skipped) std::fprintf(stderr, "run: interrupted while drawing the figure; no figure written\n");
   }
 
   if (!options.json_file.empty()) WriteFileAtomically(options.json_file, episode::EpisodeJson(r) + "\n");
@@ -186,6 +197,7 @@ int RunRun(const RunOptions& options) {
                r.scenario.c_str(), static_cast<unsigned long long>(r.seed), r.outcome.c_str(),
                r.time_s, r.path_length_m, r.shortest_path_m, r.min_clearance_m, r.replans,
                r.recoveries, r.collisions, r.control_ms_p99, r.real_time_factor);
+  if (figure_skipped) return kExitInterrupted;
   return options.require_arrival && r.outcome != "arrived" ? 1 : 0;
 }
 

@@ -1,5 +1,8 @@
 #include "core/file_io.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -60,23 +63,59 @@ std::string ReadFileOrThrow(const std::string& path, std::size_t max_bytes) {
   return bytes;
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write this file"});
-    }
-  }
+std::string TemporaryPathFor(const std::string& path) {
+  const std::filesystem::path target(path);
+  return (target.parent_path() / ("." + target.filename().string() + ".partial-" +
+                                  std::to_string(::getpid())))
+      .string();
+}
+
+void CheckCanWriteOrThrow(const std::string& path, const std::string& label) {
+  namespace fs = std::filesystem;
+  const SourceLocation where{label, 0, 0};
+  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write: " + error.message()});
+  if (!fs::is_directory(folder, error)) {
+    throw InputError(Problem{where, path, "", "its folder does not exist"});
   }
+  if (fs::is_directory(path, error)) throw InputError(Problem{where, path, "", "is a directory"});
+  // The one sure test: make a file there (under the temporary name the real write will use).
+  const std::string probe = TemporaryPathFor(path);
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw InputError(Problem{where, path, "", std::string("cannot write in its folder: ") + std::strerror(errno)});
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = TemporaryPathFor(path);
+  const auto fail = [&](const std::string& why) {
+    ::unlink(temporary.c_str());
+    throw InputError(Problem{SourceLocation{path, 0, 0}, "", "", "cannot write: " + why});
+  };
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(std::strerror(errno));
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int saved = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      fail(std::strerror(saved));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  // A full disk may only show at close (or on a network file system, at fsync).
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int saved = errno;
+    ::close(fd);
+    fail(std::strerror(saved));
+  }
+  if (::close(fd) != 0) fail(std::strerror(errno));
+  if (::rename(temporary.c_str(), path.c_str()) != 0) fail(std::strerror(errno));
 }
 
 }  // namespace navbed

@@ -22,9 +22,17 @@ void CheckTextOrThrow(std::string_view bytes, const std::string& path);
 /// directory or another non-regular file, cannot be read, or is larger than `max_bytes`.
 std::string ReadFileOrThrow(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 
-/// Writes `text` to `path` through a temporary name in the same folder, renamed when complete,
-/// so that a failed write never leaves a file that looks whole. Throws InputError naming
-/// `path` when it cannot be written.
+/// Writes `text` to `path` through a temporary name in the same folder (TemporaryPathFor),
+/// flushed to disk and renamed when complete, so that a failed write (a full disk, say) never
+/// leaves a file that looks whole. Throws InputError naming `path` and the system's reason.
 void WriteFileAtomically(const std::string& path, const std::string& text);
+
+/// The hidden temporary name an output is written under: ".NAME.partial-PID" beside it.
+std::string TemporaryPathFor(const std::string& path);
+
+/// For outputs named on the command line, before any work: throws InputError (at `label`,
+/// e.g. "--json") unless `path`'s folder exists and a file can be made in it, and `path` is
+/// not a directory. Makes and removes a probe file.
+void CheckCanWriteOrThrow(const std::string& path, const std::string& label);
 
 }  // namespace navbed

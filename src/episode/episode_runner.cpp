@@ -104,7 +104,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
 }
 
 EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uint64_t seed,
-                         const EpisodeObserver* observer) {
+                         const EpisodeObserver* observer, const std::function<bool()>& stop) {
   const auto wall_started = Clock::now();
   // A random map is drawn for this seed; every other map is the file's.
   std::optional<scenario::LoadedScenario> drawn;
@@ -291,6 +291,10 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
       }
     }
     if (step % steps_per_control == 0) {
+      if (stop && stop()) {
+        result.outcome = "interrupted";
+        break;
+      }
       const auto cycle_started = Clock::now();
       const Pose2 pose = world->robot_pose();
       const Twist2 twist = world->robot_twist();
@@ -347,7 +351,8 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
   }
   copy_events();
   // A state that is not finite is not drawn.
-  if (observer && observer->on_end && result.outcome != "sim_invalid") {
+  if (observer && observer->on_end && result.outcome != "sim_invalid" &&
+      result.outcome != "interrupted") {
     observer->on_end(scene_input(result.outcome));
   }
   result.events.push_back({world->time_s(), result.outcome, result.outcome_detail});

@@ -43,7 +43,8 @@ struct EpisodeResult {
   std::string scenario;
   std::uint64_t seed = 0;
   /// arrived | collision | timeout | stuck | no_path | sim_invalid (a NaN or inf in a scan,
-  /// a command or the robot's state: the run is void, whatever it would have become)
+  /// a command or the robot's state: the run is void, whatever it would have become), or
+  /// interrupted (RunEpisode's `stop` said so)
   std::string outcome;
   std::string outcome_detail;   ///< sim_invalid: what was not finite, where and when
   int collisions = 0;
@@ -95,8 +96,10 @@ struct EpisodeObserver {
 };
 
 /// Runs the episode of `loaded` with `seed`. Deterministic apart from the wall-time fields;
-/// an observer changes nothing in the run.
+/// an observer changes nothing in the run. `stop` (optional), asked every control cycle, ends
+/// the run early with outcome `interrupted` (a Ctrl-C: such a result is no measurement).
 EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed,
-                         const EpisodeObserver* observer = nullptr);
+                         const EpisodeObserver* observer = nullptr,
+                         const std::function<bool()>& stop = {});
 
 }  // namespace navbed::episode

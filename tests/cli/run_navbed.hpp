@@ -3,6 +3,7 @@
 // with stdout and stderr captured together. For the end-to-end tests.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -27,6 +28,19 @@ inline RunResult RunNavbed(const std::string& arguments, const std::string& wrap
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+/// Starts `navbed ARGUMENTS` in the background with stderr to `stderr_file`; returns its pid
+/// (the caller signals and waits for it).
+inline pid_t SpawnNavbed(const std::string& arguments, const std::string& stderr_file) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const std::string command =
+        "exec '" + std::string(NAVBED_BINARY) + "' " + arguments + " 2>'" + stderr_file + "'";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return child;
 }
 
 }  // namespace navbed::testing_support

@@ -60,12 +60,7 @@ class BatchCli : public ::testing::Test {
   // sends `signal` and returns the wait status.
   int SignalOnceLinesAreThere(const std::string& args, const std::string& out, long lines, int signal,
                               const std::string& stderr_file) {
-    const pid_t child = ::fork();
-    if (child == 0) {
-      const std::string command = "exec '" + std::string(NAVBED_BINARY) + "' " + args + " 2>'" + stderr_file + "'";
-      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
+    const pid_t child = testing_support::SpawnNavbed(args, stderr_file);
     for (int k = 0; k < 600; ++k) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       std::ifstream in(out);
