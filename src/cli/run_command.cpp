@@ -197,6 +197,10 @@ int RunRun(const RunOptions& options) {
                r.scenario.c_str(), static_cast<unsigned long long>(r.seed), r.outcome.c_str(),
                r.time_s, r.path_length_m, r.shortest_path_m, r.min_clearance_m, r.replans,
                r.recoveries, r.collisions, r.control_ms_p99, r.real_time_factor);
+  if (!r.outcome_detail.empty()) std::fprintf(stderr, "%s: %s\n", r.outcome.c_str(), r.outcome_detail.c_str());
+  if (r.control_overruns > 0) {
+    std::fprintf(stderr, "%d control cycles took longer than the control period\n", r.control_overruns);
+  }
   if (figure_skipped) return kExitInterrupted;
   return options.require_arrival && r.outcome != "arrived" ? 1 : 0;
 }

@@ -67,17 +67,22 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
                                          const Vec2& goal_m, const std::string& planner,
                                          const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
-                                         double spacing_m) {
+                                         double spacing_m, const planning::PlanBudget& budget,
+                                         planning::PlanStatus* status) {
   const auto start = map.CellContaining(from_m);
   const auto goal = map.CellContaining(goal_m);
-  if (!start || !goal) return std::nullopt;
+  if (!start || !goal) {
+    if (status) *status = start ? planning::PlanStatus::kGoalBlocked : planning::PlanStatus::kStartBlocked;
+    return std::nullopt;
+  }
   const map::DistanceField field(map);
   const auto search = planning::MakeGridPlanner(planner);
   planning::PlanResult result;
   for (const double radius : inflation_radii_m) {
-    result = planning::PlanForDisc(*search, map, field, *start, *goal, radius);
+    result = planning::PlanForDisc(*search, map, field, *start, *goal, radius, budget);
     if (result.status == planning::PlanStatus::kSuccess) break;
   }
+  if (status) *status = result.status;
   if (result.status != planning::PlanStatus::kSuccess) return std::nullopt;
   const planning::SmoothPath smooth = planning::SmoothCells(map, result.cells, smoothing);
   GlobalPath path;
@@ -113,7 +118,8 @@ bool FusionPlanner::Plan(const Pose2& pose) {
   } else {
     std::optional<GlobalPath> path =
         PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner, InflationRadii(),
-                       config_.smoothing, config_.path_spacing_m);
+                       config_.smoothing, config_.path_spacing_m, config_.plan_budget,
+                       &last_plan_status_);
     if (!path) return false;
     path_m_ = std::move(path->points_m);
     key_points_ = std::move(path->key_points);
@@ -129,7 +135,9 @@ bool FusionPlanner::Start(const Pose2& pose, double t_s) {
   last_progress_s_ = t_s;
   guide_m_ = goal_m_;
   if (!Plan(pose)) {
-    Log(t_s, "no_path", "no path from the start to the goal on the known map");
+    Log(t_s, "no_path", last_plan_status_ == planning::PlanStatus::kBudgetExhausted
+                            ? "the planning budget ran out before a path from the start was found"
+                            : "no path from the start to the goal on the known map");
     return false;
   }
   Log(t_s, "plan", config_.global_planner + ": " + std::to_string(path_m_.size()) + " points, " +
@@ -178,7 +186,11 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
       ++replans_;
       Log(t_s, "replan", "sensed cell " + CellText(c) + " on the path");
     } else {
-      Log(t_s, "replan", "sensed cell " + CellText(c) + " on the path; no other path, keeping it");
+      Log(t_s, "replan", "sensed cell " + CellText(c) + " on the path; " +
+                             (last_plan_status_ == planning::PlanStatus::kBudgetExhausted
+                                  ? "the planning budget ran out"
+                                  : "no other path") +
+                             ", keeping it");
     }
     break;
   }

@@ -33,6 +33,7 @@
 #include "control/rolling_window.hpp"
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
+#include "planning/global_planner.hpp"
 #include "planning/smoothing.hpp"
 
 namespace navbed::control {
@@ -47,12 +48,15 @@ struct GlobalPath {
 /// Plans from `from_m` to `goal_m` with the grid planner `planner` on `map` inflated by the
 /// first of `inflation_radii_m` that leaves a path (the start cell is freed: the robot is
 /// where it is), smooths the cells on `map` and samples the result. nullopt when no radius
-/// leaves a path or an end lies off the map.
+/// leaves a path or an end lies off the map; then `*status` (when given) says why: the last
+/// search's status (kBudgetExhausted when `budget`, per search, ran out), or kStartBlocked /
+/// kGoalBlocked for an end off the map.
 std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Vec2& from_m,
                                          const Vec2& goal_m, const std::string& planner,
                                          const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
-                                         double spacing_m);
+                                         double spacing_m, const planning::PlanBudget& budget = {},
+                                         planning::PlanStatus* status = nullptr);
 
 /// One control cycle as the oscillation detector remembers it.
 struct CommandSample {
@@ -81,6 +85,9 @@ struct FusionConfig {
   double key_point_radius_m = 0.5;           ///< a key point is reached this close, m
   double lookahead_m = 1.5;                  ///< the guide is at most this far along the path
   DwaConfig dwa;
+  /// Limits on each global search (0: none). An exhausted budget is a failed plan: no_path at
+  /// the start, "no other path" on a replan. A time budget makes runs machine-dependent.
+  planning::PlanBudget plan_budget;
   /// The clearance critic's horizon, m of footprint clearance: rollouts that stay farther
   /// than this from every obstacle are all alike (at most window.reach_m less the footprint's
   /// radius). FusionConfigFor sets it to what the global path keeps (the safety distance less
@@ -170,6 +177,7 @@ class FusionPlanner {
   std::size_t next_key_ = 0;  ///< index into key_points_
   Vec2 guide_m_ = Vec2::Zero();
   DwaResult last_dwa_;
+  planning::PlanStatus last_plan_status_ = planning::PlanStatus::kSuccess;
   std::vector<FusionEvent> events_;
   int replans_ = 0;
   int recoveries_ = 0;

@@ -97,6 +97,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   // (and so the size of the sensed cells' field) need not reach farther.
   config.window.reach_m = config.clearance_horizon_m + dwa.rollout.radius_m + 0.05;
   dwa.rollout.saturation_m = config.clearance_horizon_m;
+  config.plan_budget = planning::PlanBudget{s.planner.max_expansions, s.planner.max_plan_time_s};
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window.known_tolerance_m = std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
@@ -127,6 +128,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
   };
   if (!fusion.Start(start, 0.0)) {
     result.outcome = "no_path";
+    if (!fusion.events().empty()) result.outcome_detail = fusion.events().back().detail;
     copy_events();
     return result;
   }
@@ -387,6 +389,9 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     for (double ms : control_ms) sum += ms;
     result.control_ms_mean = sum / static_cast<double>(control_ms.size());
     result.control_ms_p99 = Percentile(control_ms, 0.99);
+    const double period_ms = 1000.0 / s.sim.control_hz;
+    result.control_overruns = static_cast<int>(
+        std::count_if(control_ms.begin(), control_ms.end(), [&](double ms) { return ms > period_ms; }));
   }
   result.wall_s = std::chrono::duration<double>(Clock::now() - wall_started).count();
   result.real_time_factor = result.wall_s > 0 ? result.time_s / result.wall_s : 0.0;

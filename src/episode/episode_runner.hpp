@@ -73,6 +73,9 @@ struct EpisodeResult {
   /// since the last cycle plus the DWA, ms.
   double control_ms_mean = 0.0;
   double control_ms_p99 = 0.0;
+  /// Control cycles whose wall time exceeded the control period (1 / sim.control_hz): on a
+  /// real robot these would have missed their deadline. Machine-dependent, like the above.
+  int control_overruns = 0;
   double wall_s = 0.0;
   double real_time_factor = 0.0;
   std::vector<Cell> unknown_cells;  ///< where the unknown obstacles were placed

@@ -210,7 +210,7 @@ std::string Report(const ReportOptions& options) {
   std::vector<Row> rows;
   for (const auto& [group, members] : groups) {
     const int n = static_cast<int>(members.size());
-    int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0;
+    int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0, invalid = 0, overruns = 0;
     std::vector<double> times, lengths, efficiencies, clearances, sct, jerk;
     double replans = 0, worst_p99 = 0;
     for (const Json* r : members) {
@@ -222,6 +222,8 @@ std::string Report(const ReportOptions& options) {
       at_fault += fault;
       timeouts += r->value("outcome", "") == "timeout";
       non_stoppable += static_cast<int>(Number(*r, "non_stoppable_cycles"));
+      invalid += r->value("outcome", "") == "sim_invalid";
+      overruns += static_cast<int>(Number(*r, "control_overruns"));
       const double t = Number(*r, "time_s"), t_star = Number(*r, "t_star_s");
       if (ok) {
         times.push_back(t);
@@ -267,6 +269,8 @@ std::string Report(const ReportOptions& options) {
     row.values["control_ms_p99_worst"] = worst_p99;
     row.values["replans_mean"] = n ? replans / n : 0.0;
     row.values["non_stoppable_cycles"] = non_stoppable;
+    row.values["sim_invalid"] = invalid;
+    row.values["control_overruns"] = overruns;
     rows.push_back(std::move(row));
   }
   // The paired comparison.
@@ -330,7 +334,7 @@ std::string Report(const ReportOptions& options) {
   }
   const std::vector<std::string> headers{"episodes", "success (95% CI)", "collision", "at fault", "timeout", "time to goal s (95% CI)",
                                          "SCT", "path m", "efficiency", "min clearance p5 m", "jerk", "cycle p99 ms",
-                                         "replans", "non-stoppable"};
+                                         "replans", "non-stoppable", "sim invalid", "overruns"};
   const auto cells = [](const Json& v) {
     const auto triple = [](const Json& t) { return Interval{t[0].get<double>(), t[1].get<double>(), t[2].get<double>()}; };
     const Interval time = triple(v["time_s"]);
@@ -342,7 +346,8 @@ std::string Report(const ReportOptions& options) {
         Fixed(number(v["sct"]), 3), Fixed(number(v["path_length_m"]), 1), Fixed(number(v["path_efficiency"]), 3),
         Fixed(number(v["min_clearance_p5_m"]), 3), Fixed(number(v["linear_jerk_sq_integral"]), 1),
         Fixed(number(v["control_ms_p99_worst"]), 3), Fixed(number(v["replans_mean"]), 1),
-        std::to_string(v["non_stoppable_cycles"].get<int>())};
+        std::to_string(v["non_stoppable_cycles"].get<int>()), std::to_string(v["sim_invalid"].get<int>()),
+        std::to_string(v["control_overruns"].get<int>())};
   };
   if (options.format == "csv") {
     for (const std::string& k : keys) out << k << ",";

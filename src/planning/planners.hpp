@@ -56,8 +56,9 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
 
 /// Plans for a disc of `radius_m`: on `map` inflated by the radius (`field` is map's distance
 /// field), with the start cell freed (the robot is where it is, even if close to a wall) and
-/// the goal cell freed when it is free on `map`.
+/// the goal cell freed when it is free on `map`, within `budget`.
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
-                       const map::DistanceField& field, Cell start, Cell goal, double radius_m);
+                       const map::DistanceField& field, Cell start, Cell goal, double radius_m,
+                       const PlanBudget& budget = {});
 
 }  // namespace navbed::planning

@@ -203,6 +203,10 @@ struct PlannerConfig {
   std::string local = "dwa";
   DwaWeights dwa;
   WindowSpec window;
+  /// Limits on each global search (planning::PlanBudget); 0: none. An exhausted budget fails
+  /// the plan (no_path at the start). max_plan_time_s makes a run depend on the machine.
+  int max_expansions = 0;
+  double max_plan_time_s = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -210,6 +214,8 @@ struct PlannerConfig {
     v("local", local, ChoiceRule{"dwa", "dwa_traditional"});
     v("dwa", dwa);
     v("window", window);
+    v("max_expansions", max_expansions, NumberRule::Between(0, 2000000000));
+    v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));
   }
 };
 

@@ -59,5 +59,27 @@ TEST(RunEpisode, ANonFiniteValueAnywhereEndsTheRunSimInvalid) {
   }
 }
 
+// A planning budget too small for the start's search fails the plan: no_path, saying why;
+// the same scenario without it arrives (checked above).
+TEST(RunEpisode, AnExhaustedPlanningBudgetIsNoPathAndSaysSo) {
+  const scenario::LoadedScenario loaded = scenario::LoadScenario(
+      kScenarios + "paper/static_20x20.yaml", {{"planner.max_expansions=5"}});
+  const EpisodeResult r = RunEpisode(loaded, 1);
+  EXPECT_EQ(r.outcome, "no_path");
+  EXPECT_NE(r.outcome_detail.find("planning budget ran out"), std::string::npos) << r.outcome_detail;
+}
+
+// Control cycles slower than their period are counted. At 100 kHz the period is 10 us, a
+// hundredth of what one DWA cycle takes on any machine this runs on, so (nearly) every cycle
+// overruns; the count can never exceed the number of cycles.
+TEST(RunEpisode, CountsControlCyclesThatOverranTheirPeriod) {
+  const scenario::LoadedScenario loaded = scenario::LoadScenario(
+      kScenarios + "paper/static_20x20.yaml",
+      {{"sim.physics_hz=100000"}, {"sim.control_hz=100000"}, {"sim.time_limit_s=0.01"}});
+  const EpisodeResult r = RunEpisode(loaded, 1);
+  EXPECT_GT(r.control_overruns, 500);
+  EXPECT_LE(r.control_overruns, 1001);
+}
+
 }  // namespace
 }  // namespace navbed::episode

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -155,6 +156,22 @@ TEST_P(PlannerConformance, EdgeCasesComeBackAsStatusValues) {
   const PlanResult budget = planner_->Plan(grid, PlanRequest{open, Cell{6, 4}, PlanBudget{2, 0}});
   EXPECT_EQ(budget.status, PlanStatus::kBudgetExhausted);
   EXPECT_LE(budget.expanded, 2);
+}
+
+// A time budget: 1 ns is over before the first check (every 1024 expansions), so a search
+// that needs more than that many expansions stops there. Across maze512's longest problem
+// every planner does.
+TEST_P(PlannerConformance, TimeBudgetStopsTheSearch) {
+  const map::OccupancyGrid grid = map::LoadMovingAiMap(std::string(NAVBED_SOURCE_DIR) +
+                                                       "/assets/maps/movingai/maze512-1-0.map");
+  const auto problems = map::LoadScen(std::string(NAVBED_SOURCE_DIR) + "/assets/maps/movingai/maze512-1-0.map.scen");
+  const auto longest = std::max_element(problems.begin(), problems.end(), [](const auto& a, const auto& b) {
+    return a.optimal_length < b.optimal_length;
+  });
+  const PlanResult r = planner_->Plan(grid, PlanRequest{longest->start(), longest->goal(), PlanBudget{0, 1e-9}});
+  EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted);
+  EXPECT_TRUE(r.cells.empty());
+  EXPECT_LE(r.expanded, 2 * 1024 + 1);  // improved A* may run two passes
 }
 
 INSTANTIATE_TEST_SUITE_P(AllGridPlanners, PlannerConformance,
