@@ -4,13 +4,15 @@
 // stop; and the paper family (random 20x20 maps with 3 to 8 unknown obstacles on the path)
 // arrives collision-free in at least 99% of 200 seeded episodes, the failures listed.
 // Episodes run on two threads (each owns its world and streams, so results do not depend on
-// it).
+// it). NAVBED_REGRESSION_SEEDS=N and NAVBED_PAPER_FAMILY_SEEDS=M shorten both (seeds 1..N,
+// 1..M) for the sanitizer build in CI (tools/sanitize); the full suite is the default.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <sstream>
@@ -43,6 +45,15 @@ std::vector<EpisodeResult> RunSeeds(const scenario::LoadedScenario& loaded, std:
   return results;
 }
 
+/// The number in environment variable `name`, or `fallback` when it is unset or not a number.
+std::uint64_t SeedsFromEnvironment(const char* name, std::uint64_t fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return fallback;
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text, &end, 10);
+  return end != text && *end == '\0' && value > 0 ? value : fallback;
+}
+
 class EveryScenario : public testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScenario, ArrivesSafelyOnSeeds1To20) {
@@ -50,7 +61,7 @@ TEST_P(EveryScenario, ArrivesSafelyOnSeeds1To20) {
   const scenario::Scenario& s = loaded.scenario;
   const sim::RobotSpec robot = RobotSpecFor(s);
   const bool all_static = s.dynamic_obstacles.empty();
-  for (const EpisodeResult& r : RunSeeds(loaded, 1, 20)) {
+  for (const EpisodeResult& r : RunSeeds(loaded, 1, SeedsFromEnvironment("NAVBED_REGRESSION_SEEDS", 20))) {
     SCOPED_TRACE(GetParam() + " seed " + std::to_string(r.seed));
     EXPECT_EQ(r.outcome, "arrived");
     EXPECT_EQ(r.collisions, 0);
@@ -87,7 +98,8 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, testing::ValuesIn(ScenarioFil
 
 TEST(PaperFamily, AtLeast99PercentCollisionFreeArrivalsOver200Seeds) {
   const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenarios + "paper/random_20x20.yaml");
-  const std::vector<EpisodeResult> results = RunSeeds(loaded, 1, 200);
+  const std::uint64_t n = SeedsFromEnvironment("NAVBED_PAPER_FAMILY_SEEDS", 200);
+  const std::vector<EpisodeResult> results = RunSeeds(loaded, 1, n);
   int good = 0;
   std::ostringstream failures;
   for (const EpisodeResult& r : results) {
@@ -98,8 +110,9 @@ TEST(PaperFamily, AtLeast99PercentCollisionFreeArrivalsOver200Seeds) {
     }
   }
   RecordProperty("arrivals", good);
-  std::printf("paper family: %d of 200 collision-free arrivals;%s\n", good, failures.str().c_str());
-  EXPECT_GE(good, 198) << "failures:" << failures.str();
+  std::printf("paper family: %d of %llu collision-free arrivals;%s\n", good,
+              static_cast<unsigned long long>(n), failures.str().c_str());
+  EXPECT_GE(good, static_cast<int>(n - n / 100)) << "failures:" << failures.str();  // 99 %
 }
 
 }  // namespace
