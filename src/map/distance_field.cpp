@@ -76,6 +76,9 @@ class LineTransform {
 
 DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options) {
   Compute(grid, options);
+  // A field made once keeps only its distances (on a 4096 x 4096 map the first pass's buffer
+  // is another 128 MiB); Compute() callers keep it for the next call.
+  scratch_ = std::vector<double>();
 }
 
 void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions options) {

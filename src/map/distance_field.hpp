@@ -9,7 +9,7 @@
 /// is the Felzenszwalb-Huttenlocher (2012) lower envelope of parabolas rooted on the half-cell
 /// lattice of cell centres and edges. All intermediate values are integers (in quarter cells
 /// squared), so the result is exact and matches a brute force bit for bit. O(cells) time,
-/// 8 bytes per cell, deterministic.
+/// 8 bytes per cell kept (16 while computing), deterministic.
 
 #include <cstddef>
 #include <vector>
