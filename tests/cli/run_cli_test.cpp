@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "cli/run_navbed.hpp"
+#include "cli/scratch_dir.hpp"
 
 namespace {
 
@@ -24,19 +25,11 @@ using navbed::testing_support::RunNavbed;
 
 const std::string kScenario = "'" + std::string(NAVBED_SOURCE_DIR) + "/scenarios/paper/fusion_unknown_obstacles.yaml'";
 
-class RunOutputs : public ::testing::Test {
+class RunOutputs : public navbed::testing_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("navbed_run_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Out(const char* name) const { return (dir_ / name).string(); }
   std::size_t FilesInDir() const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
   }
-  fs::path dir_;
 };
 
 // /proc takes no new files, even from root (for whom permission bits mean nothing), so it

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cli/run_navbed.hpp"
+#include "cli/scratch_dir.hpp"
 
 namespace {
 
@@ -22,20 +23,7 @@ namespace fs = std::filesystem;
 using navbed::testing_support::RunNavbed;
 using navbed::testing_support::RunResult;
 
-class ValidateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("navbed_cli_" + std::to_string(getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& bytes) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-  fs::path dir_;
-};
+class ValidateCli : public navbed::testing_support::ScratchDirTest {};
 
 // Every scenario in scenarios/ and every map and .scen in assets/maps is accepted.
 TEST_F(ValidateCli, AcceptsEveryShippedFile) {

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "cli/run_navbed.hpp"
+#include "cli/scratch_dir.hpp"
 #include "episode/statistics.hpp"
 
 namespace navbed::episode {
@@ -47,15 +48,8 @@ std::map<int, Json> Records(const std::vector<fs::path>& files) {
   return out;
 }
 
-class BatchCli : public ::testing::Test {
+class BatchCli : public testing_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("navbed_batch_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Out(const char* name) const { return (dir_ / name).string(); }
   // Starts `navbed ARGS` (stderr to `stderr_file`), waits until `out` has `lines` lines,
   // sends `signal` and returns the wait status.
   int SignalOnceLinesAreThere(const std::string& args, const std::string& out, long lines, int signal,
@@ -72,7 +66,6 @@ class BatchCli : public ::testing::Test {
     ::waitpid(child, &status, 0);
     return status;
   }
-  fs::path dir_;
 };
 
 TEST_F(BatchCli, OneWorkerOrTwoGiveTheSameRecords) {

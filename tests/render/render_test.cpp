@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/run_navbed.hpp"
+#include "cli/scratch_dir.hpp"
 #include "map/rectangles.hpp"
 #include "render/image_io.hpp"
 #include "render/renderer.hpp"
@@ -134,16 +135,7 @@ std::string ReadAll(const fs::path& path) {
   return s.str();
 }
 
-class RenderCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("navbed_render_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class RenderCli : public testing_support::ScratchDirTest {};
 
 TEST_F(RenderCli, SameSeedSamePngBytes) {
   const std::string scenario = kScenarios + "paper/fusion_unknown_obstacles.yaml";
