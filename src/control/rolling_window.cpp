@@ -13,23 +13,32 @@ RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfi
   NAVBED_CHECK(config.size_m > 0.0 && config.resolution_m > 0.0 && config.reach_m > 0.0,
                config.size_m, config.resolution_m, config.reach_m);
   NAVBED_CHECK(known.cell_count() > 0);
-  // The subdivision: fine enough for the request, within the size limits.
+  // The subdivision: fine enough for the request.
   const double ratio = known.resolution_m() / config.resolution_m;
-  int n = std::max(1, static_cast<int>(std::ceil(ratio - 1e-9)));
-  const auto fits = [&known](int k) {
-    const std::int64_t w = std::int64_t{known.width()} * k, h = std::int64_t{known.height()} * k;
-    return w <= map::kMaxGridSide && h <= map::kMaxGridSide &&
-           static_cast<std::size_t>(w * h) <= kMaxFineCells;
+  subdivision_ = std::max(1, static_cast<int>(std::ceil(ratio - 1e-9)));
+  const std::int64_t w = std::int64_t{known.width()} * subdivision_;
+  const std::int64_t h = std::int64_t{known.height()} * subdivision_;
+  tiled_ = w > map::kMaxGridSide || h > map::kMaxGridSide ||
+           static_cast<std::size_t>(w * h) > config.max_fine_cells;
+  if (!tiled_) BuildFine(0, 0, w, h);  // else at the first Update()
+}
+
+void RollingWindow::BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width, std::int64_t height) {
+  const int n = subdivision_;
+  const double res = known_.resolution_m() / n;
+  fine_known_ = map::OccupancyGrid(static_cast<int>(width), static_cast<int>(height), res,
+                                   known_.origin_m() + res * Vec2(double(i0), double(j0)));
+  const auto coarse = [n](std::int64_t fine) {  // floor division, for tiles past the border
+    return static_cast<int>(fine >= 0 ? fine / n : -((-fine + n - 1) / n));
   };
-  while (n > 1 && !fits(n)) --n;
-  fine_known_ = map::OccupancyGrid(known.width() * n, known.height() * n,
-                                   known.resolution_m() / n, known.origin_m());
   for (int j = 0; j < fine_known_.height(); ++j) {
     for (int i = 0; i < fine_known_.width(); ++i) {
-      if (known.IsBlocked(Cell{i / n, j / n})) fine_known_.SetBlocked(Cell{i, j}, true);
+      if (known_.IsBlocked(Cell{coarse(i0 + i), coarse(j0 + j)})) fine_known_.SetBlocked(Cell{i, j}, true);
     }
   }
-  fine_field_ = map::DistanceField(fine_known_);
+  // The whole map's outside is blocked; a tile's outside is more of the map (its cells past
+  // the map's border are blocked cells of the tile itself).
+  fine_field_ = map::DistanceField(fine_known_, map::DistanceFieldOptions{!tiled_});
   fine_lookup_ = LookupOf(fine_known_, fine_field_);
 }
 
@@ -75,6 +84,18 @@ const map::OccupancyGrid& RollingWindow::grid() const {
 
 void RollingWindow::Update(const ScanView& scan) {
   NAVBED_CHECK(scan.angles_rad && scan.ranges_m && scan.angles_rad->size() == scan.ranges_m->size());
+  if (tiled_ && (fine_known_.cell_count() == 0 ||
+                 (scan.pose.p_m - tile_centre_m_).cwiseAbs().maxCoeff() > 0.5 * config_.size_m)) {
+    // A new tile centred on the robot: returns up to the scan's range, the window and the
+    // reach of its clearances all stay inside it until the robot has moved half a window.
+    const double fine_res = known_.resolution_m() / subdivision_;
+    const double half_m = scan.max_range_m + config_.size_m + config_.reach_m + 1.0;
+    const std::int64_t side = std::min<std::int64_t>(map::kMaxGridSide, 2 * static_cast<std::int64_t>(std::ceil(half_m / fine_res)));
+    const Vec2 local = (scan.pose.p_m - known_.origin_m()) / fine_res;
+    BuildFine(static_cast<std::int64_t>(std::floor(local.x())) - side / 2,
+              static_cast<std::int64_t>(std::floor(local.y())) - side / 2, side, side);
+    tile_centre_m_ = scan.pose.p_m;
+  }
   const double res = fine_known_.resolution_m();
   const int cells = std::max(1, static_cast<int>(std::ceil(config_.size_m / res - 1e-9)));
   // The window's cells are the fine cells of the known map (so it does not shimmer as the

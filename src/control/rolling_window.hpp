@@ -25,21 +25,24 @@
 
 namespace navbed::control {
 
+/// Cap on the cells of a known map's fine field over the whole map (16 Mi: 128 MiB).
+inline constexpr std::size_t kMaxFineCells = std::size_t{1} << 24;
+
 struct RollingWindowConfig {
   double size_m = 6.0;         ///< side of the square window, > 0
-  /// Requested cell size, > 0. The window uses the largest integer subdivision of the known
-  /// map's cells not coarser than this (the map's own resolution when that is finer), and
-  /// coarser subdivisions when the whole map at that size would exceed kMaxFineCells.
+  /// Requested cell size, > 0. The window uses the smallest integer subdivision of the known
+  /// map's cells not coarser than this (the map's own resolution when that is finer).
   double resolution_m = 0.05;
   double reach_m = 1.0;        ///< clearances are capped here, > 0
   /// A return closer than this to a known obstacle is the known obstacle, m, >= 0 (measured
   /// with the field's lower bound, so up to half a window-cell diagonal more). Callers with a
   /// noisy lidar pass about three standard deviations.
   double known_tolerance_m = 0.02;
+  /// The known map's fine field covers the whole map when it has at most this many cells;
+  /// beyond, it covers a tile around the robot, recomputed as the robot moves (see
+  /// RollingWindow). Tests lower it to exercise tiles on small maps.
+  std::size_t max_fine_cells = kMaxFineCells;
 };
-
-/// Cap on the cells of the known map's fine field (16 Mi: 128 MiB of distances).
-inline constexpr std::size_t kMaxFineCells = std::size_t{1} << 24;
 
 /// A scan as the window needs it: the sensor pose, beam angles relative to its heading, ranges
 /// (max_range_m where nothing was hit).
@@ -61,15 +64,23 @@ std::optional<Cell> CellBeyond(const map::OccupancyGrid& grid, const Vec2& hit_m
 
 class RollingWindow {
  public:
-  /// Computes the known map's fine field (O(map cells x subdivision^2), once). `known` is
-  /// copied where needed; it need not outlive the window.
+  /// Computes the known map's fine field (O(map cells x subdivision^2), once) when the whole
+  /// map fits config.max_fine_cells; else the field covers a tile around the robot: a square
+  /// of side 2 (scan range + window size + reach + 1 m), made at the first Update() and
+  /// again whenever the robot is more than half a window from its centre. The tile extends
+  /// past the map's border where it reaches it (those cells blocked, as the outside is), so
+  /// clearances within the window, and queries up to the scan range from the robot, are the
+  /// same as over the whole map. Before the first Update() a tiled window reads 0 everywhere.
+  /// `known` is copied where needed; it need not outlive the window.
   explicit RollingWindow(const map::OccupancyGrid& known, RollingWindowConfig config = {});
 
   /// Rebuilds the window around scan.pose from the known map and the scan's hits.
   void Update(const ScanView& scan);
+  /// Whether the fine field covers a tile rather than the whole map.
+  bool tiled() const { return tiled_; }
 
   /// The window's cell size, m (see RollingWindowConfig::resolution_m).
-  double resolution_m() const { return fine_known_.resolution_m(); }
+  double resolution_m() const { return known_.resolution_m() / subdivision_; }
   /// The fused window (known map and the latest hits; world frame, origin at its lower-left
   /// corner), for drawing and tests; built on first use after each Update() (the clearance
   /// does not need it). Empty before the first Update().
@@ -113,10 +124,16 @@ class RollingWindow {
     }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);
+  /// Makes fine_known_ the fine cells [i0, i0 + width) x [j0, j0 + height) of the known map
+  /// subdivided by subdivision_ (cells off the map blocked) and computes its field.
+  void BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width, std::int64_t height);
 
   RollingWindowConfig config_;
   map::OccupancyGrid known_;
-  map::OccupancyGrid fine_known_;  ///< the known map subdivided to the window's cells
+  int subdivision_ = 1;            ///< window cells per known cell along each axis
+  bool tiled_ = false;
+  Vec2 tile_centre_m_ = Vec2::Zero();
+  map::OccupancyGrid fine_known_;  ///< the known map (or a tile of it) at the window's cells
   map::DistanceField fine_field_;  ///< its field, outside blocked
   Lookup fine_lookup_;
   int i0_ = 0, j0_ = 0, cells_ = 0;  ///< the window: cells [i0, i0 + cells) of fine_known_

@@ -63,8 +63,15 @@ struct World::Impl {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_configuration};
 
-  std::vector<btScalar> mesh_vertices;
-  std::vector<int> mesh_indices;
+  // The static mesh in parts: Bullet's quantized BVH keeps a triangle's index in 21 bits (and
+  // its part's in 10), so a part holds at most 2^21 triangles; a 4096 x 4096 random map has
+  // about 10 M, and one part of them corrupted the tree (a crash in the first contact).
+  static constexpr std::size_t kMaxTrianglesPerPart = std::size_t{1} << 20;
+  struct MeshPart {
+    std::vector<btScalar> vertices;
+    std::vector<int> indices;
+  };
+  std::vector<MeshPart> mesh_parts;
   std::vector<map::CellRect> rectangles;
   std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
   std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
@@ -119,21 +126,34 @@ struct World::Impl {
     const Vec2 origin = grid.origin_m();
     const double height = config.obstacle_height_m;
     rectangles = map::MergeBlockedCells(grid);
+    const auto box = [&](double bx0, double by0, double bx1, double by1) {
+      if (mesh_parts.empty() || mesh_parts.back().indices.size() / 3 + 12 > kMaxTrianglesPerPart) {
+        mesh_parts.emplace_back();
+      }
+      AppendBox(mesh_parts.back().vertices, mesh_parts.back().indices, bx0, by0, bx1, by1, height);
+    };
     for (const map::CellRect& r : rectangles) {
-      AppendBox(mesh_vertices, mesh_indices, origin.x() + r.i0 * res, origin.y() + r.j0 * res,
-                origin.x() + r.i1 * res, origin.y() + r.j1 * res, height);
+      box(origin.x() + r.i0 * res, origin.y() + r.j0 * res, origin.x() + r.i1 * res, origin.y() + r.j1 * res);
     }
     // The closed border: four walls just outside the map.
     const double w = grid.width() * res, h = grid.height() * res, t = std::max(res, 0.5);
     const double x0 = origin.x(), y0 = origin.y();
-    AppendBox(mesh_vertices, mesh_indices, x0 - t, y0 - t, x0 + w + t, y0, height);
-    AppendBox(mesh_vertices, mesh_indices, x0 - t, y0 + h, x0 + w + t, y0 + h + t, height);
-    AppendBox(mesh_vertices, mesh_indices, x0 - t, y0, x0, y0 + h, height);
-    AppendBox(mesh_vertices, mesh_indices, x0 + w, y0, x0 + w + t, y0 + h, height);
-    mesh_arrays = std::make_unique<btTriangleIndexVertexArray>(
-        static_cast<int>(mesh_indices.size() / 3), mesh_indices.data(),
-        static_cast<int>(3 * sizeof(int)), static_cast<int>(mesh_vertices.size() / 3),
-        mesh_vertices.data(), static_cast<int>(3 * sizeof(btScalar)));
+    box(x0 - t, y0 - t, x0 + w + t, y0);
+    box(x0 - t, y0 + h, x0 + w + t, y0 + h + t);
+    box(x0 - t, y0, x0, y0 + h);
+    box(x0 + w, y0, x0 + w + t, y0 + h);
+    NAVBED_CHECK(mesh_parts.size() <= 1024, mesh_parts.size());  // 10 bits of part index
+    mesh_arrays = std::make_unique<btTriangleIndexVertexArray>();
+    for (const MeshPart& part : mesh_parts) {
+      btIndexedMesh mesh;
+      mesh.m_numTriangles = static_cast<int>(part.indices.size() / 3);
+      mesh.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(part.indices.data());
+      mesh.m_triangleIndexStride = static_cast<int>(3 * sizeof(int));
+      mesh.m_numVertices = static_cast<int>(part.vertices.size() / 3);
+      mesh.m_vertexBase = reinterpret_cast<const unsigned char*>(part.vertices.data());
+      mesh.m_vertexStride = static_cast<int>(3 * sizeof(btScalar));
+      mesh_arrays->addIndexedMesh(mesh, PHY_INTEGER);
+    }
     mesh_shape = std::make_unique<btBvhTriangleMeshShape>(mesh_arrays.get(), true);
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, mesh_shape.get());
     info.m_friction = 0.0;

@@ -82,23 +82,28 @@ TEST(RollingWindow, MaxRangeBeamsMarkNothing) {
 // Brute force: on random known maps and random scans, the clearance at every window cell
 // centre equals min(reach, the distance to the nearest known blocked square, the map's border
 // and the fine square of each hit that the known map does not explain inside the window).
-TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {
+// The body of the two tests below: `max_fine_cells` decides whether the known map's fine
+// field covers the whole map or a tile around the robot.
+void CheckClearanceAgainstBruteForce(std::size_t max_fine_cells, bool expect_tiled, int width, int height) {
   Rng rng(42);
   for (int trial = 0; trial < 20; ++trial) {
-    map::OccupancyGrid known(12, 10, 0.5, Vec2(-1.0, 2.0));
-    for (int k = 0; k < 25; ++k) {
-      known.SetBlocked(Cell{static_cast<int>(rng.UniformInt(0, 11)), static_cast<int>(rng.UniformInt(0, 9))}, true);
+    map::OccupancyGrid known(width, height, 0.5, Vec2(-1.0, 2.0));
+    for (int k = 0; k < 25 * width * height / 120; ++k) {
+      known.SetBlocked(Cell{static_cast<int>(rng.UniformInt(0, width - 1)), static_cast<int>(rng.UniformInt(0, height - 1))}, true);
     }
     const double res = 0.1, reach = 0.8, size = 2.0;
-    RollingWindow window(known, RollingWindowConfig{size, res, reach});
+    RollingWindowConfig config{size, res, reach};
+    config.max_fine_cells = max_fine_cells;
+    RollingWindow window(known, config);
     ASSERT_DOUBLE_EQ(window.resolution_m(), 0.1);
-    const Pose2 pose{Vec2(rng.Uniform(0.0, 5.0), rng.Uniform(3.0, 6.5)), rng.Uniform(-kPi, kPi)};
+    ASSERT_EQ(window.tiled(), expect_tiled);
+    const Pose2 pose{Vec2(rng.Uniform(0.0, 0.5 * width - 1.0), rng.Uniform(3.0, 0.5 * height + 1.5)), rng.Uniform(-kPi, kPi)};
     std::vector<double> angles, ranges;
     std::vector<Vec2> hits;  // the centres of the fine cells the returns end in
     for (int b = 0; b < 12; ++b) {
       // A return that ends well inside a fine cell: aim at a fine cell centre.
-      const Vec2 target(-1.0 + res * (std::floor(rng.Uniform(0.0, 60.0)) + 0.5),
-                        2.0 + res * (std::floor(rng.Uniform(0.0, 50.0)) + 0.5));
+      const Vec2 target(-1.0 + res * (std::floor(rng.Uniform(0.0, 5.0 * width)) + 0.5),
+                        2.0 + res * (std::floor(rng.Uniform(0.0, 5.0 * height)) + 0.5));
       const Vec2 d = target - pose.p_m;
       if (d.norm() < 0.2) continue;
       // The window spans pose +- size / 2 snapped to the fine lattice: within one cell of its
@@ -113,7 +118,7 @@ TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {
       ranges.push_back(d.norm() - 0.25 * res);  // the window nudges the hit by res / 4
       if (unexplained && inside) hits.push_back(target);
     }
-    window.Update(ScanView{pose, &angles, &ranges, 100.0});
+    window.Update(ScanView{pose, &angles, &ranges, 10.0});  // every return is nearer
     const auto box = [](const Vec2& p, const Vec2& lo, double side) {
       const Vec2 q = p.cwiseMax(lo).cwiseMin(lo + Vec2(side, side));
       return (p - q).norm();
@@ -122,7 +127,7 @@ TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {
     for (int j = 0; j < g.height(); ++j) {
       for (int i = 0; i < g.width(); ++i) {
         const Vec2 p = g.CellCenter(Cell{i, j});
-        const Vec2 lo = known.origin_m(), hi = lo + Vec2(6.0, 5.0);
+        const Vec2 lo = known.origin_m(), hi = lo + 0.5 * Vec2(width, height);
         double expected = reach;
         const bool in_map = (p.array() > lo.array()).all() && (p.array() < hi.array()).all();
         expected = in_map ? std::min({expected, p.x() - lo.x(), hi.x() - p.x(), p.y() - lo.y(), hi.y() - p.y()}) : 0.0;
@@ -135,6 +140,19 @@ TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {
       }
     }
   }
+}
+
+TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {
+  CheckClearanceAgainstBruteForce(kMaxFineCells, false, 12, 10);
+}
+
+// A map too large for one fine field gets a tile around the robot, past the map's border
+// where the robot is near it: the same clearances, to the bit. Once on the small map (a cap
+// of 1000 fine cells for its 3000), once on a 40 x 30 m map that the 27.6 m tile does not
+// cover.
+TEST(RollingWindow, TiledFineFieldGivesTheSameClearances) {
+  CheckClearanceAgainstBruteForce(1000, true, 12, 10);
+  CheckClearanceAgainstBruteForce(1000, true, 80, 60);
 }
 
 }  // namespace
