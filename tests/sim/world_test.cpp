@@ -176,6 +176,31 @@ TEST(World, WheelSlipShortensTheGroundTravelButNotTheOdometry) {
   }
 }
 
+// A static mesh past Bullet's per-part limit (its quantized BVH keeps a triangle's index in 21
+// bits: 2,097,152 triangles): a checkerboard of 204,800 single-cell boxes, 2.46 M triangles,
+// goes in three parts. Driving into the last rows (the last part) is a collision at the
+// surface, as anywhere else. (The bug this guards against is undefined behaviour: one part of
+// 2.46 M triangles happened to work here, one of ~10 M crashed in tools/bench/large_map.)
+TEST(World, MeshesBeyondOneBvhPartStillCollide) {
+  map::OccupancyGrid grid(640, 640, 0.1);
+  for (int j = 0; j < 600; ++j) {
+    for (int i = j % 2; i < 640; i += 2) grid.SetBlocked(Cell{i, j}, true);
+  }
+  // Above free cell (320, 599): the nearest obstacles are the corners of its blocked
+  // neighbours at (32.0, 60.0) and (32.1, 60.0), 0.05 m to either side, so the 0.2 m disc
+  // touches them with its centre at y = 60 + sqrt(0.2^2 - 0.05^2).
+  const double contact_y = 60.0 + std::sqrt(0.2 * 0.2 - 0.05 * 0.05);
+  World world(grid, WorldConfig{kHz, 0.5}, Robot(Pose2{Vec2(32.05, 62.0), -kPi / 2}));
+  world.CommandWheels(10.0, 10.0);  // 0.5 m/s towards the checkerboard's top
+  for (int step = 0; step < 5 * 240; ++step) {
+    world.Step();
+    ASSERT_GT(world.robot_pose().p_m.y(), contact_y - 0.005) << "passed into the boxes";
+  }
+  ASSERT_FALSE(world.collisions().empty());
+  EXPECT_TRUE(world.collisions().front().static_obstacle);
+  EXPECT_NEAR(world.robot_pose().p_m.y(), contact_y, 0.005);
+}
+
 // Near a wall the clearance is the distance to it less the radius, exactly; far from every
 // wall it is a lower bound within one cell diagonal.
 TEST(World, ClearanceIsTheDistanceToTheNearestWallLessTheRadius) {
