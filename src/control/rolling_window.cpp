@@ -90,7 +90,9 @@ void RollingWindow::Update(const ScanView& scan) {
     // reach of its clearances all stay inside it until the robot has moved half a window.
     const double fine_res = known_.resolution_m() / subdivision_;
     const double half_m = scan.max_range_m + config_.size_m + config_.reach_m + 1.0;
-    const std::int64_t side = std::min<std::int64_t>(map::kMaxGridSide, 2 * static_cast<std::int64_t>(std::ceil(half_m / fine_res)));
+    // At most 4096 cells a side (16 Mi cells, as a whole-map field): at 0.05 m a lidar of up
+    // to about 90 m is covered; returns beyond a tile are not sensed.
+    const std::int64_t side = std::min<std::int64_t>(kMaxTileSide, 2 * static_cast<std::int64_t>(std::ceil(half_m / fine_res)));
     const Vec2 local = (scan.pose.p_m - known_.origin_m()) / fine_res;
     BuildFine(static_cast<std::int64_t>(std::floor(local.x())) - side / 2,
               static_cast<std::int64_t>(std::floor(local.y())) - side / 2, side, side);

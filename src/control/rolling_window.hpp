@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,8 @@ namespace navbed::control {
 
 /// Cap on the cells of a known map's fine field over the whole map (16 Mi: 128 MiB).
 inline constexpr std::size_t kMaxFineCells = std::size_t{1} << 24;
+/// Cap on the side of a tile of the fine field, cells (4096^2 = kMaxFineCells).
+inline constexpr std::int64_t kMaxTileSide = 4096;
 
 struct RollingWindowConfig {
   double size_m = 6.0;         ///< side of the square window, > 0
