@@ -121,6 +121,10 @@ void RollingWindow::Update(const ScanView& scan) {
   // Hits: a point just beyond each return, inside the obstacle that reflected it.
   unknown_cells_.clear();
   sensed_points_m_.clear();
+  // At most a quarter of a known cell: a larger step would carry a real obstacle's return
+  // into the cell behind it (measured: at 0.2 m noise on 1 m cells, 24.5 % collisions with
+  // 0.6 m, 17.5 % with 0.25 m, 16 % with none).
+  const double behind_m = std::min(config_.behind_return_m, 0.25 * known_.resolution_m());
   std::vector<Cell> sensed;     // fine cells
   std::vector<Cell> edge_hits;  // known cells of returns on an edge (see below)
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
@@ -133,7 +137,10 @@ void RollingWindow::Update(const ScanView& scan) {
     const auto fine = CellBeyond(fine_known_, end, directions_[b]);
     if (!fine || fine_known_.IsBlocked(*fine)) continue;
     bool on_edge = false;
-    const auto known_cell = CellBeyond(known_, end, directions_[b], &on_edge);
+    // The known map's cell (for replanning) is looked up behind the return; the window's own
+    // cells (for the DWA's clearance) stay where the return is, the cautious side.
+    const Vec2 behind = end + behind_m * directions_[b];
+    const auto known_cell = CellBeyond(known_, behind, directions_[b], &on_edge);
     if (known_cell) (on_edge ? edge_hits : unknown_cells_).push_back(*known_cell);
     const Cell in_window{fine->i - i0_, fine->j - j0_};
     if (in_window.i < 0 || in_window.j < 0 || in_window.i >= cells || in_window.j >= cells) continue;

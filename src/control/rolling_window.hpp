@@ -41,6 +41,13 @@ struct RollingWindowConfig {
   /// with the field's lower bound, so up to half a window-cell diagonal more). Callers with a
   /// noisy lidar pass about three standard deviations.
   double known_tolerance_m = 0.02;
+  /// How far beyond a return, along its beam, the known map's cell it marks (unknown_cells(),
+  /// what the planner replans around) is looked up, m, >= 0: the obstacle is behind a return
+  /// that noise made short, and a short return on a cell's face would otherwise mark the free
+  /// cell in front. The window's own cells stay at the return. Capped at a quarter of a known
+  /// cell. Callers with a noisy lidar pass about three standard deviations; 0 for an exact
+  /// one.
+  double behind_return_m = 0.0;
   /// The known map's fine field covers the whole map when it has at most this many cells;
   /// beyond, it covers a tile around the robot, recomputed as the robot moves (see
   /// RollingWindow). Tests lower it to exercise tiles on small maps.

@@ -101,6 +101,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window.known_tolerance_m = std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
+  config.window.behind_return_m = 3.0 * s.lidar.noise_std_m;
   return config;
 }
 

@@ -79,6 +79,26 @@ TEST(RollingWindow, MaxRangeBeamsMarkNothing) {
   EXPECT_EQ(window.grid().BlockedCount(), 0u);
 }
 
+// A return 3 cm short of a cell's face (noise) marks the free cell in front; looked up 6 cm
+// behind the return, the cell itself; and never more than a quarter cell behind (a 0.9 m
+// step would carry a return 0.2 m inside cell 5 into cell 6).
+TEST(RollingWindow, BehindReturnLooksPastNoise) {
+  const map::OccupancyGrid known(20, 20, 1.0);
+  const std::vector<double> angles{0.0};
+  const std::vector<double> short_of_face{5.0 - 0.03 - 2.5}, inside{5.2 - 2.5};
+  const Pose2 pose{Vec2(2.5, 10.5), 0.0};
+  const auto marked = [&](double behind_m, const std::vector<double>& ranges) {
+    RollingWindowConfig config;
+    config.behind_return_m = behind_m;
+    RollingWindow window(known, config);
+    window.Update(ScanView{pose, &angles, &ranges, 6.0});
+    return window.unknown_cells();
+  };
+  EXPECT_EQ(marked(0.0, short_of_face), std::vector<Cell>{Cell(4, 10)});
+  EXPECT_EQ(marked(0.06, short_of_face), std::vector<Cell>{Cell(5, 10)});
+  EXPECT_EQ(marked(0.9, inside), std::vector<Cell>{Cell(5, 10)});  // 5.45 m, not 6.1 m
+}
+
 // Brute force: on random known maps and random scans, the clearance at every window cell
 // centre equals min(reach, the distance to the nearest known blocked square, the map's border
 // and the fine square of each hit that the known map does not explain inside the window).
