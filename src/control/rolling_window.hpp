@@ -26,10 +26,11 @@
 
 namespace navbed::control {
 
-/// Cap on the cells of a known map's fine field over the whole map (16 Mi: 128 MiB).
-inline constexpr std::size_t kMaxFineCells = std::size_t{1} << 24;
-/// Cap on the side of a tile of the fine field, cells (4096^2 = kMaxFineCells).
+/// Cap on the side of a tile of the fine field, cells.
 inline constexpr std::int64_t kMaxTileSide = 4096;
+/// Cap on the cells of a known map's fine field over the whole map: a tile's worth (16 Mi,
+/// 128 MiB of distances).
+inline constexpr std::size_t kMaxFineCells = static_cast<std::size_t>(kMaxTileSide * kMaxTileSide);
 
 struct RollingWindowConfig {
   double size_m = 6.0;         ///< side of the square window, > 0

@@ -48,9 +48,7 @@ std::optional<std::size_t> NonFiniteBeam(const sim::LidarScan& scan) {
 }
 
 /// "x = nan" for the first component of the robot's pose or twist that is not finite.
-std::optional<std::string> NonFiniteState(const sim::World& world) {
-  const Pose2 pose = world.robot_pose();
-  const Twist2 twist = world.robot_twist();
+std::optional<std::string> NonFiniteState(const Pose2& pose, const Twist2& twist) {
   const std::pair<const char*, double> parts[] = {{"x", pose.p_m.x()}, {"y", pose.p_m.y()},
                                                   {"yaw", pose.yaw_rad}, {"v", twist.v_mps},
                                                   {"w", twist.w_radps}};
@@ -329,12 +327,14 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     if (inject_into("state")) {
       world->SetRobotPose(Pose2{Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0});
     }
-    if (const auto bad = NonFiniteState(*world)) {
+    // The state after the step, read once: checked, then measured.
+    const Pose2 pose = world->robot_pose();
+    const Twist2 twist = world->robot_twist();
+    if (const auto bad = NonFiniteState(pose, twist)) {
       invalid("non-finite robot state (" + *bad + ")");
       break;
     }
     frames_due();
-    const Pose2 pose = world->robot_pose();
     result.path_length_m += (pose.p_m - previous).norm();
     previous = pose.p_m;
     const double state[3] = {pose.p_m.x(), pose.p_m.y(), pose.yaw_rad};
@@ -342,7 +342,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     const double clearance = world->robot_clearance_m();
     result.min_clearance_m = std::min(result.min_clearance_m, clearance);
     if (clearance < kDangerDistanceM) result.time_in_danger_s += dt;
-    result.total_turning_rad += std::abs(world->robot_twist().w_radps) * dt;
+    result.total_turning_rad += std::abs(twist.w_radps) * dt;
     if (!world->collisions().empty()) {
       result.outcome = "collision";
       break;

@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 
 #include "core/error.hpp"
 #include "core/file_io.hpp"
@@ -89,8 +88,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   if (!(fps > 0.0 && fps <= 240.0)) Fail("--fps", "must be in (0, 240]");
   const std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) Fail(path, "cannot write a video: the ffmpeg program is not on PATH (Debian package ffmpeg)");
-  const std::filesystem::path target(path);
-  temporary_ = (target.parent_path() / ("." + target.filename().string() + ".partial.mp4")).string();
+  temporary_ = TemporaryPathFor(path);  // ffmpeg is told the format (-f mp4), not guessing it
   ::signal(SIGPIPE, SIG_IGN);  // a dead encoder must give a write error, not kill navbed
   int fds[2];
   if (::pipe(fds) != 0) Fail(path, std::string("cannot make a pipe: ") + std::strerror(errno));

@@ -77,7 +77,8 @@ TEST_F(RunOutputs, InterruptedRunLeavesNoFile) {
   bool started = false;
   for (int k = 0; k < 3000 && !started; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    started = fs::exists(dir_ / ".v.mp4.partial.mp4");
+    // The encoder's hidden file, named after navbed's pid (sh execs navbed: the child's).
+    started = fs::exists(dir_ / (".v.mp4.partial-" + std::to_string(child)));
   }
   ASSERT_TRUE(started) << "the video never started";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // some frames into the episode
