@@ -102,6 +102,24 @@ std::vector<Vec2> CircleRim(const Vec2& c, double r, int segments) {
 }
 
 // A prism over `rim` (closed: first == last) from z = 0 to `height`, lit per face.
+/// A line strip through `points` at height z.
+void Strip(const std::vector<Vec2>& points, const Rgba& c, double width_px, double z) {
+  Colour(c);
+  glLineWidth(static_cast<GLfloat>(width_px));
+  glBegin(GL_LINE_STRIP);
+  for (const Vec2& p : points) glVertex3d(p.x(), p.y(), z);
+  glEnd();
+}
+
+/// A filled fan from `centre` over `rim` at height z.
+void FilledFan(const Vec2& centre, const std::vector<Vec2>& rim, const Rgba& c, double z) {
+  Colour(c);
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex3d(centre.x(), centre.y(), z);
+  for (const Vec2& p : rim) glVertex3d(p.x(), p.y(), z);
+  glEnd();
+}
+
 void Prism(const std::vector<Vec2>& rim, double height, const Rgba& c) {
   glBegin(GL_QUADS);
   for (std::size_t k = 0; k + 1 < rim.size(); ++k) {
@@ -213,11 +231,7 @@ const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode vie
       std::vector<Vec2> rim(c.begin(), c.end());
       rim.push_back(c[0]);
       if (b.outline) {
-        Colour(b.colour);
-        glLineWidth(2.0f);
-        glBegin(GL_LINE_STRIP);
-        for (const Vec2& p : rim) glVertex3d(p.x(), p.y(), ground(b.kind));
-        glEnd();
+        Strip(rim, b.colour, 2.0, ground(b.kind));
       } else if (chase && b.height_m > 0) {
         Prism(rim, b.height_m, b.kind == Kind::kStatic ? colours::kStaticChase : b.colour);
       } else {
@@ -229,15 +243,11 @@ const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode vie
     }
     for (const Line& l : scene.lines) {
       if (LayerOf(l.kind) != layer || l.points_m.size() < 2) continue;
-      Colour(l.colour);
-      glLineWidth(static_cast<GLfloat>(std::max(1.0, l.width_px)));
       if (l.dashed) {
         glEnable(GL_LINE_STIPPLE);
         glLineStipple(3, 0x0F0F);
       }
-      glBegin(GL_LINE_STRIP);
-      for (const Vec2& p : l.points_m) glVertex3d(p.x(), p.y(), ground(l.kind));
-      glEnd();
+      Strip(l.points_m, l.colour, std::max(1.0, l.width_px), ground(l.kind));
       if (l.dashed) glDisable(GL_LINE_STIPPLE);
     }
     for (const Disc& d : scene.discs) {
@@ -245,28 +255,16 @@ const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode vie
       const int segments = std::clamp(static_cast<int>(d.radius_m / metres_per_pixel), 8, 48);
       const std::vector<Vec2> rim = CircleRim(d.centre_m, d.radius_m, segments);
       if (d.outline) {
-        Colour(d.colour);
-        glLineWidth(3.0f);
-        glBegin(GL_LINE_STRIP);
-        for (const Vec2& p : rim) glVertex3d(p.x(), p.y(), ground(d.kind));
-        glEnd();
+        Strip(rim, d.colour, 3.0, ground(d.kind));
       } else if (chase && d.height_m > 0) {
         Prism(rim, d.height_m, d.colour);
       } else {
-        Colour(d.colour);
-        glBegin(GL_TRIANGLE_FAN);
-        glVertex3d(d.centre_m.x(), d.centre_m.y(), ground(d.kind));
-        for (const Vec2& p : rim) glVertex3d(p.x(), p.y(), ground(d.kind));
-        glEnd();
+        FilledFan(d.centre_m, rim, d.colour, ground(d.kind));
       }
     }
     for (const Fan& f : scene.fans) {
       if (LayerOf(f.kind) != layer) continue;
-      Colour(f.colour);
-      glBegin(GL_TRIANGLE_FAN);
-      glVertex3d(f.centre_m.x(), f.centre_m.y(), ground(f.kind));
-      for (const Vec2& p : f.rim_m) glVertex3d(p.x(), p.y(), ground(f.kind));
-      glEnd();
+      FilledFan(f.centre_m, f.rim_m, f.colour, ground(f.kind));
     }
   }
   // The overlay: pixel coordinates from the top-left, each font pixel a 2x2 square.
