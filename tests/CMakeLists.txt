@@ -51,7 +51,7 @@ navbed_test(episode_test
   DEPS navbed_episode
   LABELS episode)
 navbed_test(regression_test
-  SOURCES episode/regression_test.cpp
+  SOURCES episode/regression_test.cpp episode/golden_hashes_test.cpp
   DEPS navbed_episode Threads::Threads
   LABELS "episode;regression")
 navbed_test(control_test
