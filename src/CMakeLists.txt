@@ -7,17 +7,19 @@ navbed_module(map
   DEPS navbed_core yaml-cpp)
 navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
-  DEPS navbed_map)
+  DEPS navbed_map navbed_control)
 navbed_module(planning
   SOURCES planning/grid_search.cpp planning/jump_point.cpp planning/line_of_sight.cpp
           planning/path_metrics.cpp planning/planners.cpp planning/smoothing.cpp
           planning/theta_star.cpp
   DEPS navbed_map)
 navbed_module(control
-  SOURCES control/critics/clearance_critic.cpp control/critics/heading_critic.cpp
-          control/critics/path_critic.cpp control/critics/velocity_critic.cpp control/dwa_planner.cpp
-          control/fusion_planner.cpp control/dynamic_window.cpp
-          control/rolling_window.cpp control/rollout.cpp
+  SOURCES control/critic_registry.cpp control/critics/clearance_critic.cpp
+          control/critics/heading_critic.cpp control/critics/path_critic.cpp
+          control/critics/velocity_critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
+          control/fusion_planner.cpp control/local_planner.cpp control/local_planner_registry.cpp
+          control/path_tracker.cpp control/progress.cpp control/recovery.cpp
+          control/rolling_window.cpp control/rollout.cpp control/rpp_planner.cpp
   DEPS navbed_planning)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp

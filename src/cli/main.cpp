@@ -15,12 +15,20 @@
 #include "core/check.hpp"
 #include "core/geometry.hpp"  // Eigen, for its version macros
 #include "core/error.hpp"
+#include "planning/planners.hpp"
 #include "sim/bullet_info.hpp"
 
 namespace {
 
 constexpr int kExitUsage = 2;
 constexpr int kExitInternal = 3;
+
+/// "a | b | c", for an option's help.
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : " | ") + name;
+  return text;
+}
 
 std::string VersionText() {
   return std::string("navbed ") + NAVBED_VERSION + " (" + navbed::sim::BulletVersionString() +
@@ -49,8 +57,11 @@ int Main(int argc, char** argv) {
   scen_command->add_option("file", scen.scen_file, "Moving AI scenario file (.scen)")->required();
   scen_command->add_option("--map", scen.map_file,
                            "The .map (default: the path the lines name, else FILE without .scen)");
-  scen_command->add_option("--planner", scen.planner, "dijkstra | bfs | astar | improved | jps | theta")
-      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps", "theta"}))
+  const std::vector<std::string> planners = navbed::planning::GlobalPlannerNames();
+  std::vector<std::string> planners_or_all = planners;
+  planners_or_all.push_back("all");
+  scen_command->add_option("--planner", scen.planner, JoinNames(planners))
+      ->check(CLI::IsMember(planners))
       ->capture_default_str();
   scen_command->add_option("--format", scen.format, "jsonl (one object per line) or summary")
       ->check(CLI::IsMember({"jsonl", "summary"}))
@@ -68,8 +79,8 @@ int Main(int argc, char** argv) {
       ->required();
   plan_command->add_option("--from", plan.from, "Start cell X,Y in the map file's indexing");
   plan_command->add_option("--to", plan.to, "Goal cell X,Y in the map file's indexing");
-  plan_command->add_option("--planner", plan.planner, "dijkstra | bfs | astar | improved | jps | theta | all")
-      ->check(CLI::IsMember({"dijkstra", "bfs", "astar", "improved", "jps", "theta", "all"}))
+  plan_command->add_option("--planner", plan.planner, JoinNames(planners_or_all))
+      ->check(CLI::IsMember(planners_or_all))
       ->capture_default_str();
   plan_command->add_option("--format", plan.format, "table (the paper's Table 1) or json")
       ->check(CLI::IsMember({"table", "json"}))

@@ -21,8 +21,10 @@ int RunScen(const ScenOptions& options) {
   map::CheckScenAgainstMap(problems, grid, options.scen_file);
   std::unique_ptr<planning::GlobalPlanner> planner = planning::MakeGridPlanner(options.planner);
   if (!planner) {
+    std::string known;
+    for (const std::string& name : planning::GlobalPlannerNames()) known += " " + name;
     throw InputError(Problem{SourceLocation{"--planner", 0, 0}, "", options.planner,
-                             "unknown planner (known: dijkstra bfs astar improved)"});
+                             "unknown planner (known:" + known + ")"});
   }
   std::size_t solved = 0;
   double ratio_sum = 0.0, ratio_max = 0.0, expanded_sum = 0.0, time_sum = 0.0;

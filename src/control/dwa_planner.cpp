@@ -2,12 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <array>
 #include <limits>
 
+#include "control/rolling_window.hpp"
 #include "core/check.hpp"
 
 namespace navbed::control {
+
+std::vector<CriticEntry> TraditionalCritics(const std::vector<CriticEntry>& critics) {
+  const auto rest_of = [](const std::vector<CriticEntry>& list) {
+    double rest = 0.0;
+    for (const CriticEntry& c : list) rest += c.name == "path" ? 0.0 : c.weight;
+    return rest;
+  };
+  std::vector<CriticEntry> out = rest_of(critics) > 0.0 ? critics : PaperCritics();
+  const double rest = rest_of(out);
+  for (CriticEntry& c : out) c.weight = c.name == "path" ? 0.0 : c.weight / rest;
+  return out;
+}
 
 std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::vector<bool>& alive,
                                    double min_span) {
@@ -26,40 +38,44 @@ std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::
   return out;
 }
 
-DwaPlanner::DwaPlanner(DwaConfig config) : config_(std::move(config)) {}
+DwaPlanner::DwaPlanner(DwaConfig config, std::string name)
+    : config_(std::move(config)), name_(std::move(name)) {
+  for (const CriticEntry& entry : config_.critics) {
+    const CriticInfo* info = FindCritic(entry.name);
+    NAVBED_CHECK(info != nullptr, entry.name);
+    critics_.push_back(info->make());
+  }
+}
 
 DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
                            const ClearanceFunction& clearance, double footprint_radius_m) {
   RolloutConfig rollout_config = config_.rollout;
   if (footprint_radius_m > 0.0) rollout_config.radius_m = footprint_radius_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::size_t n_critics = critics_.size();
   const VelocityWindow window = ReachableWindow(config_.limits, current, config_.window.period_s);
   const std::vector<Twist2> samples = SampleWindow(window, config_.window);
-  const Critic* critics[4] = {&heading_, &velocity_, &path_, &clearance_};
-  const double weights[4] = {config_.weights.heading, config_.weights.velocity,
-                             config_.weights.path, config_.weights.clearance};
+  for (const auto& critic : critics_) critic->Prepare(context);
   DwaResult result;
-  result.dropped = {{"wheels", 0}, {"admissible", 0}, {"heading", 0}, {"velocity", 0}, {"path", 0},
-                    {"clearance", 0}};
-  std::vector<std::array<double, 4>>& costs = result.costs;
-  std::vector<bool> alive;
+  result.dropped = {{"wheels", 0}, {"admissible", 0}};
+  for (const auto& critic : critics_) result.dropped.emplace_back(std::string(critic->name()), 0);
+  result.costs.assign(samples.size() * n_critics, 0.0);
+  std::vector<bool> alive(samples.size(), false);
   const double cos_yaw = std::cos(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
   std::vector<double> step_w(static_cast<std::size_t>(config_.window.angular_samples),
                              std::numeric_limits<double>::quiet_NaN());
   std::vector<std::pair<double, double>> step_trig(step_w.size());
-  for (const Twist2& sample : samples) {
-    std::array<double, 4> cost{};
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Twist2& sample = samples[k];
     if (!WheelFeasible(sample, current, config_.limits, config_.window.period_s)) {
       ++result.dropped[0].second;
       Rollout unreachable;  // not simulated: no poses
       unreachable.command = sample;
       result.candidates.push_back(std::move(unreachable));
-      costs.push_back(cost);
-      alive.push_back(false);
       continue;
     }
     // The samples repeat the same angular speeds on every linear row: one sincos per column.
-    const std::size_t column = static_cast<std::size_t>(&sample - samples.data()) % step_trig.size();
+    const std::size_t column = k % step_trig.size();
     if (!(step_w[column] == sample.w_radps)) {
       step_w[column] = sample.w_radps;
       step_trig[column] = {std::cos(sample.w_radps * config_.rollout.step_s), std::sin(sample.w_radps * config_.rollout.step_s)};
@@ -69,29 +85,29 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
     const Rollout& rollout = result.candidates.back();
     bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits, config_.window.period_s);
     if (!ok) ++result.dropped[1].second;
-    for (int c = 0; c < 4 && ok; ++c) {
-      const std::optional<double> score = critics[c]->Score(rollout, context);
+    for (std::size_t c = 0; c < n_critics && ok; ++c) {
+      const std::optional<double> score = critics_[c]->Score(rollout, context);
       if (!score) {
-        ++result.dropped[static_cast<std::size_t>(c + 2)].second;
+        ++result.dropped[c + 2].second;
         ok = false;
       } else {
-        cost[static_cast<std::size_t>(c)] = *score;
+        result.costs[k * n_critics + c] = *score;
       }
     }
-    costs.push_back(cost);
-    alive.push_back(ok);
+    alive[k] = ok;
   }
   // Each critic normalised over the surviving candidates, then weighted.
-  const double spans[4] = {config_.spans.heading_rad, config_.spans.velocity_mps, config_.spans.path_m,
-                           config_.spans.clearance_m};
   result.totals.assign(samples.size(), 0.0);
   std::vector<double> column(samples.size());
-  for (int c = 0; c < 4; ++c) {
-    for (std::size_t k = 0; k < samples.size(); ++k) column[k] = costs[k][static_cast<std::size_t>(c)];
-    const std::vector<double> normalised = NormaliseCosts(column, alive, spans[c]);
+  for (std::size_t c = 0; c < n_critics; ++c) {
+    for (std::size_t k = 0; k < samples.size(); ++k) column[k] = result.costs[k * n_critics + c];
+    const std::vector<double> normalised = NormaliseCosts(column, alive, config_.critics[c].min_span);
     for (std::size_t k = 0; k < samples.size(); ++k) {
-      result.totals[k] = alive[k] ? result.totals[k] + weights[c] * normalised[k] : kInf;
+      result.totals[k] = alive[k] ? result.totals[k] + config_.critics[c].weight * normalised[k] : kInf;
     }
+  }
+  if (n_critics == 0) {
+    for (std::size_t k = 0; k < samples.size(); ++k) result.totals[k] = alive[k] ? 0.0 : kInf;
   }
   double best = kInf;
   for (std::size_t k = 0; k < samples.size(); ++k) {
@@ -106,27 +122,36 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
   }
   // Every candidate dropped: brake along the current arc (same curvature), never speeding up.
   result.braking = true;
-  const double period = config_.window.period_s;
-  const double v = current.v_mps;
-  const double v_next = v > 0 ? std::max(0.0, v - config_.limits.max_brake_mps2 * period)
-                              : std::min(0.0, v + config_.limits.max_brake_mps2 * period);
-  double w_next;
-  if (std::abs(v) > 1e-9) {
-    w_next = current.w_radps * (v_next / v);
-  } else {
-    const double dw = config_.limits.max_yaw_accel_radps2 * period;
-    w_next = current.w_radps > 0 ? std::max(0.0, current.w_radps - dw)
-                                 : std::min(0.0, current.w_radps + dw);
-  }
-  result.command = Twist2{v_next, w_next};
-  // The braking command keeps the current arc, so its rollout measures the distance left on it;
-  // stoppable means braking from the current twist, starting now, ends before the obstacle.
-  RolloutConfig body = rollout_config;
-  if (config_.robot_radius_m > 0.0) body.radius_m = std::min(body.radius_m, config_.robot_radius_m);
-  body.saturation_m = std::numeric_limits<double>::infinity();
-  const Rollout braking = Simulate(pose, result.command, body, clearance);
-  result.stoppable = Admissible(current, braking.distance_to_collision_m, config_.limits);
+  result.command = BrakingCommand(current, config_.limits, config_.window.period_s);
+  result.stoppable = CanStop(pose, current, result.command, rollout_config, config_.robot_radius_m,
+                             config_.limits, clearance);
   return result;
+}
+
+LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
+  NAVBED_CHECK(input.window != nullptr);
+  CriticContext context;
+  context.pose = input.pose;
+  context.guide_point_m = input.guide_point_m;
+  context.path_m = input.path_m;
+  context.max_speed_mps = config_.limits.max_speed_mps;
+  context.clearance_horizon_m = config_.clearance_horizon_m;
+  const RollingWindow& window = *input.window;
+  DwaResult r = Plan(input.pose, input.twist, context, [&window](const Vec2& p) { return window.Clearance(p); },
+                     input.footprint_radius_m);
+  LocalPlan plan;
+  plan.command = r.command;
+  plan.chosen = r.chosen;
+  plan.braking = r.braking;
+  if (r.braking) plan.brake_reason = "every sample of the window was dropped";
+  plan.stoppable = r.stoppable;
+  for (std::size_t k = 0; k < r.candidates.size() && !plan.can_translate; ++k) {
+    plan.can_translate = std::isfinite(r.totals[k]) && r.candidates[k].command.v_mps != 0.0;
+  }
+  plan.arcs = std::move(r.candidates);
+  plan.arc_costs = std::move(r.totals);
+  plan.rejected = std::move(r.dropped);
+  return plan;
 }
 
 }  // namespace navbed::control

@@ -2,53 +2,40 @@
 /// The Dynamic Window Approach with the paper's improved evaluation (its equation 5):
 ///   G(v, w) = a heading + b velocity + s path + d clearance,   a, b, s, d = 0.3, 0.2, 0.3, 0.2,
 /// as costs (lower is better), each critic's cost normalised to [0, 1] over the candidates that
-/// survive (min-max, with a floor on the span: NormaliseCosts), so the weights mean what they say. The traditional three-term DWA is the
-/// same with the path weight 0 (DwaWeights::Traditional()). Every sample of the window is
-/// rolled out; a sample that could not stop before the obstacle its rollout meets (Vd) or that
-/// a critic vetoes is dropped and counted. When every sample is dropped the robot brakes along
-/// its current arc, never accelerating. Deterministic: ties go to the first sample (lowest v,
-/// then lowest w). Cost: samples x horizon / step clearance queries.
+/// survive (min-max, with a floor on the span: NormaliseCosts), so the weights mean what they
+/// say. The critics are a list by name (control/critic.hpp's registry); the traditional
+/// three-term DWA is the same list with the path term dropped (TraditionalCritics()). Every
+/// sample of the window is rolled out; a sample that could not stop before the obstacle its
+/// rollout meets (Vd) or that a critic vetoes is dropped and counted. When every sample is
+/// dropped the robot brakes along its current arc, never accelerating. Deterministic: ties go
+/// to the first sample (lowest v, then lowest w). Cost: samples x horizon / step clearance
+/// queries.
 
-#include <array>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "control/critics/clearance_critic.hpp"
-#include "control/critics/heading_critic.hpp"
-#include "control/critics/path_critic.hpp"
-#include "control/critics/velocity_critic.hpp"
+#include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
+#include "control/local_planner.hpp"
 #include "control/rollout.hpp"
 
 namespace navbed::control {
 
-struct DwaWeights {
-  double heading = 0.3;
-  double velocity = 0.2;
-  double path = 0.3;
-  double clearance = 0.2;
-  /// Heading, velocity and clearance only, as the paper's "traditional DWA" (weights of the
-  /// same proportions: 0.3 / 0.2 / 0.2, renormalised).
-  static DwaWeights Traditional() { return DwaWeights{0.3 / 0.7, 0.2 / 0.7, 0.0, 0.2 / 0.7}; }
-};
-
-/// The smallest span each critic's costs are normalised over (see NormaliseCosts): a spread
-/// below it is noise, not preference. Without it, a window spanning 7 mm of clearance weighs
-/// those 7 mm like the whole speed range, and a robot at rest prefers to stay at rest.
-struct CriticSpans {
-  double heading_rad = 0.1;
-  double velocity_mps = 0.1;
-  double path_m = 0.1;
-  double clearance_m = 0.1;
-};
+/// The paper's "traditional DWA": `critics` with the path term's weight set to 0 and the rest
+/// rescaled to sum to 1 (0.3 / 0.2 / 0.2 become 0.3 / 0.7, 0.2 / 0.7, 0.2 / 0.7). When nothing
+/// else has a weight, the paper's three, rescaled alike.
+std::vector<CriticEntry> TraditionalCritics(const std::vector<CriticEntry>& critics);
 
 struct DwaConfig {
   RobotLimits limits;
   DynamicWindowConfig window;
   RolloutConfig rollout;
-  DwaWeights weights;
-  CriticSpans spans;
+  /// The evaluation, summed in this order (the paper's four by default).
+  std::vector<CriticEntry> critics = PaperCritics();
+  /// Clearances beyond this count as this for the clearance critic, m (CriticContext).
+  double clearance_horizon_m = 2.0;
   /// The robot's own radius, for `stoppable` (can the robot itself stop before the obstacle?);
   /// rollout.radius_m may add a margin to it. 0: rollout.radius_m.
   double robot_radius_m = 0.0;
@@ -70,28 +57,32 @@ struct DwaResult {
   bool stoppable = true;
   std::vector<Rollout> candidates;
   std::vector<double> totals;       ///< weighted normalised cost per candidate (inf: dropped)
-  /// Raw cost per candidate and critic (heading, velocity, path, clearance; 0 where dropped).
-  std::vector<std::array<double, 4>> costs;
+  /// Raw cost per candidate and critic, candidate-major: costs[k * critics + c] (the order of
+  /// DwaConfig::critics; 0 where dropped).
+  std::vector<double> costs;
   /// Candidates dropped per reason: "wheels" (WheelFeasible; such candidates have no poses),
   /// "admissible" (Vd) or a critic's name.
   std::vector<std::pair<std::string, int>> dropped;
+  /// The raw cost of candidate `k` under critic `c`.
+  double Cost(std::size_t k, std::size_t c) const { return costs[k * (dropped.size() - 2) + c]; }
 };
 
-class DwaPlanner {
+class DwaPlanner : public LocalPlanner {
  public:
-  explicit DwaPlanner(DwaConfig config);
+  explicit DwaPlanner(DwaConfig config, std::string name = "dwa");
   /// One control cycle from the robot's pose and twist; `footprint_radius_m` > 0 replaces the
   /// rollouts' radius for this cycle.
   DwaResult Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
                  const ClearanceFunction& clearance, double footprint_radius_m = 0.0);
   const DwaConfig& config() const { return config_; }
 
+  std::string_view name() const override { return name_; }
+  LocalPlan Compute(const LocalPlanInput& input) override;
+
  private:
   DwaConfig config_;
-  HeadingCritic heading_;
-  VelocityCritic velocity_;
-  PathCritic path_;
-  ClearanceCritic clearance_;
+  std::string name_;
+  std::vector<std::unique_ptr<Critic>> critics_;  ///< config_.critics, built
 };
 
 }  // namespace navbed::control

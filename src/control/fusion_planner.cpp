@@ -48,15 +48,25 @@ void TraverseSegment(const map::OccupancyGrid& grid, const Vec2& a, const Vec2& 
 }  // namespace
 
 FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m, FusionConfig config)
+    : FusionPlanner(known, goal_m, config, MakeLocalPlanner(config.local_planner, config.local)) {}
+
+FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m, FusionConfig config,
+                             std::unique_ptr<LocalPlanner> local)
     : known_(known),
       goal_m_(goal_m),
       config_(std::move(config)),
-      dwa_(config_.dwa),
+      local_(std::move(local)),
       window_(known, config_.window),
-      planning_map_(known) {
-  NAVBED_CHECK(config_.path_spacing_m > 0.0 && config_.lookahead_m > 0.0 && config_.max_recoveries >= 0);
-  NAVBED_CHECK(config_.clearance_horizon_m + config_.dwa.rollout.radius_m <= config_.window.reach_m,
-               config_.clearance_horizon_m, config_.dwa.rollout.radius_m, config_.window.reach_m);
+      planning_map_(known),
+      tracker_(config_.tracking),
+      progress_(config_.progress_step_m, config_.progress_timeout_s),
+      oscillation_(config_.oscillation_window_s, config_.oscillation_flips, config_.oscillation_radius_m),
+      recovery_(RecoveryConfig{config_.rotate_max_s, config_.back_off_m, config_.back_off_speed_mps,
+                               0.5 * config_.local.limits.max_yaw_rate_radps, config_.local.robot_radius_m}) {
+  NAVBED_CHECK(local_ != nullptr, config_.local_planner);
+  NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 && config_.max_recoveries >= 0);
+  NAVBED_CHECK(config_.local.clearance_horizon_m + config_.local.rollout.radius_m <= config_.window.reach_m,
+               config_.local.clearance_horizon_m, config_.local.rollout.radius_m, config_.window.reach_m);
 }
 
 void FusionPlanner::Log(double t_s, std::string kind, std::string detail) {
@@ -103,51 +113,42 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
   return path;
 }
 
-std::vector<double> FusionPlanner::InflationRadii() const {
-  // At least the DWA's footprint: a passage the planner takes must be one the DWA accepts.
-  const double footprint = std::max(config_.robot_radius_m, config_.dwa.rollout.radius_m);
+std::vector<double> FusionPlanner::inflation_radii_m() const {
+  // At least the local planner's footprint: a passage the planner takes must be one it accepts.
+  const double footprint = std::max(config_.local.robot_radius_m, config_.local.rollout.radius_m);
   if (config_.preferred_inflation_m > footprint) return {config_.preferred_inflation_m, footprint};
   return {footprint};
 }
 
 bool FusionPlanner::Plan(const Pose2& pose) {
   if (config_.global_planner == "none") {
-    path_m_ = {goal_m_};
-    key_points_ = {planning::KeyPoint{goal_m_, 0.0}};
+    tracker_.SetPath({goal_m_}, {planning::KeyPoint{goal_m_, 0.0}});
     if (const auto cell = known_.CellContaining(goal_m_)) first_path_cells_ = {*cell};
   } else {
     std::optional<GlobalPath> path =
-        PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner, InflationRadii(),
-                       config_.smoothing, config_.path_spacing_m, config_.plan_budget,
+        PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(),
+                       config_.smoothing, config_.tracking.spacing_m, config_.plan_budget,
                        &last_plan_status_);
     if (!path) return false;
-    path_m_ = std::move(path->points_m);
-    key_points_ = std::move(path->key_points);
+    tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);
   }
-  closest_ = 0;
-  next_key_ = 0;
-  rebaseline_ = true;  // a new path is not progress
+  progress_.Rebaseline();  // a new path is not progress
   return true;
 }
 
 bool FusionPlanner::Start(const Pose2& pose, double t_s) {
-  last_progress_s_ = t_s;
-  guide_m_ = goal_m_;
+  progress_.Restart(t_s);
+  tracker_.set_guide_point_m(goal_m_);
   if (!Plan(pose)) {
     Log(t_s, "no_path", last_plan_status_ == planning::PlanStatus::kBudgetExhausted
                             ? "the planning budget ran out before a path from the start was found"
                             : "no path from the start to the goal on the known map");
     return false;
   }
-  Log(t_s, "plan", config_.global_planner + ": " + std::to_string(path_m_.size()) + " points, " +
-                       std::to_string(key_points_.size()) + " key points");
+  Log(t_s, "plan", config_.global_planner + ": " + std::to_string(path_m().size()) + " points, " +
+                       std::to_string(key_points().size()) + " key points");
   return true;
-}
-
-double FusionPlanner::remaining_m() const {
-  if (path_m_.empty()) return 0.0;
-  return config_.path_spacing_m * static_cast<double>(path_m_.size() - 1 - std::min(closest_, path_m_.size() - 1));
 }
 
 void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
@@ -174,12 +175,13 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
     fresh.push_back(c);
   }
   // Replan when a newly sensed cell lies on the path ahead.
-  const double near = config_.dwa.rollout.radius_m + 0.5 * known_.resolution_m();
+  const double near = config_.local.rollout.radius_m + 0.5 * known_.resolution_m();
+  const std::vector<Vec2>& path = path_m();
   for (const Cell& c : fresh) {
     const Vec2 centre = known_.CellCenter(c);
     bool on_path = false;
-    for (std::size_t k = closest_; k < path_m_.size() && !on_path; ++k) {
-      on_path = known_.CellContaining(path_m_[k]) == c || (path_m_[k] - centre).norm() < near;
+    for (std::size_t k = tracker_.closest(); k < path.size() && !on_path; ++k) {
+      on_path = known_.CellContaining(path[k]) == c || (path[k] - centre).norm() < near;
     }
     if (!on_path) continue;
     if (Plan(scan.pose)) {
@@ -196,27 +198,11 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
   }
 }
 
-bool Oscillating(const std::deque<CommandSample>& history, double now_s, const Vec2& p_m,
-                 double window_s, int flips, double radius_m) {
-  if (history.empty() || now_s - history.front().t_s < 0.9 * window_s) return false;
-  int count = 0;
-  double last_sign = 0.0;
-  double spread = 0.0;
-  for (const CommandSample& s : history) {
-    spread = std::max(spread, (s.p_m - p_m).norm());
-    if (std::abs(s.w_radps) < 0.1) continue;
-    const double sign = s.w_radps > 0 ? 1.0 : -1.0;
-    if (last_sign != 0.0 && sign != last_sign) ++count;
-    last_sign = sign;
-  }
-  return count >= flips && spread < radius_m;
-}
-
 void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::string& reason) {
   ++recoveries_;
   ++recoveries_in_a_row_;
-  history_.clear();
-  last_progress_s_ = t_s;  // give the recovery time to work
+  oscillation_.Clear();
+  progress_.Restart(t_s);  // give the recovery time to work
   if (recoveries_in_a_row_ > config_.max_recoveries) {
     stuck_ = true;
     Log(t_s, "stuck", std::to_string(config_.max_recoveries) + " recoveries in a row without progress");
@@ -232,133 +218,60 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
     if (planned) ++replans_;
     Log(t_s, "recovery", reason + ": cleared the sensed cells and " + (planned ? "replanned" : "kept the path"));
   } else {
-    mode_ = behaviour == 1 ? Mode::kRotate : Mode::kBackOff;
-    mode_started_s_ = t_s;
-    mode_start_p_m_ = pose.p_m;
-    // The way out: up the clearance (central differences over one window cell), else back.
-    const double h = window_.resolution_m();
-    const Vec2 slope(window_.Clearance(pose.p_m + Vec2(h, 0)) - window_.Clearance(pose.p_m - Vec2(h, 0)),
-                     window_.Clearance(pose.p_m + Vec2(0, h)) - window_.Clearance(pose.p_m - Vec2(0, h)));
-    away_heading_rad_ = slope.norm() > 1e-9 ? std::atan2(slope.y(), slope.x()) : pose.yaw_rad + kPi;
-    away_aligned_ = false;
+    recovery_.Begin(behaviour == 1 ? RecoveryMotion::Kind::kRotate : RecoveryMotion::Kind::kBackOff, pose, t_s,
+                    window_);
     Log(t_s, "recovery", reason + (behaviour == 1 ? ": rotating towards the guide" : ": moving away from the nearest obstacle"));
   }
 }
 
-Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s) {
-  last_dwa_ = DwaResult{};
-  if (stuck_ || path_m_.empty()) return Twist2{0.0, 0.0};
-  const auto clearance = [this](const Vec2& p) { return window_.Clearance(p); };
-  // Where the robot is along the path: the closest sample, searched forwards.
-  for (std::size_t k = closest_; k < path_m_.size() && k < closest_ + 200; ++k) {
-    if ((path_m_[k] - pose.p_m).norm() < (path_m_[closest_] - pose.p_m).norm()) closest_ = k;
-  }
-  const double s_here = config_.path_spacing_m * static_cast<double>(closest_);
-  const double remaining = remaining_m() + (path_m_[closest_] - pose.p_m).norm();
-  if (rebaseline_) {
-    best_remaining_m_ = remaining;
-    rebaseline_ = false;
-  } else if (remaining < best_remaining_m_ - config_.progress_step_m) {
-    best_remaining_m_ = remaining;
-    last_progress_s_ = t_s;
-    recoveries_in_a_row_ = 0;
-  }
-  // The next key point, and the guide.
-  while (next_key_ + 1 < key_points_.size() &&
-         ((key_points_[next_key_].p_m - pose.p_m).norm() < config_.key_point_radius_m ||
-          s_here >= key_points_[next_key_].s_m)) {
-    Log(t_s, "key_point", "reached key point " + std::to_string(next_key_));
-    ++next_key_;
-  }
-  const planning::KeyPoint& key = key_points_[next_key_];
-  if (key.s_m <= s_here + config_.lookahead_m || path_m_.size() == 1) {
-    guide_m_ = key.p_m;
-  } else {
-    const auto ahead = static_cast<std::size_t>(std::lround((s_here + config_.lookahead_m) / config_.path_spacing_m));
-    guide_m_ = path_m_[std::min(ahead, path_m_.size() - 1)];
-  }
-
-  if (mode_ == Mode::kRotate) {
-    const Vec2 to_guide = guide_m_ - pose.p_m;
-    const double error = AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
-    if (std::abs(error) > 0.2 && t_s - mode_started_s_ < config_.rotate_max_s) {
-      return Twist2{0.0, std::copysign(0.5 * config_.dwa.limits.max_yaw_rate_radps, error)};
-    }
-    mode_ = Mode::kTrack;
-  } else if (mode_ == Mode::kBackOff) {
-    // Away from the nearest obstacle: turn until the heading or its reverse (whichever is
-    // nearer) points down the clearance's slope, then drive that way. The footprint here is
-    // the robot's own radius: a robot pinned inside the margin must still be able to leave.
-    const Vec2 away(std::cos(away_heading_rad_), std::sin(away_heading_rad_));
-    const Vec2 facing(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
-    const double sign = away.dot(facing) >= 0.0 ? 1.0 : -1.0;
-    const double error = AngleDifference(std::atan2(sign * away.y(), sign * away.x()), pose.yaw_rad);
-    if (!away_aligned_ && std::abs(error) > 0.3 && t_s - mode_started_s_ < config_.rotate_max_s) {
-      return Twist2{0.0, std::copysign(0.5 * config_.dwa.limits.max_yaw_rate_radps, error)};
-    }
-    if (!away_aligned_) {
-      away_aligned_ = true;
-      mode_start_p_m_ = pose.p_m;
-      away_sign_ = sign;
-    }
-    const double moved = (pose.p_m - mode_start_p_m_).norm();
-    const Twist2 drive{away_sign_ * config_.back_off_speed_mps, 0.0};
-    const Rollout ahead = Simulate(pose, drive, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01}, clearance);
-    const bool clear = std::isinf(ahead.distance_to_collision_m);
-    const double max_s = config_.rotate_max_s + config_.back_off_m / config_.back_off_speed_mps + 1.0;
-    if (moved < config_.back_off_m && clear && t_s - mode_started_s_ < max_s) return drive;
-    mode_ = Mode::kTrack;
-  }
-  if (t_s - last_progress_s_ > config_.progress_timeout_s) {
-    StartRecovery(pose, t_s, "no progress for " + std::to_string(static_cast<int>(config_.progress_timeout_s)) + " s");
-    if (stuck_ || mode_ != Mode::kTrack) return Twist2{0.0, 0.0};
-  } else if (Oscillating(history_, t_s, pose.p_m, config_.oscillation_window_s,
-                         config_.oscillation_flips, config_.oscillation_radius_m)) {
+Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s,
+                              const std::vector<TrackedObstacle>& obstacles) {
+  last_local_ = LocalPlan{};
+  if (stuck_ || path_m().empty()) return Twist2{0.0, 0.0};
+  tracker_.Update(pose, [&](std::size_t key) { Log(t_s, "key_point", "reached key point " + std::to_string(key)); });
+  if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) recoveries_in_a_row_ = 0;
+  if (const std::optional<Twist2> command = recovery_.Drive(pose, t_s, guide_point_m(), window_)) return *command;
+  if (progress_.Stalled(t_s)) {
+    StartRecovery(pose, t_s, "no progress for " + std::to_string(static_cast<int>(progress_.timeout_s())) + " s");
+    if (stuck_ || recovery_.active()) return Twist2{0.0, 0.0};
+  } else if (oscillation_.Oscillating(t_s, pose.p_m)) {
     StartRecovery(pose, t_s, "oscillation");
-    if (stuck_ || mode_ != Mode::kTrack) return Twist2{0.0, 0.0};
+    if (stuck_ || recovery_.active()) return Twist2{0.0, 0.0};
   }
+  LocalPlanInput input;
+  input.pose = pose;
+  input.twist = twist;
+  input.t_s = t_s;
+  input.window = &window_;
+  input.guide_point_m = guide_point_m();
+  input.path_m = tracker_.PathAhead();
+  input.path_spacing_m = config_.tracking.spacing_m;
+  input.goal_m = goal_m_;
+  input.obstacles = obstacles;
+  PlanLocally(input, twist);
+  if (!last_local_.stoppable) ++non_stoppable_cycles_;
+  oscillation_.Record(t_s, pose.p_m, last_local_.command.w_radps);
+  return last_local_.command;
+}
 
-  CriticContext context;
-  context.pose = pose;
-  context.guide_point_m = guide_m_;
-  if (path_m_.size() > 1) {
-    const std::size_t span = static_cast<std::size_t>(std::ceil(config_.lookahead_m / config_.path_spacing_m)) + 20;
-    // Every second sample: chords of 2 x 0.1 m stay within a centimetre of arcs of radius
-    // 0.5 m, and the path critic costs half as much.
-    const std::size_t end = std::min(path_m_.size(), closest_ + span);
-    for (std::size_t k = closest_; k < end; k += 2) context.path_m.push_back(path_m_[k]);
-    if ((end - 1 - closest_) % 2 != 0) context.path_m.push_back(path_m_[end - 1]);
-  }
-  context.max_speed_mps = config_.dwa.limits.max_speed_mps;
-  context.clearance_horizon_m = config_.clearance_horizon_m;
-  last_dwa_ = dwa_.Plan(pose, twist, context, clearance);
-  // Escape: a robot at rest inside the DWA's footprint margin (pushed, sensed late, or where
-  // the clearance's lower bound reads up to half a window-cell diagonal short) finds every
-  // move "in collision" (at most turning on the spot is left) and would stay frozen. Then,
-  // and only then, the footprint shrinks for this cycle to what the robot has now (never
-  // below the robot itself), so that any move that gets no closer is allowed.
-  const auto can_drive = [](const DwaResult& r) {
-    for (std::size_t k = 0; k < r.candidates.size(); ++k) {
-      if (std::isfinite(r.totals[k]) && r.candidates[k].command.v_mps != 0.0) return true;
-    }
-    return false;
-  };
-  if (!can_drive(last_dwa_) && std::abs(twist.v_mps) < 0.05) {
-    const double blur = 0.5 * std::sqrt(2.0) * window_.resolution_m();
-    const double footprint = std::clamp(window_.Clearance(pose.p_m) - blur - kEscapeSlackM,
-                                        config_.robot_radius_m, config_.dwa.rollout.radius_m);
-    if (footprint < config_.dwa.rollout.radius_m) {
-      DwaResult escape = dwa_.Plan(pose, twist, context, clearance, footprint);
-      if (can_drive(escape)) {
-        last_dwa_ = std::move(escape);
-        ++escapes_;
-      }
-    }
-  }
-  if (!last_dwa_.stoppable) ++non_stoppable_cycles_;
-  history_.push_back(CommandSample{t_s, pose.p_m, last_dwa_.command.w_radps});
-  while (!history_.empty() && t_s - history_.front().t_s > config_.oscillation_window_s) history_.pop_front();
-  return last_dwa_.command;
+void FusionPlanner::PlanLocally(LocalPlanInput& input, const Twist2& twist) {
+  last_local_ = local_->Compute(input);
+  // Escape: a robot at rest inside the footprint margin (pushed, sensed late, or where the
+  // clearance's lower bound reads up to half a window-cell diagonal short) finds every move
+  // "in collision" (at most turning on the spot is left) and would stay frozen. Then, and only
+  // then, the footprint shrinks for this cycle to what the robot has now (never below the
+  // robot itself), so that any move that gets no closer is allowed.
+  if (last_local_.can_translate || std::abs(twist.v_mps) >= 0.05) return;
+  const double blur = 0.5 * std::sqrt(2.0) * window_.resolution_m();
+  const double margin_radius = config_.local.rollout.radius_m;
+  const double footprint = std::clamp(window_.Clearance(input.pose.p_m) - blur - kEscapeSlackM,
+                                      config_.local.robot_radius_m, margin_radius);
+  if (footprint >= margin_radius) return;
+  input.footprint_radius_m = footprint;
+  LocalPlan escape = local_->Compute(input);
+  if (!escape.can_translate) return;
+  last_local_ = std::move(escape);
+  ++escapes_;
 }
 
 }  // namespace navbed::control

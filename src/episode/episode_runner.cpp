@@ -60,41 +60,51 @@ std::optional<std::string> NonFiniteState(const Pose2& pose, const Twist2& twist
 
 }  // namespace
 
+std::vector<control::CriticEntry> CriticsFor(const scenario::PlannerConfig& planner) {
+  std::vector<control::CriticEntry> entries;
+  for (const scenario::CriticSpec& c : planner.critics) {
+    entries.push_back({c.name, c.weight, c.min_span.value_or(control::FindCritic(c.name)->min_span)});
+  }
+  if (!entries.empty()) return entries;
+  const std::pair<const char*, double> weights[] = {{"heading", planner.dwa.heading},
+                                                    {"velocity", planner.dwa.velocity},
+                                                    {"path", planner.dwa.path},
+                                                    {"clearance", planner.dwa.clearance}};
+  for (const auto& [name, weight] : weights) entries.push_back({name, weight, control::FindCritic(name)->min_span});
+  return entries;
+}
+
 control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   control::FusionConfig config;
   config.global_planner = s.planner.global;
-  config.robot_radius_m = s.robot.radius_m;
+  config.local_planner = s.planner.local;
   config.smoothing.safety_distance_m = s.robot.radius_m + planning::kSafetyMarginM;
   config.preferred_inflation_m = config.smoothing.safety_distance_m;
-  control::DwaConfig& dwa = config.dwa;
-  dwa.limits.max_speed_mps = s.robot.max_speed_mps;
-  dwa.limits.max_yaw_rate_radps = s.robot.max_yaw_rate_radps;
-  dwa.limits.max_accel_mps2 = s.robot.max_accel_mps2;
-  dwa.limits.max_brake_mps2 = s.robot.max_accel_mps2;
-  dwa.limits.max_yaw_accel_radps2 = s.robot.max_yaw_accel_radps2;
+  control::LocalPlannerSettings& local = config.local;
+  local.limits.max_speed_mps = s.robot.max_speed_mps;
+  local.limits.max_yaw_rate_radps = s.robot.max_yaw_rate_radps;
+  local.limits.max_accel_mps2 = s.robot.max_accel_mps2;
+  local.limits.max_brake_mps2 = s.robot.max_accel_mps2;
+  local.limits.max_yaw_accel_radps2 = s.robot.max_yaw_accel_radps2;
   const sim::RobotSpec spec = RobotSpecFor(s);  // the wheels as the world builds them
-  dwa.limits.wheel_base_m = spec.geometry.wheel_base_m;
-  dwa.limits.max_wheel_speed_mps = spec.motors.max_wheel_speed_radps * spec.geometry.wheel_radius_m;
-  dwa.limits.max_wheel_accel_mps2 = spec.motors.max_wheel_accel_radps2 * spec.geometry.wheel_radius_m;
-  dwa.window.period_s = 1.0 / s.sim.control_hz;
+  local.limits.wheel_base_m = spec.geometry.wheel_base_m;
+  local.limits.max_wheel_speed_mps = spec.motors.max_wheel_speed_radps * spec.geometry.wheel_radius_m;
+  local.limits.max_wheel_accel_mps2 = spec.motors.max_wheel_accel_radps2 * spec.geometry.wheel_radius_m;
+  local.period_s = 1.0 / s.sim.control_hz;
   // The horizon covers at least the braking time at top speed.
-  dwa.rollout = control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
-                                       0.05, s.robot.radius_m + kFootprintMarginM};
-  dwa.robot_radius_m = s.robot.radius_m;
-  dwa.weights = control::DwaWeights{s.planner.dwa.heading, s.planner.dwa.velocity,
-                                    s.planner.dwa.path, s.planner.dwa.clearance};
-  if (s.planner.local == "dwa_traditional") {
-    const double rest = dwa.weights.heading + dwa.weights.velocity + dwa.weights.clearance;
-    dwa.weights = rest > 0 ? control::DwaWeights{dwa.weights.heading / rest, dwa.weights.velocity / rest, 0.0,
-                                                 dwa.weights.clearance / rest}
-                           : control::DwaWeights::Traditional();
-  }
-  config.clearance_horizon_m =
-      std::max(0.0, config.smoothing.safety_distance_m - dwa.rollout.radius_m);
+  local.rollout = control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
+                                         0.05, s.robot.radius_m + kFootprintMarginM};
+  local.robot_radius_m = s.robot.radius_m;
+  local.critics = CriticsFor(s.planner);
+  // The clearance critic's horizon, m of footprint clearance: rollouts that stay farther than
+  // this from every obstacle are all alike. It is what the global path keeps (the safety
+  // distance less the footprint), so following the path costs nothing and only coming closer
+  // does; a larger horizon makes the critic fight progress in every passage the path threads,
+  // and a robot at rest there prefers to stay at rest.
+  local.clearance_horizon_m = std::max(0.0, config.smoothing.safety_distance_m - local.rollout.radius_m);
   // Nothing reads clearances beyond the critic's horizon from the footprint: the window's cap
   // (and so the size of the sensed cells' field) need not reach farther.
-  config.window.reach_m = config.clearance_horizon_m + dwa.rollout.radius_m + 0.05;
-  dwa.rollout.saturation_m = config.clearance_horizon_m;
+  config.window.reach_m = local.clearance_horizon_m + local.rollout.radius_m + 0.05;
   config.plan_budget = planning::PlanBudget{s.planner.max_expansions, s.planner.max_plan_time_s};
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
@@ -143,7 +153,7 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
         s.planner.global == "improved"
             ? fusion.first_path_cells()
             : control::PlanGlobalPath(known, start.p_m, goal_m, "improved", fusion.inflation_radii_m(),
-                                      config.smoothing, config.path_spacing_m)
+                                      config.smoothing, config.tracking.spacing_m)
                   .value_or(control::GlobalPath{})
                   .cells;
     Rng placement = Rng::ForStream(seed, "unknown_obstacles");
@@ -215,15 +225,15 @@ EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uin
     in.goal_m = goal_m;
     if (fusion.path_m().size() > 1) in.global_path_m = fusion.path_m();
     for (const planning::KeyPoint& k : fusion.key_points()) in.key_points_m.push_back(k.p_m);
-    const control::DwaResult& dwa = fusion.last_dwa();
-    for (std::size_t k = 0; k < dwa.candidates.size(); ++k) {
+    const control::LocalPlan& local = fusion.last_local();
+    for (std::size_t k = 0; k < local.arcs.size(); ++k) {
       render::CandidateView c;
       c.points_m.push_back(in.robot.p_m);
-      for (const Pose2& p : dwa.candidates[k].poses) c.points_m.push_back(p.p_m);
-      c.total = k < dwa.totals.size() ? dwa.totals[k] : std::numeric_limits<double>::infinity();
+      for (const Pose2& p : local.arcs[k].poses) c.points_m.push_back(p.p_m);
+      c.total = k < local.arc_costs.size() ? local.arc_costs[k] : std::numeric_limits<double>::infinity();
       in.candidates.push_back(std::move(c));
     }
-    in.chosen = dwa.chosen;
+    in.chosen = local.chosen;
     const map::OccupancyGrid& window = fusion.window().grid();
     if (window.cell_count() > 0) {
       in.window_lo_m = window.origin_m();

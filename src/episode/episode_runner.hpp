@@ -84,6 +84,10 @@ struct EpisodeResult {
   std::vector<TraceRow> trace;
 };
 
+/// The DWA's critics for a scenario: `planner.critics` when given, else the paper's four at
+/// `planner.dwa`'s weights, each with the registry's normalisation span.
+std::vector<control::CriticEntry> CriticsFor(const scenario::PlannerConfig& planner);
+
 /// The fusion planner's settings for a scenario: its robot, DWA weights (`local:
 /// dwa_traditional` drops the path term and rescales the rest), wheels and rolling window.
 control::FusionConfig FusionConfigFor(const scenario::Scenario& scenario);

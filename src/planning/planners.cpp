@@ -29,32 +29,69 @@ PlanResult ImprovedAStar::Plan(const map::OccupancyGrid& grid, const PlanRequest
   return eight;
 }
 
+namespace {
+
+SearchPolicy WithConnectivity(Connectivity connectivity) {
+  SearchPolicy policy;
+  policy.connectivity = connectivity;
+  return policy;
+}
+
+std::unique_ptr<GlobalPlanner> MakeDijkstra(Connectivity connectivity) {
+  SearchPolicy policy = WithConnectivity(connectivity);
+  policy.h_weight = 0.0;
+  return std::make_unique<PolicyPlanner>("dijkstra", policy);
+}
+std::unique_ptr<GlobalPlanner> MakeGreedy(Connectivity connectivity) {
+  SearchPolicy policy = WithConnectivity(connectivity);
+  policy.g_weight = 0.0;
+  return std::make_unique<PolicyPlanner>("bfs", policy);
+}
+std::unique_ptr<GlobalPlanner> MakeAStar(Connectivity connectivity) {
+  return std::make_unique<PolicyPlanner>("astar", WithConnectivity(connectivity));
+}
+std::unique_ptr<GlobalPlanner> MakeImproved(Connectivity) { return std::make_unique<ImprovedAStar>(); }
+std::unique_ptr<GlobalPlanner> MakeJps(Connectivity) { return std::make_unique<JumpPointSearch>(); }
+std::unique_ptr<GlobalPlanner> MakeTheta(Connectivity) { return std::make_unique<ThetaStar>(); }
+
+}  // namespace
+
+const std::vector<GlobalPlannerInfo>& GlobalPlannerTable() {
+  // name, factory, {optimal, any_angle, four_connected}: the paper's table order.
+  static const std::vector<GlobalPlannerInfo> table{
+      {"dijkstra", MakeDijkstra, {true, false, true}},
+      {"bfs", MakeGreedy, {false, false, true}},
+      {"astar", MakeAStar, {true, false, true}},
+      {"improved", MakeImproved, {false, false, false}},
+      {"jps", MakeJps, {true, false, false}},
+      {"theta", MakeTheta, {false, true, false}},
+  };
+  return table;
+}
+
+const GlobalPlannerInfo* FindGlobalPlanner(std::string_view name) {
+  for (const GlobalPlannerInfo& info : GlobalPlannerTable()) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> GlobalPlannerNames() {
+  std::vector<std::string> names;
+  for (const GlobalPlannerInfo& info : GlobalPlannerTable()) names.emplace_back(info.name);
+  return names;
+}
+
 const std::vector<std::string>& GridPlannerNames() {
-  static const std::vector<std::string> names{"dijkstra", "bfs", "astar", "improved", "jps",
-                                              "theta"};
+  static const std::vector<std::string> names = GlobalPlannerNames();
   return names;
 }
 
 std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name, Connectivity connectivity) {
-  SearchPolicy policy;
-  policy.connectivity = connectivity;
-  if (name == "dijkstra") {
-    policy.h_weight = 0.0;
-    return std::make_unique<PolicyPlanner>("dijkstra", policy);
-  }
-  if (name == "astar") return std::make_unique<PolicyPlanner>("astar", policy);
-  if (name == "bfs") {
-    policy.g_weight = 0.0;
-    return std::make_unique<PolicyPlanner>("bfs", policy);
-  }
-  if (name == "improved" && connectivity == Connectivity::kEight) {
-    return std::make_unique<ImprovedAStar>();
-  }
-  if (name == "theta" && connectivity == Connectivity::kEight) return std::make_unique<ThetaStar>();
-  if (name == "jps" && connectivity == Connectivity::kEight) {
-    return std::make_unique<JumpPointSearch>();
-  }
-  return nullptr;
+  const GlobalPlannerInfo* info = FindGlobalPlanner(name);
+  if (info == nullptr) return nullptr;
+  if (connectivity == Connectivity::kFour && !info->capabilities.four_connected) return nullptr;
+  return info->make(connectivity);
 }
 
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,

@@ -46,11 +46,33 @@ class ImprovedAStar : public GlobalPlanner {
   GridSearch search_;
 };
 
-/// The grid planners' names, in the paper's table order.
+/// What a global planner can do; the CLI, the scenario's rule and the conformance tests
+/// read it (tests/planning/planners_test.cpp holds each planner to what it claims).
+struct PlannerCapabilities {
+  bool optimal = false;         ///< its length equals the 8- (or 4-) connected optimum
+  bool any_angle = false;       ///< its path is a polyline of clear segments, not grid moves
+  bool four_connected = false;  ///< it also plans on the 4-neighbourhood (Connectivity::kFour)
+};
+
+/// One registered global planner (docs/extending.md, "A global planner").
+struct GlobalPlannerInfo {
+  std::string_view name;
+  std::unique_ptr<GlobalPlanner> (*make)(Connectivity connectivity);
+  PlannerCapabilities capabilities;
+};
+
+/// Every registered global planner, in the paper's table order: the one list of names.
+const std::vector<GlobalPlannerInfo>& GlobalPlannerTable();
+/// The entry named `name`, or nullptr.
+const GlobalPlannerInfo* FindGlobalPlanner(std::string_view name);
+/// The table's names, in order.
+std::vector<std::string> GlobalPlannerNames();
+/// The same names (kept for callers that hold a reference).
 const std::vector<std::string>& GridPlannerNames();
 
-/// A new planner by name, or nullptr for an unknown name (and for improved with kFour: its
-/// five directions are defined on the eight-neighbourhood).
+/// A new planner by name, or nullptr for an unknown name and for kFour where the planner's
+/// capabilities say it has no 4-connected form (the improved A*'s five directions are
+/// defined on the eight-neighbourhood).
 std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
                                                Connectivity connectivity = Connectivity::kEight);
 

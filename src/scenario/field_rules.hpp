@@ -41,7 +41,10 @@ struct NumberRule {
 /// A string that must be one of a fixed set of words (empty set: any string).
 struct ChoiceRule {
   std::vector<std::string> choices;
+  Presence presence = Presence::kOptional;
   ChoiceRule(std::initializer_list<std::string> words = {}) : choices(words) {}
+  explicit ChoiceRule(std::vector<std::string> words, Presence required = Presence::kOptional)
+      : choices(std::move(words)), presence(required) {}
   std::optional<std::string> Check(const std::string& value) const;
 };
 

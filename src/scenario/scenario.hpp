@@ -9,8 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "control/critic.hpp"
+#include "control/local_planner.hpp"
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
+#include "planning/planners.hpp"
 #include "scenario/field_rules.hpp"
 
 namespace navbed::scenario {
@@ -167,12 +170,13 @@ struct LidarConfig {
 };
 
 /// The paper's DWA evaluation weights, G = a*heading + b*velocity + s*path + d*clearance
-/// (its equation 5 with the section 4.2 values). Each >= 0, their sum > 0.
+/// (its equation 5 with the section 4.2 values, the critic registry's paper weights). Each
+/// >= 0, their sum > 0. `planner.critics` replaces them with any list of registered critics.
 struct DwaWeights {
-  double heading = 0.3;
-  double velocity = 0.2;
-  double path = 0.3;
-  double clearance = 0.2;
+  double heading = control::FindCritic("heading")->paper_weight;
+  double velocity = control::FindCritic("velocity")->paper_weight;
+  double path = control::FindCritic("path")->paper_weight;
+  double clearance = control::FindCritic("clearance")->paper_weight;
 
   template <typename V>
   void Visit(V& v) {
@@ -195,13 +199,38 @@ struct WindowSpec {
   }
 };
 
+/// The planner table's names plus "none" (pure local planning to the goal).
+inline std::vector<std::string> GlobalPlannerChoices() {
+  std::vector<std::string> names = planning::GlobalPlannerNames();
+  names.push_back("none");
+  return names;
+}
+
+/// One critic of `planner.critics` (control/critic.hpp's registry): replaces `planner.dwa`
+/// when given, summed in the order listed.
+struct CriticSpec {
+  std::string name;
+  double weight = 0.0;
+  std::optional<double> min_span;  ///< the registry's when absent
+
+  template <typename V>
+  void Visit(V& v) {
+    v("name", name, ChoiceRule(control::CriticNames(), Presence::kRequired));
+    v("weight", weight, NumberRule::NonNegative().Required());
+    v("min_span", min_span, NumberRule::Positive());
+  }
+};
+
 struct PlannerConfig {
   /// Global planner by name (DESIGN.md "Planner names"); none gives pure DWA to the goal.
   std::string global = "improved";
-  /// dwa: the paper's four-term evaluation; dwa_traditional: heading, velocity and clearance only
-  /// (the path weight dropped, the other three rescaled to sum 1), for the paper's comparison.
+  /// A registered local planner (control::LocalPlannerNames()): dwa, the paper's four-term
+  /// evaluation; dwa_traditional, heading, velocity and clearance only (the path weight
+  /// dropped, the other three rescaled to sum 1), for the paper's comparison; rpp, Regulated
+  /// Pure Pursuit.
   std::string local = "dwa";
   DwaWeights dwa;
+  std::vector<CriticSpec> critics;  ///< when not empty, the DWA's critics instead of `dwa`
   WindowSpec window;
   /// Limits on each global search (planning::PlanBudget); 0: none. An exhausted budget fails
   /// the plan (no_path at the start). max_plan_time_s makes a run depend on the machine.
@@ -210,9 +239,10 @@ struct PlannerConfig {
 
   template <typename V>
   void Visit(V& v) {
-    v("global", global, ChoiceRule{"bfs", "dijkstra", "astar", "improved", "theta", "jps", "none"});
-    v("local", local, ChoiceRule{"dwa", "dwa_traditional"});
+    v("global", global, ChoiceRule(GlobalPlannerChoices()));
+    v("local", local, ChoiceRule(control::LocalPlannerNames()));
     v("dwa", dwa);
+    v("critics", critics);
     v("window", window);
     v("max_expansions", max_expansions, NumberRule::Between(0, 2000000000));
     v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));

@@ -109,7 +109,7 @@ class MappingReader {
   }
 
   void operator()(const char* key, std::string& value, const ChoiceRule& rule) {
-    const YAML::Node* node = Find(key, Presence::kOptional);
+    const YAML::Node* node = Find(key, rule.presence);
     if (node == nullptr) return;
     if (!node->IsScalar()) {
       Problem(key, *node, "must be a string");
@@ -431,7 +431,12 @@ void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& prob
                      " m; contacts could be missed)");
   }
   const DwaWeights& w = s.planner.dwa;
-  if (w.heading + w.velocity + w.path + w.clearance <= 0.0) {
+  double critics_weight = 0.0;
+  for (const CriticSpec& c : s.planner.critics) critics_weight += c.weight;
+  if (!s.planner.critics.empty() && critics_weight <= 0.0) {
+    problems.Add(context.WhereField("planner.critics"), "planner.critics", "",
+                 "the weights must not all be 0");
+  } else if (w.heading + w.velocity + w.path + w.clearance <= 0.0) {
     problems.Add(context.WhereField("planner.dwa"), "planner.dwa", "",
                  "the weights must not all be 0");
   }

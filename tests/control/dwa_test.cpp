@@ -1,4 +1,8 @@
 #include "control/dwa_planner.hpp"
+#include "control/critics/clearance_critic.hpp"
+#include "control/critics/heading_critic.hpp"
+#include "control/critics/path_critic.hpp"
+#include "control/critics/velocity_critic.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +13,14 @@
 
 namespace navbed::control {
 namespace {
+
+// The paper's four critics with these weights (heading, velocity, path, clearance).
+std::vector<CriticEntry> Weights(double heading, double velocity, double path, double clearance) {
+  std::vector<CriticEntry> critics = PaperCritics();
+  const double weights[] = {heading, velocity, path, clearance};
+  for (std::size_t c = 0; c < critics.size(); ++c) critics[c].weight = weights[c];
+  return critics;
+}
 
 // Free space, and a wall whose face is the line x = wall_x.
 ClearanceFunction FreeSpace() {
@@ -48,7 +60,7 @@ TEST(DwaPlanner, SurvivorsAreTheBruteForceIntersectionOfVtVsVdAndTheWheels) {
   config.limits.max_wheel_speed_mps = 1.0;
   config.limits.max_wheel_accel_mps2 = 1.0;
   config.rollout = RolloutConfig{1.5, 0.05, 0.2};
-  config.weights = DwaWeights{0.0, 1.0, 0.0, 0.0};  // no critic vetoes apart from contact
+  config.critics = Weights(0.0, 1.0, 0.0, 0.0);  // no critic vetoes apart from contact
   CriticContext context;
   context.pose = Pose2{Vec2(0, 0), 0.0};
   context.guide_point_m = Vec2(5, 0);
@@ -235,13 +247,13 @@ TEST(DwaPlanner, WeightsSelectWhatTheySay) {
   context.pose = Pose2{Vec2(0, 0), 0.0};
   context.guide_point_m = Vec2(0, 5);  // to the left
   const Twist2 moving{0.5, 0.0};
-  config.weights = DwaWeights{1, 0, 0, 0};
+  config.critics = Weights(1, 0, 0, 0);
   const DwaResult heading = DwaPlanner(config).Plan(context.pose, moving, context, FreeSpace());
   EXPECT_GT(heading.command.w_radps, 0.25);  // turns left
-  config.weights = DwaWeights{0, 1, 0, 0};
+  config.critics = Weights(0, 1, 0, 0);
   const DwaResult fast = DwaPlanner(config).Plan(context.pose, moving, context, FreeSpace());
   EXPECT_NEAR(fast.command.v_mps, 0.6, 1e-12);
-  config.weights = DwaWeights{};
+  config.critics = PaperCritics();
   context.guide_point_m = Vec2(5, 0);
   context.path_m = {Vec2(0, 0), Vec2(5, 0)};
   const DwaResult paper = DwaPlanner(config).Plan(context.pose, moving, context, FreeSpace());

@@ -16,8 +16,8 @@ struct Room {
   Vec2 goal{18.5, 5.5};
   FusionConfig config;
   Room() {
-    config.dwa.rollout = RolloutConfig{1.5, 0.05, 0.25};
-    config.dwa.robot_radius_m = 0.2;
+    config.local.rollout = RolloutConfig{1.5, 0.05, 0.25};
+    config.local.robot_radius_m = 0.2;
   }
 };
 
@@ -131,7 +131,7 @@ TEST(FusionPlanner, NoneDrivesStraightAtTheGoal) {
   ASSERT_EQ(fusion.path_m().size(), 1u);
   fusion.Control(room.start, Twist2{0.0, 0.0}, 0.0);
   EXPECT_EQ(fusion.guide_point_m(), room.goal);
-  EXPECT_GT(fusion.last_dwa().command.v_mps, 0.0);  // sets off towards it
+  EXPECT_GT(fusion.last_local().command.v_mps, 0.0);  // sets off towards it
 }
 
 // No path on the known map: Start fails and says so.

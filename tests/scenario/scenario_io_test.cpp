@@ -90,8 +90,8 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
       {"boolean", Replace("map:\n", "map:\n  unknown_is_blocked: maybe\n"), {},
        "t.yaml:2:23: map.unknown_is_blocked = maybe: must be true or false"},
       {"choice", With("planner: {global: rrt}\n"), {},
-       "t.yaml:10:19: planner.global = rrt: must be one of: bfs dijkstra astar improved theta "
-       "jps none"},
+       "t.yaml:10:19: planner.global = rrt: must be one of: dijkstra bfs astar improved jps theta "
+       "none"},
       {"required", "map: {rows: '..'}\nstart: {x_m: 0.5, y_m: 0.5}\n", {},
        "t.yaml:1:1: goal: is required"},
       {"required nested", "map: {rows: '..'}\nstart: {x_m: 0.5}\ngoal: {x_m: 1.5, y_m: 0.5}\n", {},

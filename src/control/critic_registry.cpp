@@ -1,0 +1,53 @@
+// The critic registry: one line per critic (docs/extending.md, "A critic").
+
+#include <algorithm>
+
+#include "control/critic.hpp"
+#include "control/critics/clearance_critic.hpp"
+#include "control/critics/heading_critic.hpp"
+#include "control/critics/path_critic.hpp"
+#include "control/critics/velocity_critic.hpp"
+
+namespace navbed::control {
+namespace {
+
+template <typename T>
+std::unique_ptr<Critic> Make() {
+  return std::make_unique<T>();
+}
+
+}  // namespace
+
+const std::vector<CriticInfo>& CriticTable() {
+  // name, paper weight (the paper's alpha, beta, sigma, delta), min span, veto rule, factory
+  static const std::vector<CriticInfo> table{
+      {"heading", 0.3, 0.1, VetoRule::kNever, Make<HeadingCritic>},       // rad
+      {"velocity", 0.2, 0.1, VetoRule::kNever, Make<VelocityCritic>},     // m/s
+      {"path", 0.3, 0.1, VetoRule::kNever, Make<PathCritic>},             // m
+      {"clearance", 0.2, 0.1, VetoRule::kOnContact, Make<ClearanceCritic>},  // m
+  };
+  return table;
+}
+
+const CriticInfo* FindCritic(std::string_view name) {
+  for (const CriticInfo& info : CriticTable()) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> CriticNames() {
+  std::vector<std::string> names;
+  for (const CriticInfo& info : CriticTable()) names.emplace_back(info.name);
+  return names;
+}
+
+std::vector<CriticEntry> PaperCritics() {
+  std::vector<CriticEntry> entries;
+  for (const CriticInfo& info : CriticTable()) {
+    if (info.paper_weight > 0.0) entries.push_back({std::string(info.name), info.paper_weight, info.min_span});
+  }
+  return entries;
+}
+
+}  // namespace navbed::control

@@ -1,0 +1,125 @@
+#pragma once
+/// The local planner interface (in the spirit of Nav2's nav2_core::Controller, smaller): once
+/// per control cycle it takes the robot's state, the rolling window (its grid and clearance),
+/// the guide the global side gives (a point to head for and the path ahead) and the tracked
+/// moving obstacles, and returns the command for the wheels with a small diagnostic that does
+/// not depend on how the planner works (the arcs it weighed, for drawing; whether the robot
+/// could still stop; why it braked). The fusion planner, the episode and the renderer see
+/// only this. Implementations: the DWA (control/dwa_planner.hpp; `dwa`, `dwa_traditional`)
+/// and Regulated Pure Pursuit (control/rpp_planner.hpp; `rpp`), registered by name in
+/// control/local_planner_registry.cpp (docs/extending.md, "A local planner").
+///
+/// No Bullet and no clock: poses, twists, grids and times in, a twist out. A planner may keep
+/// state between cycles; it must be deterministic.
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "control/critic.hpp"
+#include "control/dynamic_window.hpp"
+#include "control/rollout.hpp"
+#include "core/geometry.hpp"
+
+namespace navbed::control {
+
+class RollingWindow;
+
+/// A moving obstacle as a tracker (or the ground truth) reports it, world frame.
+struct TrackedObstacle {
+  int id = 0;
+  Vec2 p_m = Vec2::Zero();
+  Vec2 v_mps = Vec2::Zero();
+  double radius_m = 0.0;
+};
+
+/// What a local planner sees in one cycle.
+struct LocalPlanInput {
+  Pose2 pose;
+  Twist2 twist;
+  double t_s = 0.0;
+  /// The rolling window: its grid and its clearance (RollingWindow::Clearance, m).
+  const RollingWindow* window = nullptr;
+  Vec2 guide_point_m = Vec2::Zero();  ///< the key point (or goal) to head for
+  /// The global path ahead of the robot, world frame, from its closest point (may be empty:
+  /// no global planner).
+  std::vector<Vec2> path_m;
+  double path_spacing_m = 0.0;        ///< spacing of path_m's points, m (0: unknown)
+  Vec2 goal_m = Vec2::Zero();
+  std::vector<TrackedObstacle> obstacles;  ///< empty until a tracker fills it
+  /// > 0: this cycle's footprint radius instead of the planner's own (the fusion planner's
+  /// escape: a robot already inside its margin may move with the footprint it has).
+  double footprint_radius_m = 0.0;
+};
+
+/// What a local planner decided, and the little the rest of navbed needs to know about it.
+struct LocalPlan {
+  Twist2 command;
+  /// The arcs the planner weighed (the DWA: every sample; RPP: the arc it drives), for
+  /// drawing, with a cost each (lower is better; +inf: rejected) and the chosen one's index
+  /// (-1: none, braking).
+  std::vector<Rollout> arcs;
+  std::vector<double> arc_costs;
+  int chosen = -1;
+  bool braking = false;      ///< no acceptable command: the planner brakes
+  std::string brake_reason;  ///< why, when braking
+  /// Whether the robot (its own radius) can still stop before the obstacle its current arc
+  /// meets; false is the "non-stoppable cycle" the episode counts.
+  bool stoppable = true;
+  /// Some acceptable command drives (v != 0): false when at most turning on the spot is left.
+  bool can_translate = false;
+  /// Commands rejected this cycle, by reason (the DWA: "wheels", "admissible", a critic's name).
+  std::vector<std::pair<std::string, int>> rejected;
+};
+
+class LocalPlanner {
+ public:
+  virtual ~LocalPlanner() = default;
+  virtual std::string_view name() const = 0;
+  virtual LocalPlan Compute(const LocalPlanInput& input) = 0;
+};
+
+/// What every local planner is built from (the scenario's robot and timing); each planner's
+/// own parameters are defaults in its own header.
+struct LocalPlannerSettings {
+  RobotLimits limits;
+  double period_s = 0.1;          ///< control period, > 0
+  /// The footprint checked along arcs: radius_m (the robot plus a margin), horizon, step, and
+  /// the clearance beyond which all arcs are alike (saturation_m).
+  RolloutConfig rollout;
+  double robot_radius_m = 0.2;    ///< the robot itself, <= rollout.radius_m
+  /// Footprint clearances of at least this are all alike, m: the DWA's clearance critic
+  /// saturates here (and its rollouts query no closer than they need, rollout.saturation_m).
+  double clearance_horizon_m = 0.05;
+  /// The DWA's evaluation (ignored by planners without critics).
+  std::vector<CriticEntry> critics = PaperCritics();
+};
+
+/// One registered local planner.
+struct LocalPlannerInfo {
+  std::string_view name;
+  std::string_view description;
+  std::unique_ptr<LocalPlanner> (*make)(const LocalPlannerSettings& settings);
+};
+
+/// Every registered local planner.
+const std::vector<LocalPlannerInfo>& LocalPlannerTable();
+/// The registered names, in table order.
+std::vector<std::string> LocalPlannerNames();
+/// A new planner by name, or nullptr for an unknown name.
+std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name, const LocalPlannerSettings& settings);
+
+/// The braking command: along the current arc (same curvature), v falling by max_brake_mps2
+/// a period, never speeding up; turning on the spot slows by max_yaw_accel_radps2.
+Twist2 BrakingCommand(const Twist2& current, const RobotLimits& limits, double period_s);
+
+/// Whether braking from `current` with `braking` (BrakingCommand) stops before the obstacle
+/// on the current arc, for a footprint of `robot_radius_m`.
+bool CanStop(const Pose2& pose, const Twist2& current, const Twist2& braking,
+             const RolloutConfig& rollout, double robot_radius_m, const RobotLimits& limits,
+             const ClearanceFunction& clearance);
+
+}  // namespace navbed::control

@@ -1,0 +1,54 @@
+// The local planner registry: one line per planner (docs/extending.md, "A local planner").
+
+#include "control/dwa_planner.hpp"
+#include "control/local_planner.hpp"
+#include "control/rpp_planner.hpp"
+
+namespace navbed::control {
+namespace {
+
+DwaConfig DwaConfigFrom(const LocalPlannerSettings& s, std::vector<CriticEntry> critics) {
+  DwaConfig config;
+  config.limits = s.limits;
+  config.window.period_s = s.period_s;
+  config.rollout = s.rollout;
+  config.rollout.saturation_m = s.clearance_horizon_m;
+  config.critics = std::move(critics);
+  config.clearance_horizon_m = s.clearance_horizon_m;
+  config.robot_radius_m = s.robot_radius_m;
+  return config;
+}
+
+std::unique_ptr<LocalPlanner> MakeDwa(const LocalPlannerSettings& s) {
+  return std::make_unique<DwaPlanner>(DwaConfigFrom(s, s.critics), "dwa");
+}
+std::unique_ptr<LocalPlanner> MakeDwaTraditional(const LocalPlannerSettings& s) {
+  return std::make_unique<DwaPlanner>(DwaConfigFrom(s, TraditionalCritics(s.critics)), "dwa_traditional");
+}
+std::unique_ptr<LocalPlanner> MakeRpp(const LocalPlannerSettings& s) { return std::make_unique<RppPlanner>(s); }
+
+}  // namespace
+
+const std::vector<LocalPlannerInfo>& LocalPlannerTable() {
+  static const std::vector<LocalPlannerInfo> table{
+      {"dwa", "the paper's Dynamic Window Approach: heading, velocity, path and clearance critics", MakeDwa},
+      {"dwa_traditional", "the DWA without the path term (the paper's baseline)", MakeDwaTraditional},
+      {"rpp", "Regulated Pure Pursuit (Macenski et al. 2023)", MakeRpp},
+  };
+  return table;
+}
+
+std::vector<std::string> LocalPlannerNames() {
+  std::vector<std::string> names;
+  for (const LocalPlannerInfo& info : LocalPlannerTable()) names.emplace_back(info.name);
+  return names;
+}
+
+std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name, const LocalPlannerSettings& settings) {
+  for (const LocalPlannerInfo& info : LocalPlannerTable()) {
+    if (info.name == name) return info.make(settings);
+  }
+  return nullptr;
+}
+
+}  // namespace navbed::control

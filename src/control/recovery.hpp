@@ -1,0 +1,49 @@
+#pragma once
+/// The fusion planner's recovery motions (after Nav2's behaviours): rotating on the spot
+/// towards the guide, and backing off from the nearest obstacle (turn until the heading or
+/// its reverse points up the clearance's slope, then drive that way a little). Which recovery
+/// runs when, and the third one (clearing the sensed cells and replanning), is the fusion
+/// planner's business; this class only drives. Pure; deterministic.
+
+#include <optional>
+
+#include "core/geometry.hpp"
+
+namespace navbed::control {
+
+class RollingWindow;
+
+struct RecoveryConfig {
+  double rotate_max_s = 3.0;        ///< rotation in place, at most this long
+  double back_off_m = 0.3;          ///< move away this far ...
+  double back_off_speed_mps = 0.2;  ///< ... at this speed
+  double turn_speed_radps = 1.0;    ///< how fast both turn
+  double robot_radius_m = 0.2;      ///< backing off checks the robot itself (+1 cm)
+};
+
+class RecoveryMotion {
+ public:
+  enum class Kind { kRotate, kBackOff };
+
+  explicit RecoveryMotion(RecoveryConfig config = {}) : config_(config) {}
+  /// Starts a motion at `pose`, now; backing off reads the way out from `window`.
+  void Begin(Kind kind, const Pose2& pose, double t_s, const RollingWindow& window);
+  bool active() const { return active_; }
+  /// The command while the motion lasts; nullopt once it is over (then it is inactive).
+  std::optional<Twist2> Drive(const Pose2& pose, double t_s, const Vec2& guide_m, const RollingWindow& window);
+
+ private:
+  std::optional<Twist2> Rotate(const Pose2& pose, double t_s, const Vec2& guide_m) const;
+  std::optional<Twist2> BackOff(const Pose2& pose, double t_s, const RollingWindow& window);
+
+  RecoveryConfig config_;
+  bool active_ = false;
+  Kind kind_ = Kind::kRotate;
+  double started_s_ = 0.0;
+  Vec2 start_p_m_ = Vec2::Zero();
+  double away_heading_rad_ = 0.0;  ///< kBackOff: the direction up the clearance
+  bool away_aligned_ = false;      ///< kBackOff: turned, now driving
+  double away_sign_ = 1.0;         ///< kBackOff: forwards (1) or backwards (-1)
+};
+
+}  // namespace navbed::control
