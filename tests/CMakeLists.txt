@@ -55,7 +55,8 @@ navbed_test(regression_test
   DEPS navbed_episode Threads::Threads
   LABELS "episode;regression")
 navbed_test(control_test
-  SOURCES control/dwa_test.cpp control/fusion_planner_test.cpp control/rolling_window_test.cpp
+  SOURCES control/critics_test.cpp control/dwa_test.cpp control/fusion_planner_test.cpp
+          control/local_planners_test.cpp control/rolling_window_test.cpp
   DEPS navbed_control
   LABELS control)
 navbed_test(render_test

@@ -78,6 +78,7 @@ class DwaPlanner : public LocalPlanner {
 
   std::string_view name() const override { return name_; }
   LocalPlan Compute(const LocalPlanInput& input) override;
+  double clearance_reach_m() const override { return config_.clearance_horizon_m; }
 
  private:
   DwaConfig config_;

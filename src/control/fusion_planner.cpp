@@ -15,6 +15,13 @@ namespace {
 /// How much closer than it is now an escaping robot may come, m (see Control()).
 constexpr double kEscapeSlackM = 0.005;
 
+/// The window's configuration with a reach that covers what `local` reads.
+RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* local, double footprint_m) {
+  NAVBED_CHECK(local != nullptr);
+  window.reach_m = std::max(window.reach_m, local->clearance_reach_m() + footprint_m + 0.05);
+  return window;
+}
+
 std::string CellText(Cell c) { return "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ")"; }
 
 /// Calls `visit` for each cell of `grid` that the segment from `a` to `b` passes through,
@@ -56,17 +63,14 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
       goal_m_(goal_m),
       config_(std::move(config)),
       local_(std::move(local)),
-      window_(known, config_.window),
+      window_(known, WindowFor(config_.window, local_.get(), config_.local.rollout.radius_m)),
       planning_map_(known),
       tracker_(config_.tracking),
       progress_(config_.progress_step_m, config_.progress_timeout_s),
       oscillation_(config_.oscillation_window_s, config_.oscillation_flips, config_.oscillation_radius_m),
       recovery_(RecoveryConfig{config_.rotate_max_s, config_.back_off_m, config_.back_off_speed_mps,
                                0.5 * config_.local.limits.max_yaw_rate_radps, config_.local.robot_radius_m}) {
-  NAVBED_CHECK(local_ != nullptr, config_.local_planner);
   NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 && config_.max_recoveries >= 0);
-  NAVBED_CHECK(config_.local.clearance_horizon_m + config_.local.rollout.radius_m <= config_.window.reach_m,
-               config_.local.clearance_horizon_m, config_.local.rollout.radius_m, config_.window.reach_m);
 }
 
 void FusionPlanner::Log(double t_s, std::string kind, std::string detail) {

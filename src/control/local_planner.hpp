@@ -80,6 +80,10 @@ class LocalPlanner {
   virtual ~LocalPlanner() = default;
   virtual std::string_view name() const = 0;
   virtual LocalPlan Compute(const LocalPlanInput& input) = 0;
+  /// The footprint clearance, m, up to which the planner needs the window's clearance exact:
+  /// beyond it, all clearances may read as this (the window's reach is at least the footprint
+  /// radius plus this plus 5 cm).
+  virtual double clearance_reach_m() const = 0;
 };
 
 /// What every local planner is built from (the scenario's robot and timing); each planner's

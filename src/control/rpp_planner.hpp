@@ -46,6 +46,7 @@ class RppPlanner : public LocalPlanner {
   RppPlanner(LocalPlannerSettings settings, RppConfig config = {});
   std::string_view name() const override { return "rpp"; }
   LocalPlan Compute(const LocalPlanInput& input) override;
+  double clearance_reach_m() const override { return config_.proximity_distance_m; }
 
   /// The carrot on `path_m` (world frame) for a robot at `p_m` and lookahead `lookahead_m`:
   /// the first point where the polyline, walked from its start, leaves the circle; the last

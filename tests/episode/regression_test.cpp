@@ -54,15 +54,22 @@ std::uint64_t SeedsFromEnvironment(const char* name, std::uint64_t fallback) {
   return end != text && *end == '\0' && value > 0 ? value : fallback;
 }
 
-class EveryScenario : public testing::TestWithParam<std::string> {};
+/// A scenario file and the local planner that drives it.
+struct Case {
+  std::string file;
+  std::string local;
+};
+
+class EveryScenario : public testing::TestWithParam<Case> {};
 
 TEST_P(EveryScenario, ArrivesSafelyOnSeeds1To20) {
-  const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenarios + GetParam());
+  const scenario::LoadedScenario loaded = scenario::LoadScenario(
+      kScenarios + GetParam().file, {scenario::Override{"planner.local=" + GetParam().local}});
   const scenario::Scenario& s = loaded.scenario;
   const sim::RobotSpec robot = RobotSpecFor(s);
   const bool all_static = s.dynamic_obstacles.empty();
   for (const EpisodeResult& r : RunSeeds(loaded, 1, SeedsFromEnvironment("NAVBED_REGRESSION_SEEDS", 20))) {
-    SCOPED_TRACE(GetParam() + " seed " + std::to_string(r.seed));
+    SCOPED_TRACE(GetParam().file + " " + GetParam().local + " seed " + std::to_string(r.seed));
     EXPECT_EQ(r.outcome, "arrived");
     EXPECT_EQ(r.collisions, 0);
     EXPECT_GT(r.min_clearance_m, kClearanceMarginM);
@@ -89,9 +96,25 @@ std::vector<std::string> ScenarioFiles() {
   return files;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, testing::ValuesIn(ScenarioFiles()),
-                         [](const testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param.substr(0, param.param.size() - 5);
+/// Every scenario with the DWA; with Regulated Pure Pursuit every scenario but those where
+/// walkers cross the robot's path: a path tracker does not avoid moving bodies, it only stops
+/// for them (crossing_paths: 13 of 20 seeds collide, 1 of them at the robot's fault; in the
+/// others the walkers walk into it).
+std::vector<Case> Cases() {
+  const std::vector<std::string> rpp_not_expected{"dynamic/crossing_paths.yaml"};
+  std::vector<Case> cases;
+  for (const std::string& file : ScenarioFiles()) cases.push_back({file, "dwa"});
+  for (const std::string& file : ScenarioFiles()) {
+    if (std::find(rpp_not_expected.begin(), rpp_not_expected.end(), file) == rpp_not_expected.end()) {
+      cases.push_back({file, "rpp"});
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, testing::ValuesIn(Cases()),
+                         [](const testing::TestParamInfo<Case>& param) {
+                           std::string name = param.param.local + "_" + param.param.file.substr(0, param.param.file.size() - 5);
                            std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
                            return name;
                          });

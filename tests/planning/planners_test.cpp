@@ -84,9 +84,12 @@ void ExpectLegalPath(const OccupancyGrid& grid, const PlanResult& result, Cell s
   EXPECT_NEAR(result.length_cells, PathLengthCells(result.cells), 1e-12);
 }
 
+// Every planner of GlobalPlannerTable() (one line in planning/planners.cpp adds one here too),
+// held to the capabilities its entry claims.
 class PlannerConformance : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<GlobalPlanner> planner_ = MakeGridPlanner(GetParam());
+  const PlannerCapabilities capabilities_ = FindGlobalPlanner(GetParam())->capabilities;
 };
 
 // On random grids: a path exactly when the brute force finds one, legal, never shorter than
@@ -119,6 +122,10 @@ TEST_P(PlannerConformance, RandomGridsGiveLegalPathsNeverBelowOptimum) {
     }
     ASSERT_EQ(result.status, PlanStatus::kSuccess) << trial;
     ExpectLegalPath(grid, result, start, goal);
+    EXPECT_EQ(result.any_angle, capabilities_.any_angle);
+    if (capabilities_.optimal) {
+      EXPECT_NEAR(result.length_cells, optimum, 1e-9) << trial;
+    }
     if (result.any_angle) {
       // Any-angle: never longer than the 8-connected optimum, never shorter than the straight
       // line (the tighter lower bound is checked in AnyAngleBounds below).
@@ -174,8 +181,26 @@ TEST_P(PlannerConformance, TimeBudgetStopsTheSearch) {
   EXPECT_LE(r.expanded, 2 * 1024 + 1);  // improved A* may run two passes
 }
 
+// A planner claiming the 4-neighbourhood plans there with orthogonal moves only, at the
+// 4-connected optimum (Manhattan length in an open room) when it claims optimality; one that
+// does not claim it is not made for it.
+TEST_P(PlannerConformance, FourConnectedExactlyWhenClaimed) {
+  const auto four = MakeGridPlanner(GetParam(), Connectivity::kFour);
+  ASSERT_EQ(four != nullptr, capabilities_.four_connected);
+  if (!four) return;
+  const OccupancyGrid grid(9, 7, 1.0);
+  const PlanResult r = four->Plan(grid, PlanRequest{Cell{1, 1}, Cell{7, 5}, {}});
+  ASSERT_EQ(r.status, PlanStatus::kSuccess);
+  for (std::size_t k = 1; k < r.cells.size(); ++k) {
+    EXPECT_EQ(std::abs(r.cells[k].i - r.cells[k - 1].i) + std::abs(r.cells[k].j - r.cells[k - 1].j), 1);
+  }
+  if (capabilities_.optimal) {
+    EXPECT_NEAR(r.length_cells, 6.0 + 4.0, 1e-12);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllGridPlanners, PlannerConformance,
-                         ::testing::ValuesIn(GridPlannerNames()));
+                         ::testing::ValuesIn(GlobalPlannerNames()));
 
 const std::string kMovingAi = std::string(NAVBED_SOURCE_DIR) + "/assets/maps/movingai/";
 
