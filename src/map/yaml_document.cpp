@@ -9,8 +9,17 @@
 namespace navbed::map {
 namespace {
 
-void FindDuplicatesIn(const std::string& path, const YAML::Node& node, const std::string& prefix,
-                      ProblemList& problems) {
+/// Walks `node` for duplicate keys, counting the nodes visited in `*visited` (an alias is
+/// walked each time it is used, so this is the document as a reader would see it): false once
+/// more than kMaxYamlNodes were visited, with the problem added.
+bool FindDuplicatesIn(const std::string& path, const YAML::Node& node, const std::string& prefix,
+                      ProblemList& problems, std::size_t* visited) {
+  if (++*visited > kMaxYamlNodes) {
+    problems.Add(Locate(path, node), prefix, "",
+                 "the document expands to more than " + std::to_string(kMaxYamlNodes) +
+                     " nodes (through aliases): at most that many");
+    return false;
+  }
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& entry : node) {
@@ -19,13 +28,14 @@ void FindDuplicatesIn(const std::string& path, const YAML::Node& node, const std
       if (!seen.insert(key).second) {
         problems.Add(Locate(path, entry.first), field, "", "duplicate key");
       }
-      FindDuplicatesIn(path, entry.second, field, problems);
+      if (!FindDuplicatesIn(path, entry.second, field, problems, visited)) return false;
     }
   } else if (node.IsSequence()) {
     for (std::size_t k = 0; k < node.size(); ++k) {
-      FindDuplicatesIn(path, node[k], prefix + "[" + std::to_string(k) + "]", problems);
+      if (!FindDuplicatesIn(path, node[k], prefix + "[" + std::to_string(k) + "]", problems, visited)) return false;
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -89,7 +99,8 @@ std::optional<double> ParseYamlNumber(const std::string& text) {
 }
 
 void FindDuplicateKeys(const YamlDocument& document, ProblemList& problems) {
-  FindDuplicatesIn(document.path, document.root, "", problems);
+  std::size_t visited = 0;
+  FindDuplicatesIn(document.path, document.root, "", problems, &visited);
 }
 
 }  // namespace navbed::map

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 /// A parsed YAML file that remembers where it came from, for readers that report problems
 /// as "file:line:col: field = value: rule". Shared by the ROS map reader and the scenario
 /// reader. yaml-cpp keeps duplicate mapping keys (and answers lookups with the first), so
@@ -36,7 +37,13 @@ std::string DescribeValue(const YAML::Node& node);
 /// (which callers then reject as non-finite with a precise message), or nullopt.
 std::optional<double> ParseYamlNumber(const std::string& text);
 
-/// Adds a problem for every key that appears twice in one mapping, at any depth.
+/// The most nodes a YAML document may expand to, aliases walked each time they are used: a
+/// 900-byte file of nested aliases (the "billion laughs" shape) would otherwise expand to
+/// 10^8 and keep every reader busy for minutes. Real scenarios and ROS maps have hundreds.
+inline constexpr std::size_t kMaxYamlNodes = 1000000;
+
+/// Adds a problem for every key that appears twice in one mapping, at any depth; a document
+/// expanding to more than kMaxYamlNodes nodes gets that one problem and is walked no further.
 void FindDuplicateKeys(const YamlDocument& document, ProblemList& problems);
 
 }  // namespace navbed::map

@@ -392,7 +392,22 @@ map::OccupancyGrid LoadKnownMap(LoadedScenario& loaded, const ReadContext& conte
   map::MapLoadOptions options;
   options.resolution_m = spec.resolution_m;
   options.ros.unknown_is_blocked = spec.unknown_is_blocked;
-  return map::LoadMap(loaded.map_path, options);
+  try {
+    return map::LoadMap(loaded.map_path, options);
+  } catch (const InputError& error) {
+    // A problem of the map file as a whole (it cannot be opened, it is empty) is the
+    // scenario's map.file problem, located where the scenario names it; problems inside the
+    // map file keep their own line.
+    std::vector<Problem> problems = error.problems();
+    for (Problem& p : problems) {
+      if (p.where.line != 0 || !p.field.empty()) continue;
+      p.rule = p.where.file + ": " + p.rule;
+      p.where = context.WhereField("map.file");
+      p.field = "map.file";
+      p.value = QuoteForMessage(spec.file);
+    }
+    throw InputError(problems);
+  }
 }
 
 void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& problems) {

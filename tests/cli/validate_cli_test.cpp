@@ -52,6 +52,18 @@ struct BadFile {
   const char* named = nullptr;  // the file the message must name, when not this one
 };
 
+/// The "billion laughs" shape: ten aliases of ten aliases, `depth` deep (10^depth nodes from
+/// under a kilobyte), then a sound scenario.
+std::string NestedAliases(int depth) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= depth; ++k) {
+    text += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [";
+    for (int n = 0; n < 10; ++n) text += (n ? ", *a" : "*a") + std::to_string(k - 1);
+    text += "]\n";
+  }
+  return text + "map: {rows: '...'}\nstart: {x_m: 0.5, y_m: 0.5}\ngoal: {x_m: 2.5, y_m: 0.5}\n";
+}
+
 std::string Garbage(std::size_t n) {
   std::mt19937 engine(1);
   std::string bytes(n, '\0');
@@ -91,6 +103,9 @@ TEST_F(ValidateCli, RejectsEachBadFileWithOneClearLine) {
        "resolution = -0.05: must be > 0"},
       {"bad_version.scen", "version 9\n", "must start with 'version 1'"},
       {"unknown.txt", "hello\n", "unknown file kind"},
+      {"laughs.yaml", NestedAliases(8), "expands to more than 1000000 nodes"},
+      {"no_map_file.yaml", "map: {file: no_such_map.map}\n" + scenario_tail,
+       "map.file = no_such_map.map: "},
   };
   for (const BadFile& file : files) {
     const std::string path = Write(file.name, file.contents);
