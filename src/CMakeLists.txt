@@ -23,7 +23,7 @@ navbed_module(control
   DEPS navbed_planning)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp
-          sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
+          sim/sensor.cpp sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
   DEPS navbed_map PkgConfig::BULLET)
 
 # The only module that includes GL: OSMesa alone (never -lGL beside it), libpng, and the
@@ -33,7 +33,8 @@ navbed_module(render
   DEPS navbed_map PkgConfig::OSMESA PNG::PNG)
 
 navbed_module(episode
-  SOURCES episode/batch.cpp episode/episode_io.cpp episode/episode_runner.cpp episode/report.cpp
+  SOURCES episode/batch.cpp episode/components.cpp episode/episode_io.cpp episode/episode_runner.cpp
+          episode/metrics.cpp episode/report.cpp
           episode/statistics.cpp episode/world_builder.cpp
   DEPS navbed_scenario navbed_sim navbed_control navbed_render nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/check.hpp"
 #include "core/error.hpp"
 #include "episode/episode_io.hpp"
 #include "episode/episode_runner.hpp"
@@ -204,6 +205,7 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   std::vector<std::size_t> failures;  // indices into todo
   std::atomic<std::size_t> next{0};
   std::string error;
+  bool internal_error = false;  // a failed NAVBED_CHECK or another bug, not bad input
   const auto work = [&] {
     for (std::size_t k; !stop_requested() && (k = next++) < todo.size();) {
       const BatchJob& job = todo[k];
@@ -213,7 +215,10 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
         r = RunEpisode(scenario_file, job.seed);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> guard(lock);
-        if (error.empty()) error = job.key + ": " + e.what();
+        if (error.empty()) {
+          error = job.key + ": " + e.what();
+          internal_error = dynamic_cast<const InputError*>(&e) == nullptr;
+        }
         next = todo.size();
         return;
       }
@@ -259,6 +264,7 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   work();
   for (std::thread& t : pool) t.join();
   ::close(fd);
+  if (!error.empty() && internal_error) throw CheckError(error);  // exit 3: a bug, not the input
   if (!error.empty()) throw InputError(Problem{SourceLocation{"batch", 0, 0}, "", "", error});
   counts.interrupted = stop_requested() && counts.done < counts.total;
   // Failure videos, one after another (one GL context) and in job order.

@@ -24,7 +24,7 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
   const nlohmann::json json = {
       {"scenario", r.scenario},
       {"seed", r.seed},
-      {"outcome", r.outcome},
+      {"outcome", ToString(r.outcome)},
       {"outcome_detail", r.outcome_detail},
       {"collisions", r.collisions},
       {"time_s", r.time_s},

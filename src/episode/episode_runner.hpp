@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "control/fusion_planner.hpp"
+#include "episode/components.hpp"
+#include "episode/outcome.hpp"
 #include "render/scene.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/world.hpp"
@@ -29,12 +31,8 @@ struct TraceRow {
 };
 
 /// One logged event: the fusion planner's decisions ("plan", "replan", "key_point",
-/// "recovery", "stuck", "no_path") and the episode's own ("collision", "arrived", ...).
-struct EpisodeEvent {
-  double t_s = 0.0;
-  std::string kind;
-  std::string detail;
-};
+/// "recovery", "stuck", "no_path") and the episode's own outcome ("collision", "arrived", ...).
+using EpisodeEvent = control::Event;
 
 /// Surface clearance below which the robot counts as "in danger" (time_in_danger_s), m.
 inline constexpr double kDangerDistanceM = 0.1;
@@ -44,8 +42,8 @@ struct EpisodeResult {
   std::uint64_t seed = 0;
   /// arrived | collision | timeout | stuck | no_path | sim_invalid (a NaN or inf in a scan,
   /// a command or the robot's state: the run is void, whatever it would have become), or
-  /// interrupted (RunEpisode's `stop` said so)
-  std::string outcome;
+  /// interrupted (RunEpisode's `stop` said so); see outcome.hpp.
+  Outcome outcome = Outcome::kTimeout;
   std::string outcome_detail;   ///< sim_invalid: what was not finite, where and when
   int collisions = 0;
   std::vector<sim::CollisionEvent> collision_events;
@@ -83,14 +81,6 @@ struct EpisodeResult {
   std::uint64_t run_hash = 0;       ///< FNV-1a over the trajectory's bits
   std::vector<TraceRow> trace;
 };
-
-/// The DWA's critics for a scenario: `planner.critics` when given, else the paper's four at
-/// `planner.dwa`'s weights, each with the registry's normalisation span.
-std::vector<control::CriticEntry> CriticsFor(const scenario::PlannerConfig& planner);
-
-/// The fusion planner's settings for a scenario: its robot, DWA weights (`local:
-/// dwa_traditional` drops the path term and rescales the rest), wheels and rolling window.
-control::FusionConfig FusionConfigFor(const scenario::Scenario& scenario);
 
 /// Frames of an episode for the renderer, on the sim clock (so a video is the same whatever
 /// the machine's speed): on_frame at t = 0, period, 2 period, ... (when period > 0) and at

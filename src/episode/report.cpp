@@ -144,7 +144,7 @@ std::string TimeChart(const std::vector<Row>& rows) {
     svg << "<text x='" << left - 8 << "' y='" << y + 15 << "' text-anchor='end'>" << Escape(label) << "</text>\n";
     if (t.empty()) continue;
     std::sort(t.begin(), t.end());
-    const auto q = [&](double p) { return t[static_cast<std::size_t>(p * static_cast<double>(t.size() - 1))]; };
+    const auto q = [&](double p) { return Percentile(t, p); };
     const auto x = [&](double v) { return left + v * scale; };
     svg << "<line x1='" << x(t.front()) << "' y1='" << y + 12 << "' x2='" << x(t.back()) << "' y2='" << y + 12 << "' stroke='black'/>"
         << "<rect x='" << x(q(0.25)) << "' y='" << y + 4 << "' width='" << x(q(0.75)) - x(q(0.25)) << "' height='" << bar - 10
@@ -264,7 +264,7 @@ std::string Report(const ReportOptions& options) {
     row.values["sct"] = mean(sct);
     row.values["path_length_m"] = mean(lengths);
     row.values["path_efficiency"] = mean(efficiencies);
-    row.values["min_clearance_p5_m"] = clearances.empty() ? std::nan("") : clearances[static_cast<std::size_t>(0.05 * (clearances.size() - 1))];
+    row.values["min_clearance_p5_m"] = clearances.empty() ? std::nan("") : Percentile(clearances, 0.05);
     row.values["linear_jerk_sq_integral"] = mean(jerk);
     row.values["control_ms_p99_worst"] = worst_p99;
     row.values["replans_mean"] = n ? replans / n : 0.0;

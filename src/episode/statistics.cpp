@@ -8,6 +8,13 @@
 
 namespace navbed::episode {
 
+double Percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
+  return values[static_cast<std::size_t>(rank)];
+}
+
 Interval Wilson(int k, int n, double z) {
   if (n <= 0) return Interval{std::numeric_limits<double>::quiet_NaN(), 0.0, 1.0};
   const double p = static_cast<double>(k) / n, z2 = z * z;

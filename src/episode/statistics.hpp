@@ -10,6 +10,12 @@ struct Interval {
   double estimate = 0.0, lo = 0.0, hi = 0.0;
 };
 
+/// The q-quantile of `values` (q in [0, 1]), navbed's one definition: the sorted values' entry
+/// at floor(q (n - 1)), so q = 0 is the minimum, q = 1 the maximum, and the value is always one
+/// of the samples. Empty input: 0. Used for p5_clearance_m, control_ms_p99, the report's p5
+/// and the benchmarks alike.
+double Percentile(std::vector<double> values, double q);
+
 /// The Wilson score interval for k successes in n trials at z = 1.96 (95 %); n = 0 gives
 /// [0, 1]. Unlike the normal approximation it stays inside [0, 1] and is not degenerate at
 /// 0/n or n/n.

@@ -92,6 +92,7 @@ struct World::Impl {
 
   double left_angle_rad = 0.0, right_angle_rad = 0.0;  // encoders
   std::optional<LidarScan> last_scan;
+  std::vector<SensorReading> readings;  ///< the last of each sensor
   Pose2 odometry;
 
   std::vector<CollisionEvent> collisions;
@@ -395,7 +396,17 @@ std::size_t World::static_rectangles() const { return impl_->rectangles.size(); 
 WorldSnapshot World::Snapshot() const {
   return WorldSnapshot{time_s(), robot_pose(), robot_twist(), impl_->robot_spec.radius_m,
                        moving_bodies(), &impl_->rectangles, impl_->grid.resolution_m(),
-                       impl_->grid.origin_m(), impl_->last_scan};
+                       impl_->grid.origin_m(), impl_->last_scan, impl_->readings};
+}
+
+void World::RecordReading(const SensorReading& reading) {
+  for (SensorReading& last : impl_->readings) {
+    if (last.sensor == reading.sensor) {
+      last = reading;
+      return;
+    }
+  }
+  impl_->readings.push_back(reading);
 }
 
 LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {

@@ -21,6 +21,7 @@
 #include "map/occupancy_grid.hpp"
 #include "map/rectangles.hpp"
 #include "sim/lidar.hpp"
+#include "sim/sensor_reading.hpp"
 #include "sim/motion.hpp"
 #include "sim/wheel_motors.hpp"
 
@@ -89,6 +90,9 @@ struct WorldSnapshot {
   double resolution_m = 1.0;
   Vec2 origin_m = Vec2::Zero();
   std::optional<LidarScan> last_scan;  ///< the latest ScanGrid or ScanBullet, if any
+  /// The last reading of each sensor that recorded one (sim/sensor.hpp), in the order the
+  /// sensors first read.
+  std::vector<SensorReading> readings;
 };
 
 class World {
@@ -106,6 +110,8 @@ class World {
   /// moving body, never the robot. Noise and dropouts from `rng` (the lidar's own stream).
   /// The scan is also kept as the snapshot's last scan.
   LidarScan ScanGrid(const LidarConfig& config, Rng& rng);
+  /// Keeps `reading` as its sensor's last (replacing the one before).
+  void RecordReading(const SensorReading& reading);
   /// The same scan with the `bullet` backend: rays (at `lidar_height_m`) through the static
   /// mesh and the moving bodies' shapes with btCollisionWorld::rayTestSingle, which, unlike
   /// world->rayTest, is safe to call from several threads on different worlds.

@@ -171,12 +171,12 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        "t.yaml:10:18: lidar.backend = laser: must be one of: grid bullet"},
       {"map file missing", "map: {file: nowhere.map}\nstart: {x_m: 0.5, y_m: 0.5}\n"
                            "goal: {x_m: 1.5, y_m: 0.5}\n", {},
-       "nowhere.map: cannot open: no such file"},
+       "t.yaml:1:13: map.file = nowhere.map: nowhere.map: cannot open: no such file"},
       {"resolution with ROS map",
        "map: {file: m.yaml, resolution_m: 0.1}\nstart: {x_m: 0.5, y_m: 0.5}\n"
        "goal: {x_m: 1.5, y_m: 0.5}\n", {},
        "t.yaml:1:35: map.resolution_m = 0.1: must not be set for a ROS map, whose .yaml gives its "
-       "resolution\nm.yaml: cannot open: no such file"},
+       "resolution\nt.yaml:1:13: map.file = m.yaml: m.yaml: cannot open: no such file"},
       {"override out of range", kBase, {{"robot.radius_m=-1"}},
        "--set robot.radius_m=-1: robot.radius_m = -1: must be in (0, 10]"},
       {"override unknown key", kBase, {{"robot.colour=red"}},

@@ -15,6 +15,7 @@
 
 #include "core/rng.hpp"
 #include "episode/episode_runner.hpp"
+#include "episode/statistics.hpp"
 #include "episode/world_builder.hpp"
 #include "scenario/scenario_io.hpp"
 #include "sim/lidar.hpp"
@@ -26,11 +27,7 @@ namespace {
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
+using episode::Percentile;
 
 // The world alone for `sim_s` seconds: physics every step, a grid scan at the lidar rate.
 double WorldOnlySeconds(const scenario::LoadedScenario& loaded, std::uint64_t seed, double sim_s) {
@@ -82,8 +79,8 @@ int main(int argc, char** argv) {
     double mean_cycle = 0.0;
     for (double m : cycle_mean) mean_cycle += m / static_cast<double>(cycle_mean.size());
     std::printf("| %s | %d | %d | %.1f | %.0f | %.0f | %.3f | %.3f / %.3f | %.0f | %.0f %% |\n", name.c_str(),
-                seeds, arrived, sim_total / seeds, Quantile(rtf, 0.5), Quantile(rtf, 0.0), mean_cycle,
-                Quantile(cycle_p99, 0.5), *std::max_element(cycle_p99.begin(), cycle_p99.end()),
+                seeds, arrived, sim_total / seeds, Percentile(rtf, 0.5), Percentile(rtf, 0.0), mean_cycle,
+                Percentile(cycle_p99, 0.5), *std::max_element(cycle_p99.begin(), cycle_p99.end()),
                 sim_total / world_total, 100.0 * (wall_total - world_total) / wall_total);
     std::fflush(stdout);
   }
