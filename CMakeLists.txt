@@ -53,13 +53,16 @@ if(NAVBED_FUZZ)
   target_link_options(navbed_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# navbed_module(NAME SOURCES... DEPS targets...): one library per module of DESIGN.md. The
-# link graph is the layer graph: a module can only include what it links.
+# navbed_module(NAME SOURCES... DEPS targets... [PRIVATE_DEPS targets...]): one library per
+# module of docs/design.md. The link graph is the layer graph: a module can only include what
+# it links. DEPS are the navbed modules (and libraries) its headers expose; PRIVATE_DEPS the
+# third-party libraries only its sources use (Bullet in sim, OSMesa and libpng in render,
+# yaml-cpp in map and scenario), so that no other module can include them by accident.
 function(navbed_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(navbed_${name} STATIC ${ARG_SOURCES})
   target_include_directories(navbed_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(navbed_${name} PUBLIC ${ARG_DEPS} PRIVATE navbed_options)
+  target_link_libraries(navbed_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} navbed_options)
   target_compile_definitions(navbed_${name} PRIVATE
                              NAVBED_VERSION="${PROJECT_VERSION}")
 endfunction()
@@ -74,6 +77,5 @@ if(NAVBED_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 if(NAVBED_BUILD_BENCH)
-  find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(tools/bench)
 endif()

@@ -4,10 +4,12 @@ navbed_module(core
 navbed_module(map
   SOURCES map/connectivity.cpp map/distance_field.cpp map/map_io.cpp map/moving_ai_scen.cpp
           map/occupancy_grid.cpp map/rectangles.cpp map/yaml_document.cpp
-  DEPS navbed_core yaml-cpp)
+  DEPS navbed_core
+  PRIVATE_DEPS yaml-cpp)
 navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
-  DEPS navbed_map navbed_control)
+  DEPS navbed_map navbed_control
+  PRIVATE_DEPS yaml-cpp)
 navbed_module(planning
   SOURCES planning/grid_search.cpp planning/jump_point.cpp planning/line_of_sight.cpp
           planning/path_metrics.cpp planning/planners.cpp planning/smoothing.cpp
@@ -24,13 +26,15 @@ navbed_module(control
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp
           sim/sensor.cpp sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
-  DEPS navbed_map PkgConfig::BULLET)
+  DEPS navbed_map
+  PRIVATE_DEPS PkgConfig::BULLET)
 
 # The only module that includes GL: OSMesa alone (never -lGL beside it), libpng, and the
 # ffmpeg program at run time.
 navbed_module(render
   SOURCES render/font.cpp render/image_io.cpp render/renderer.cpp render/scene.cpp
-  DEPS navbed_map PkgConfig::OSMESA PNG::PNG)
+  DEPS navbed_map
+  PRIVATE_DEPS PkgConfig::OSMESA PNG::PNG)
 
 navbed_module(episode
   SOURCES episode/batch.cpp episode/components.cpp episode/episode_io.cpp episode/episode_runner.cpp

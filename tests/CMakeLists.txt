@@ -73,3 +73,12 @@ navbed_test(fuzz_corpus_test
   SOURCES fuzz/corpus_replay_test.cpp fuzz/fuzz_targets.cpp
   DEPS navbed_map navbed_scenario
   LABELS fuzz)
+
+# Lint: the layers of docs/design.md (tools/check_layers), and the checker rejecting a tree
+# that breaks them (tests/lint/bad_layers: an upward include and Bullet outside sim).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME lint.layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.layers_checker_rejects_violations
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers ${CMAKE_CURRENT_SOURCE_DIR}/lint/bad_layers)
+set_tests_properties(lint.layers_checker_rejects_violations PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(lint.layers lint.layers_checker_rejects_violations PROPERTIES LABELS "unit;lint")

@@ -4,17 +4,16 @@
 // input or usage, 3 an internal error (a bug: please report it with the command line).
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
-#include "cli/plan_command.hpp"
 #include "cli/batch_command.hpp"
+#include "cli/plan_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scen_command.hpp"
 #include "cli/validate_command.hpp"
 #include "core/check.hpp"
-#include "core/geometry.hpp"  // Eigen, for its version macros
 #include "core/error.hpp"
+#include "core/geometry.hpp"  // Eigen, for its version macros
 #include "planning/planners.hpp"
 #include "sim/bullet_info.hpp"
 

@@ -118,7 +118,9 @@ int RunRender(const RenderOptions& options) {
   };
   const episode::EpisodeResult r = episode::RunEpisode(loaded, seed, &observer);
   if (pixels.empty()) {  // no path: draw the map, the start and the goal
-    throw InputError(Problem{SourceLocation{options.scenario, 0, 0}, "", "", "no global path from the start to the goal (" + ToString(r.outcome) + ")"});
+    throw InputError(
+        Problem{SourceLocation{options.scenario, 0, 0}, "", "",
+                "no global path from the start to the goal (" + ToString(r.outcome) + ")"});
   }
   render::WritePng(options.png_file, pixels, size.width, size.height);
   return 0;
@@ -194,10 +196,12 @@ int RunRun(const RunOptions& options) {
                "%s seed %llu: %s after %.1f s, %.2f m travelled (shortest %.2f m), min clearance "
                "%.3f m, %d replans, %d recoveries, %d collisions, control p99 %.3f ms, %.0fx real "
                "time\n",
-               r.scenario.c_str(), static_cast<unsigned long long>(r.seed), ToString(r.outcome).c_str(),
-               r.time_s, r.path_length_m, r.shortest_path_m, r.min_clearance_m, r.replans,
-               r.recoveries, r.collisions, r.control_ms_p99, r.real_time_factor);
-  if (!r.outcome_detail.empty()) std::fprintf(stderr, "%s: %s\n", ToString(r.outcome).c_str(), r.outcome_detail.c_str());
+               r.scenario.c_str(), static_cast<unsigned long long>(r.seed),
+               ToString(r.outcome).c_str(), r.time_s, r.path_length_m, r.shortest_path_m,
+               r.min_clearance_m, r.replans, r.recoveries, r.collisions, r.control_ms_p99,
+               r.real_time_factor);
+  if (!r.outcome_detail.empty())
+    std::fprintf(stderr, "%s: %s\n", ToString(r.outcome).c_str(), r.outcome_detail.c_str());
   if (r.control_overruns > 0) {
     std::fprintf(stderr, "%d control cycles took longer than the control period\n", r.control_overruns);
   }

@@ -21,9 +21,9 @@ std::unique_ptr<Critic> Make() {
 const std::vector<CriticInfo>& CriticTable() {
   // name, paper weight (the paper's alpha, beta, sigma, delta), min span, veto rule, factory
   static const std::vector<CriticInfo> table{
-      {"heading", 0.3, 0.1, VetoRule::kNever, Make<HeadingCritic>},       // rad
-      {"velocity", 0.2, 0.1, VetoRule::kNever, Make<VelocityCritic>},     // m/s
-      {"path", 0.3, 0.1, VetoRule::kNever, Make<PathCritic>},             // m
+      {"heading", 0.3, 0.1, VetoRule::kNever, Make<HeadingCritic>},          // rad
+      {"velocity", 0.2, 0.1, VetoRule::kNever, Make<VelocityCritic>},        // m/s
+      {"path", 0.3, 0.1, VetoRule::kNever, Make<PathCritic>},                // m
       {"clearance", 0.2, 0.1, VetoRule::kOnContact, Make<ClearanceCritic>},  // m
   };
   return table;
@@ -45,7 +45,8 @@ std::vector<std::string> CriticNames() {
 std::vector<CriticEntry> PaperCritics() {
   std::vector<CriticEntry> entries;
   for (const CriticInfo& info : CriticTable()) {
-    if (info.paper_weight > 0.0) entries.push_back({std::string(info.name), info.paper_weight, info.min_span});
+    if (info.paper_weight > 0.0)
+      entries.push_back({std::string(info.name), info.paper_weight, info.min_span});
   }
   return entries;
 }

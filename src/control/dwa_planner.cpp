@@ -101,9 +101,11 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
   std::vector<double> column(samples.size());
   for (std::size_t c = 0; c < n_critics; ++c) {
     for (std::size_t k = 0; k < samples.size(); ++k) column[k] = result.costs[k * n_critics + c];
-    const std::vector<double> normalised = NormaliseCosts(column, alive, config_.critics[c].min_span);
+    const std::vector<double> normalised =
+        NormaliseCosts(column, alive, config_.critics[c].min_span);
     for (std::size_t k = 0; k < samples.size(); ++k) {
-      result.totals[k] = alive[k] ? result.totals[k] + config_.critics[c].weight * normalised[k] : kInf;
+      result.totals[k] =
+          alive[k] ? result.totals[k] + config_.critics[c].weight * normalised[k] : kInf;
     }
   }
   if (n_critics == 0) {
@@ -137,8 +139,9 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   context.max_speed_mps = config_.limits.max_speed_mps;
   context.clearance_horizon_m = config_.clearance_horizon_m;
   const RollingWindow& window = *input.window;
-  DwaResult r = Plan(input.pose, input.twist, context, [&window](const Vec2& p) { return window.Clearance(p); },
-                     input.footprint_radius_m);
+  DwaResult r = Plan(
+      input.pose, input.twist, context, [&window](const Vec2& p) { return window.Clearance(p); },
+      input.footprint_radius_m);
   LocalPlan plan;
   plan.command = r.command;
   plan.chosen = r.chosen;

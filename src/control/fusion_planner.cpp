@@ -16,7 +16,8 @@ namespace {
 constexpr double kEscapeSlackM = 0.005;
 
 /// The window's configuration with a reach that covers what `local` reads.
-RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* local, double footprint_m) {
+RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* local,
+                              double footprint_m) {
   NAVBED_CHECK(local != nullptr);
   window.reach_m = std::max(window.reach_m, local->clearance_reach_m() + footprint_m + 0.05);
   return window;
@@ -54,11 +55,12 @@ void TraverseSegment(const map::OccupancyGrid& grid, const Vec2& a, const Vec2& 
 
 }  // namespace
 
-FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m, FusionConfig config)
+FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m,
+                             FusionConfig config)
     : FusionPlanner(known, goal_m, config, MakeLocalPlanner(config.local_planner, config.local)) {}
 
-FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m, FusionConfig config,
-                             std::unique_ptr<LocalPlanner> local)
+FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m,
+                             FusionConfig config, std::unique_ptr<LocalPlanner> local)
     : known_(known),
       goal_m_(goal_m),
       config_(std::move(config)),
@@ -67,10 +69,13 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
       planning_map_(known),
       tracker_(config_.tracking),
       progress_(config_.progress_step_m, config_.progress_timeout_s),
-      oscillation_(config_.oscillation_window_s, config_.oscillation_flips, config_.oscillation_radius_m),
+      oscillation_(config_.oscillation_window_s, config_.oscillation_flips,
+                   config_.oscillation_radius_m),
       recovery_(RecoveryConfig{config_.rotate_max_s, config_.back_off_m, config_.back_off_speed_mps,
-                               0.5 * config_.local.limits.max_yaw_rate_radps, config_.local.robot_radius_m}) {
-  NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 && config_.max_recoveries >= 0);
+                               0.5 * config_.local.limits.max_yaw_rate_radps,
+                               config_.local.robot_radius_m}) {
+  NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 &&
+               config_.max_recoveries >= 0);
 }
 
 void FusionPlanner::Log(double t_s, std::string kind, std::string detail) {
@@ -129,10 +134,9 @@ bool FusionPlanner::Plan(const Pose2& pose) {
     tracker_.SetPath({goal_m_}, {planning::KeyPoint{goal_m_, 0.0}});
     if (const auto cell = known_.CellContaining(goal_m_)) first_path_cells_ = {*cell};
   } else {
-    std::optional<GlobalPath> path =
-        PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(),
-                       config_.smoothing, config_.tracking.spacing_m, config_.plan_budget,
-                       &last_plan_status_);
+    std::optional<GlobalPath> path = PlanGlobalPath(
+        planning_map_, pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(),
+        config_.smoothing, config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
     if (!path) return false;
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);
@@ -150,8 +154,9 @@ bool FusionPlanner::Start(const Pose2& pose, double t_s) {
                             : "no path from the start to the goal on the known map");
     return false;
   }
-  Log(t_s, "plan", config_.global_planner + ": " + std::to_string(path_m().size()) + " points, " +
-                       std::to_string(key_points().size()) + " key points");
+  Log(t_s, "plan",
+      config_.global_planner + ": " + std::to_string(path_m().size()) + " points, " +
+          std::to_string(key_points().size()) + " key points");
   return true;
 }
 
@@ -222,8 +227,8 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
     if (planned) ++replans_;
     Log(t_s, "recovery", reason + ": cleared the sensed cells and " + (planned ? "replanned" : "kept the path"));
   } else {
-    recovery_.Begin(behaviour == 1 ? RecoveryMotion::Kind::kRotate : RecoveryMotion::Kind::kBackOff, pose, t_s,
-                    window_);
+    recovery_.Begin(behaviour == 1 ? RecoveryMotion::Kind::kRotate : RecoveryMotion::Kind::kBackOff,
+                    pose, t_s, window_);
     Log(t_s, "recovery", reason + (behaviour == 1 ? ": rotating towards the guide" : ": moving away from the nearest obstacle"));
   }
 }
@@ -232,11 +237,16 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
                               const std::vector<TrackedObstacle>& obstacles) {
   last_local_ = LocalPlan{};
   if (stuck_ || path_m().empty()) return Twist2{0.0, 0.0};
-  tracker_.Update(pose, [&](std::size_t key) { Log(t_s, "key_point", "reached key point " + std::to_string(key)); });
+  tracker_.Update(pose, [&](std::size_t key) {
+    Log(t_s, "key_point", "reached key point " + std::to_string(key));
+  });
   if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) recoveries_in_a_row_ = 0;
-  if (const std::optional<Twist2> command = recovery_.Drive(pose, t_s, guide_point_m(), window_)) return *command;
+  if (const std::optional<Twist2> command = recovery_.Drive(pose, t_s, guide_point_m(), window_))
+    return *command;
   if (progress_.Stalled(t_s)) {
-    StartRecovery(pose, t_s, "no progress for " + std::to_string(static_cast<int>(progress_.timeout_s())) + " s");
+    StartRecovery(
+        pose, t_s,
+        "no progress for " + std::to_string(static_cast<int>(progress_.timeout_s())) + " s");
     if (stuck_ || recovery_.active()) return Twist2{0.0, 0.0};
   } else if (oscillation_.Oscillating(t_s, pose.p_m)) {
     StartRecovery(pose, t_s, "oscillation");

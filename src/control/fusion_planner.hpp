@@ -14,15 +14,15 @@
 ///              current pose.
 ///   Control(): track the next key point (advance when within key_point_radius_m of it or
 ///              past it along the path), the guide no farther than lookahead_m along the path;
-///              the local planner picks (v, w). A progress checker (no progress over progress_timeout_s) and
-///              an oscillation detector (the turn direction flips often while the robot stays
-///              put) start a recovery. A robot at rest that the local planner would leave frozen inside
-///              its footprint margin may move with a footprint shrunk to what it has (an
-///              "escape", counted): clear the sensed cells and replan, rotate towards the
-///              guide, back off. After max_recoveries in a row without progress it gives up
-///              (stuck()).
-/// Every decision is logged as an event. `global_planner = "none"` is the pure local baseline (pure DWA with `dwa`):
-/// the guide is the goal, there is no path term and no replanning.
+///              the local planner picks (v, w). A progress checker (no progress over
+///              progress_timeout_s) and an oscillation detector (the turn direction flips often
+///              while the robot stays put) start a recovery. A robot at rest that the local planner
+///              would leave frozen inside its footprint margin may move with a footprint shrunk to
+///              what it has (an "escape", counted): clear the sensed cells and replan, rotate
+///              towards the guide, back off. After max_recoveries in a row without progress it
+///              gives up (stuck()).
+/// Every decision is logged as an event. `global_planner = "none"` is the pure local baseline (pure
+/// DWA with `dwa`): the guide is the goal, there is no path term and no replanning.
 ///
 /// No Bullet and no clock: it takes poses, twists, scans and times, so it can drive a real
 /// robot. Deterministic.

@@ -47,7 +47,7 @@ struct LocalPlanInput {
   /// The global path ahead of the robot, world frame, from its closest point (may be empty:
   /// no global planner).
   std::vector<Vec2> path_m;
-  double path_spacing_m = 0.0;        ///< spacing of path_m's points, m (0: unknown)
+  double path_spacing_m = 0.0;  ///< spacing of path_m's points, m (0: unknown)
   Vec2 goal_m = Vec2::Zero();
   std::vector<TrackedObstacle> obstacles;  ///< empty until a tracker fills it
   /// > 0: this cycle's footprint radius instead of the planner's own (the fusion planner's
@@ -90,11 +90,11 @@ class LocalPlanner {
 /// own parameters are defaults in its own header.
 struct LocalPlannerSettings {
   RobotLimits limits;
-  double period_s = 0.1;          ///< control period, > 0
+  double period_s = 0.1;  ///< control period, > 0
   /// The footprint checked along arcs: radius_m (the robot plus a margin), horizon, step, and
   /// the clearance beyond which all arcs are alike (saturation_m).
   RolloutConfig rollout;
-  double robot_radius_m = 0.2;    ///< the robot itself, <= rollout.radius_m
+  double robot_radius_m = 0.2;  ///< the robot itself, <= rollout.radius_m
   /// Footprint clearances of at least this are all alike, m: the DWA's clearance critic
   /// saturates here (and its rollouts query no closer than they need, rollout.saturation_m).
   double clearance_horizon_m = 0.05;
@@ -114,7 +114,8 @@ const std::vector<LocalPlannerInfo>& LocalPlannerTable();
 /// The registered names, in table order.
 std::vector<std::string> LocalPlannerNames();
 /// A new planner by name, or nullptr for an unknown name.
-std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name, const LocalPlannerSettings& settings);
+std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name,
+                                               const LocalPlannerSettings& settings);
 
 /// The braking command: along the current arc (same curvature), v falling by max_brake_mps2
 /// a period, never speeding up; turning on the spot slows by max_yaw_accel_radps2.

@@ -23,17 +23,24 @@ std::unique_ptr<LocalPlanner> MakeDwa(const LocalPlannerSettings& s) {
   return std::make_unique<DwaPlanner>(DwaConfigFrom(s, s.critics), "dwa");
 }
 std::unique_ptr<LocalPlanner> MakeDwaTraditional(const LocalPlannerSettings& s) {
-  return std::make_unique<DwaPlanner>(DwaConfigFrom(s, TraditionalCritics(s.critics)), "dwa_traditional");
+  return std::make_unique<DwaPlanner>(DwaConfigFrom(s, TraditionalCritics(s.critics)),
+                                      "dwa_traditional");
 }
-std::unique_ptr<LocalPlanner> MakeRpp(const LocalPlannerSettings& s) { return std::make_unique<RppPlanner>(s); }
+/// A planner whose constructor takes the settings alone.
+template <typename T>
+std::unique_ptr<LocalPlanner> Make(const LocalPlannerSettings& s) {
+  return std::make_unique<T>(s);
+}
 
 }  // namespace
 
 const std::vector<LocalPlannerInfo>& LocalPlannerTable() {
   static const std::vector<LocalPlannerInfo> table{
-      {"dwa", "the paper's Dynamic Window Approach: heading, velocity, path and clearance critics", MakeDwa},
-      {"dwa_traditional", "the DWA without the path term (the paper's baseline)", MakeDwaTraditional},
-      {"rpp", "Regulated Pure Pursuit (Macenski et al. 2023)", MakeRpp},
+      {"dwa", "the paper's Dynamic Window Approach: heading, velocity, path and clearance critics",
+       MakeDwa},
+      {"dwa_traditional", "the DWA without the path term (the paper's baseline)",
+       MakeDwaTraditional},
+      {"rpp", "Regulated Pure Pursuit (Macenski et al. 2023)", Make<RppPlanner>},
   };
   return table;
 }
@@ -44,7 +51,8 @@ std::vector<std::string> LocalPlannerNames() {
   return names;
 }
 
-std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name, const LocalPlannerSettings& settings) {
+std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name,
+                                               const LocalPlannerSettings& settings) {
   for (const LocalPlannerInfo& info : LocalPlannerTable()) {
     if (info.name == name) return info.make(settings);
   }

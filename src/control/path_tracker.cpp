@@ -14,7 +14,8 @@ void PathTracker::SetPath(std::vector<Vec2> points_m, std::vector<planning::KeyP
 
 double PathTracker::remaining_m() const {
   if (path_m_.empty()) return 0.0;
-  return config_.spacing_m * static_cast<double>(path_m_.size() - 1 - std::min(closest_, path_m_.size() - 1));
+  return config_.spacing_m *
+         static_cast<double>(path_m_.size() - 1 - std::min(closest_, path_m_.size() - 1));
 }
 
 double PathTracker::RemainingFrom(const Vec2& p_m) const {
@@ -37,7 +38,8 @@ void PathTracker::Update(const Pose2& pose, const std::function<void(std::size_t
   if (key.s_m <= s_here + config_.lookahead_m || path_m_.size() == 1) {
     guide_m_ = key.p_m;
   } else {
-    const auto ahead = static_cast<std::size_t>(std::lround((s_here + config_.lookahead_m) / config_.spacing_m));
+    const auto ahead =
+        static_cast<std::size_t>(std::lround((s_here + config_.lookahead_m) / config_.spacing_m));
     guide_m_ = path_m_[std::min(ahead, path_m_.size() - 1)];
   }
 }
@@ -45,7 +47,8 @@ void PathTracker::Update(const Pose2& pose, const std::function<void(std::size_t
 std::vector<Vec2> PathTracker::PathAhead() const {
   std::vector<Vec2> ahead;
   if (path_m_.size() <= 1) return ahead;
-  const std::size_t span = static_cast<std::size_t>(std::ceil(config_.lookahead_m / config_.spacing_m)) + 20;
+  const std::size_t span =
+      static_cast<std::size_t>(std::ceil(config_.lookahead_m / config_.spacing_m)) + 20;
   const std::size_t end = std::min(path_m_.size(), closest_ + span);
   for (std::size_t k = closest_; k < end; k += 2) ahead.push_back(path_m_[k]);
   if ((end - 1 - closest_) % 2 != 0) ahead.push_back(path_m_[end - 1]);

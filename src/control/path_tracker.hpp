@@ -15,9 +15,9 @@
 namespace navbed::control {
 
 struct PathTrackerConfig {
-  double spacing_m = 0.1;          ///< the path's sample spacing, > 0
-  double key_point_radius_m = 0.5; ///< a key point is reached this close, m
-  double lookahead_m = 1.5;        ///< the guide is at most this far along the path, m
+  double spacing_m = 0.1;           ///< the path's sample spacing, > 0
+  double key_point_radius_m = 0.5;  ///< a key point is reached this close, m
+  double lookahead_m = 1.5;         ///< the guide is at most this far along the path, m
 };
 
 class PathTracker {

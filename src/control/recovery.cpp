@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "control/rollout.hpp"
 #include "control/rolling_window.hpp"
+#include "control/rollout.hpp"
 #include "core/angles.hpp"
 
 namespace navbed::control {
@@ -15,8 +15,9 @@ void RecoveryMotion::Begin(Kind kind, const Pose2& pose, double t_s, const Rolli
   start_p_m_ = pose.p_m;
   // The way out: up the clearance (central differences over one window cell), else back.
   const double h = window.resolution_m();
-  const Vec2 slope(window.Clearance(pose.p_m + Vec2(h, 0)) - window.Clearance(pose.p_m - Vec2(h, 0)),
-                   window.Clearance(pose.p_m + Vec2(0, h)) - window.Clearance(pose.p_m - Vec2(0, h)));
+  const Vec2 slope(
+      window.Clearance(pose.p_m + Vec2(h, 0)) - window.Clearance(pose.p_m - Vec2(h, 0)),
+      window.Clearance(pose.p_m + Vec2(0, h)) - window.Clearance(pose.p_m - Vec2(0, h)));
   away_heading_rad_ = slope.norm() > 1e-9 ? std::atan2(slope.y(), slope.x()) : pose.yaw_rad + kPi;
   away_aligned_ = false;
 }
@@ -24,12 +25,14 @@ void RecoveryMotion::Begin(Kind kind, const Pose2& pose, double t_s, const Rolli
 std::optional<Twist2> RecoveryMotion::Drive(const Pose2& pose, double t_s, const Vec2& guide_m,
                                             const RollingWindow& window) {
   if (!active_) return std::nullopt;
-  const std::optional<Twist2> command = kind_ == Kind::kRotate ? Rotate(pose, t_s, guide_m) : BackOff(pose, t_s, window);
+  const std::optional<Twist2> command =
+      kind_ == Kind::kRotate ? Rotate(pose, t_s, guide_m) : BackOff(pose, t_s, window);
   active_ = command.has_value();
   return command;
 }
 
-std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s, const Vec2& guide_m) const {
+std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s,
+                                             const Vec2& guide_m) const {
   const Vec2 to_guide = guide_m - pose.p_m;
   const double error = AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
   if (std::abs(error) > 0.2 && t_s - started_s_ < config_.rotate_max_s) {
@@ -38,7 +41,8 @@ std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s, cons
   return std::nullopt;
 }
 
-std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s, const RollingWindow& window) {
+std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s,
+                                              const RollingWindow& window) {
   // Away from the nearest obstacle: turn until the heading or its reverse (whichever is
   // nearer) points down the clearance's slope, then drive that way. The footprint here is
   // the robot's own radius: a robot pinned inside the margin must still be able to leave.
@@ -56,8 +60,9 @@ std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s, con
   }
   const double moved = (pose.p_m - start_p_m_).norm();
   const Twist2 drive{away_sign_ * config_.back_off_speed_mps, 0.0};
-  const Rollout ahead = Simulate(pose, drive, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01},
-                                 [&window](const Vec2& p) { return window.Clearance(p); });
+  const Rollout ahead =
+      Simulate(pose, drive, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01},
+               [&window](const Vec2& p) { return window.Clearance(p); });
   const bool clear = std::isinf(ahead.distance_to_collision_m);
   const double max_s = config_.rotate_max_s + config_.back_off_m / config_.back_off_speed_mps + 1.0;
   if (moved < config_.back_off_m && clear && t_s - started_s_ < max_s) return drive;

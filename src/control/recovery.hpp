@@ -30,7 +30,8 @@ class RecoveryMotion {
   void Begin(Kind kind, const Pose2& pose, double t_s, const RollingWindow& window);
   bool active() const { return active_; }
   /// The command while the motion lasts; nullopt once it is over (then it is inactive).
-  std::optional<Twist2> Drive(const Pose2& pose, double t_s, const Vec2& guide_m, const RollingWindow& window);
+  std::optional<Twist2> Drive(const Pose2& pose, double t_s, const Vec2& guide_m,
+                              const RollingWindow& window);
 
  private:
   std::optional<Twist2> Rotate(const Pose2& pose, double t_s, const Vec2& guide_m) const;

@@ -22,7 +22,8 @@ Vec2 RppPlanner::Carrot(const std::vector<Vec2>& path_m, const Vec2& p_m, double
     if ((b - p_m).norm() < lookahead_m) continue;
     // |a + t (b - a) - p| = L, the root in [0, 1] (b is outside the circle).
     const Vec2 d = b - a, f = a - p_m;
-    const double qa = d.squaredNorm(), qb = 2.0 * f.dot(d), qc = f.squaredNorm() - lookahead_m * lookahead_m;
+    const double qa = d.squaredNorm(), qb = 2.0 * f.dot(d),
+                 qc = f.squaredNorm() - lookahead_m * lookahead_m;
     if (qa < 1e-18) return b;
     const double t = (-qb + std::sqrt(std::max(0.0, qb * qb - 4.0 * qa * qc))) / (2.0 * qa);
     return a + std::clamp(t, 0.0, 1.0) * d;
@@ -32,13 +33,16 @@ Vec2 RppPlanner::Carrot(const std::vector<Vec2>& path_m, const Vec2& p_m, double
 
 double RppPlanner::RegulatedSpeed(double k, double clearance_m, double to_goal_m) const {
   double v = settings_.limits.max_speed_mps;
-  const double radius = std::abs(k) > 1e-9 ? 1.0 / std::abs(k) : std::numeric_limits<double>::infinity();
+  const double radius =
+      std::abs(k) > 1e-9 ? 1.0 / std::abs(k) : std::numeric_limits<double>::infinity();
   if (radius < config_.regulated_min_radius_m) v *= radius / config_.regulated_min_radius_m;
-  if (clearance_m < config_.proximity_distance_m) v *= std::max(0.0, clearance_m) / config_.proximity_distance_m;
+  if (clearance_m < config_.proximity_distance_m)
+    v *= std::max(0.0, clearance_m) / config_.proximity_distance_m;
   v = std::max(v, std::min(config_.min_regulated_speed_mps, settings_.limits.max_speed_mps));
   if (to_goal_m < config_.approach_distance_m) {
-    v = std::min(v, std::max(config_.min_approach_speed_mps,
-                             settings_.limits.max_speed_mps * to_goal_m / config_.approach_distance_m));
+    v = std::min(
+        v, std::max(config_.min_approach_speed_mps,
+                    settings_.limits.max_speed_mps * to_goal_m / config_.approach_distance_m));
   }
   return v;
 }
@@ -53,10 +57,11 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
   if (input.footprint_radius_m > 0.0) footprint.radius_m = input.footprint_radius_m;
 
   // The carrot, in the robot frame.
-  const std::vector<Vec2> path = input.path_m.empty() ? std::vector<Vec2>{input.guide_point_m} : input.path_m;
+  const std::vector<Vec2> path =
+      input.path_m.empty() ? std::vector<Vec2>{input.guide_point_m} : input.path_m;
   const double v_now = input.twist.v_mps;
-  const double lookahead = std::clamp(std::abs(v_now) * config_.lookahead_time_s, config_.min_lookahead_m,
-                                      config_.max_lookahead_m);
+  const double lookahead = std::clamp(std::abs(v_now) * config_.lookahead_time_s,
+                                      config_.min_lookahead_m, config_.max_lookahead_m);
   const Vec2 carrot = Carrot(path, input.pose.p_m, lookahead);
   const double c = std::cos(input.pose.yaw_rad), s = std::sin(input.pose.yaw_rad);
   const Vec2 world = carrot - input.pose.p_m;
@@ -71,18 +76,21 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
   Twist2 command;
   const double bearing = std::atan2(y, x);
   if (d2 > 1e-12 && std::abs(bearing) > config_.rotate_min_angle_rad) {
-    const double w = std::copysign(std::min(config_.rotate_speed_radps, limits.max_yaw_rate_radps), bearing);
+    const double w =
+        std::copysign(std::min(config_.rotate_speed_radps, limits.max_yaw_rate_radps), bearing);
     command = Twist2{std::clamp(0.0, v_lo, v_hi),
                      std::clamp(w, input.twist.w_radps - w_step, input.twist.w_radps + w_step)};
   } else {
     const double surface = window.Clearance(input.pose.p_m) - footprint.radius_m;
-    double v = std::clamp(RegulatedSpeed(k, surface, (input.goal_m - input.pose.p_m).norm()), v_lo, v_hi);
+    double v =
+        std::clamp(RegulatedSpeed(k, surface, (input.goal_m - input.pose.p_m).norm()), v_lo, v_hi);
     if (std::abs(v * k) > limits.max_yaw_rate_radps) v = limits.max_yaw_rate_radps / std::abs(k);
     command = Twist2{v, v * k};
   }
   // The wheels: scale v and w together (same arc) until both rims are within their speed.
   if (limits.wheel_base_m > 0.0 && std::isfinite(limits.max_wheel_speed_mps)) {
-    const double rim = std::abs(command.v_mps) + std::abs(command.w_radps) * 0.5 * limits.wheel_base_m;
+    const double rim =
+        std::abs(command.v_mps) + std::abs(command.w_radps) * 0.5 * limits.wheel_base_m;
     if (rim > limits.max_wheel_speed_mps) {
       const double scale = limits.max_wheel_speed_mps / rim;
       command = Twist2{command.v_mps * scale, command.w_radps * scale};
@@ -101,8 +109,8 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
     plan.brake_reason = "the arc to the carrot touches an obstacle within " +
                         std::to_string(config_.collision_time_s).substr(0, 4) + " s";
     plan.command = BrakingCommand(input.twist, limits, dt);
-    plan.stoppable = CanStop(input.pose, input.twist, plan.command, footprint, settings_.robot_radius_m,
-                             limits, clearance);
+    plan.stoppable = CanStop(input.pose, input.twist, plan.command, footprint,
+                             settings_.robot_radius_m, limits, clearance);
     plan.arc_costs.push_back(std::numeric_limits<double>::infinity());
     plan.rejected = {{"collision", 1}};
     return plan;

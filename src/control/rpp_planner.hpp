@@ -32,7 +32,7 @@ struct RppConfig {
   double min_lookahead_m = 0.3;
   double max_lookahead_m = 0.9;
   double rotate_min_angle_rad = 0.785;
-  double rotate_speed_radps = 1.8;        ///< capped at the robot's yaw rate
+  double rotate_speed_radps = 1.8;  ///< capped at the robot's yaw rate
   double regulated_min_radius_m = 0.9;
   double proximity_distance_m = 0.6;
   double min_regulated_speed_mps = 0.25;

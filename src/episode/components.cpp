@@ -10,14 +10,16 @@ namespace navbed::episode {
 std::vector<control::CriticEntry> CriticsFor(const scenario::PlannerConfig& planner) {
   std::vector<control::CriticEntry> entries;
   for (const scenario::CriticSpec& c : planner.critics) {
-    entries.push_back({c.name, c.weight, c.min_span.value_or(control::FindCritic(c.name)->min_span)});
+    entries.push_back(
+        {c.name, c.weight, c.min_span.value_or(control::FindCritic(c.name)->min_span)});
   }
   if (!entries.empty()) return entries;
   const std::pair<const char*, double> weights[] = {{"heading", planner.dwa.heading},
                                                     {"velocity", planner.dwa.velocity},
                                                     {"path", planner.dwa.path},
                                                     {"clearance", planner.dwa.clearance}};
-  for (const auto& [name, weight] : weights) entries.push_back({name, weight, control::FindCritic(name)->min_span});
+  for (const auto& [name, weight] : weights)
+    entries.push_back({name, weight, control::FindCritic(name)->min_span});
   return entries;
 }
 
@@ -35,12 +37,15 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   local.limits.max_yaw_accel_radps2 = s.robot.max_yaw_accel_radps2;
   const sim::RobotSpec spec = RobotSpecFor(s);  // the wheels as the world builds them
   local.limits.wheel_base_m = spec.geometry.wheel_base_m;
-  local.limits.max_wheel_speed_mps = spec.motors.max_wheel_speed_radps * spec.geometry.wheel_radius_m;
-  local.limits.max_wheel_accel_mps2 = spec.motors.max_wheel_accel_radps2 * spec.geometry.wheel_radius_m;
+  local.limits.max_wheel_speed_mps =
+      spec.motors.max_wheel_speed_radps * spec.geometry.wheel_radius_m;
+  local.limits.max_wheel_accel_mps2 =
+      spec.motors.max_wheel_accel_radps2 * spec.geometry.wheel_radius_m;
   local.period_s = 1.0 / s.sim.control_hz;
   // The horizon covers at least the braking time at top speed.
-  local.rollout = control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
-                                         0.05, s.robot.radius_m + kFootprintMarginM};
+  local.rollout =
+      control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
+                             0.05, s.robot.radius_m + kFootprintMarginM};
   local.robot_radius_m = s.robot.radius_m;
   local.critics = CriticsFor(s.planner);
   // The clearance critic's horizon, m of footprint clearance: rollouts that stay farther than
@@ -48,14 +53,16 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   // distance less the footprint), so following the path costs nothing and only coming closer
   // does; a larger horizon makes the critic fight progress in every passage the path threads,
   // and a robot at rest there prefers to stay at rest.
-  local.clearance_horizon_m = std::max(0.0, config.smoothing.safety_distance_m - local.rollout.radius_m);
+  local.clearance_horizon_m =
+      std::max(0.0, config.smoothing.safety_distance_m - local.rollout.radius_m);
   // Nothing reads clearances beyond the critic's horizon from the footprint: the window's cap
   // (and so the size of the sensed cells' field) need not reach farther.
   config.window.reach_m = local.clearance_horizon_m + local.rollout.radius_m + 0.05;
   config.plan_budget = planning::PlanBudget{s.planner.max_expansions, s.planner.max_plan_time_s};
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
-  config.window.known_tolerance_m = std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
+  config.window.known_tolerance_m =
+      std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
   config.window.behind_return_m = 3.0 * s.lidar.noise_std_m;
   return config;
 }
@@ -74,11 +81,14 @@ sim::LidarConfig LidarConfigFor(const scenario::Scenario& s) {
   return lidar;
 }
 
-std::vector<std::unique_ptr<sim::Sensor>> SensorsFor(const scenario::Scenario& s, std::uint64_t seed) {
+std::vector<std::unique_ptr<sim::Sensor>> SensorsFor(const scenario::Scenario& s,
+                                                     std::uint64_t seed) {
   std::vector<std::unique_ptr<sim::Sensor>> sensors;
-  sensors.push_back(std::make_unique<sim::LidarSensor>(
-      LidarConfigFor(s), s.lidar.backend == "bullet" ? sim::LidarSensor::Backend::kBullet : sim::LidarSensor::Backend::kGrid,
-      s.lidar.scan_dropout_probability, seed));
+  sensors.push_back(std::make_unique<sim::LidarSensor>(LidarConfigFor(s),
+                                                       s.lidar.backend == "bullet"
+                                                           ? sim::LidarSensor::Backend::kBullet
+                                                           : sim::LidarSensor::Backend::kGrid,
+                                                       s.lidar.scan_dropout_probability, seed));
   return sensors;
 }
 

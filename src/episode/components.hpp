@@ -31,6 +31,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& scenario);
 sim::LidarConfig LidarConfigFor(const scenario::Scenario& scenario);
 
 /// The sensors of an episode with `seed`, each on its own seeded streams: today the lidar.
-std::vector<std::unique_ptr<sim::Sensor>> SensorsFor(const scenario::Scenario& scenario, std::uint64_t seed);
+std::vector<std::unique_ptr<sim::Sensor>> SensorsFor(const scenario::Scenario& scenario,
+                                                     std::uint64_t seed);
 
 }  // namespace navbed::episode

@@ -56,10 +56,12 @@ std::optional<std::string> NonFiniteState(const Pose2& pose, const Twist2& twist
 /// robot's state, so that the sim_invalid path can be tested.
 class NanInjector {
  public:
-  explicit NanInjector(const scenario::DebugSpec& debug) : debug_(debug), pending_(debug.inject_nan_into != "none") {}
+  explicit NanInjector(const scenario::DebugSpec& debug)
+      : debug_(debug), pending_(debug.inject_nan_into != "none") {}
   /// True once, at the first call for `where` at or after the injection time.
   bool Due(const char* where, double t_s) {
-    if (!pending_ || debug_.inject_nan_into != where || t_s + 1e-12 < debug_.inject_nan_at_s) return false;
+    if (!pending_ || debug_.inject_nan_into != where || t_s + 1e-12 < debug_.inject_nan_at_s)
+      return false;
     pending_ = false;
     return true;
   }
@@ -72,8 +74,9 @@ class NanInjector {
 /// One episode's parts and clocks: the world, the planner, the sensors, the metrics.
 class EpisodeLoop {
  public:
-  EpisodeLoop(const scenario::LoadedScenario& loaded, std::uint64_t seed, const EpisodeObserver* observer,
-              const std::function<bool()>& stop, EpisodeResult& result);
+  EpisodeLoop(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+              const EpisodeObserver* observer, const std::function<bool()>& stop,
+              EpisodeResult& result);
   /// False when there is no path from the start (the result says so).
   bool Start();
   void Run();
@@ -117,8 +120,9 @@ class EpisodeLoop {
   std::size_t next_at_ = 0;
 };
 
-EpisodeLoop::EpisodeLoop(const scenario::LoadedScenario& loaded, std::uint64_t seed, const EpisodeObserver* observer,
-                         const std::function<bool()>& stop, EpisodeResult& result)
+EpisodeLoop::EpisodeLoop(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                         const EpisodeObserver* observer, const std::function<bool()>& stop,
+                         EpisodeResult& result)
     : loaded_(loaded),
       s_(loaded.scenario),
       seed_(seed),
@@ -145,10 +149,12 @@ bool EpisodeLoop::Start() {
   PlaceUnknownObstacles();
   sensors_ = SensorsFor(s_, seed_);
   for (const auto& sensor : sensors_) {
-    steps_per_reading_.push_back(static_cast<int>(std::lround(s_.sim.physics_hz / sensor->rate_hz())));
+    steps_per_reading_.push_back(
+        static_cast<int>(std::lround(s_.sim.physics_hz / sensor->rate_hz())));
   }
   steps_per_control_ = static_cast<int>(std::lround(s_.sim.physics_hz / s_.sim.control_hz));
-  metrics_.emplace(world_->robot_pose(), world_->robot_clearance_m(), s_.sim.physics_hz, s_.sim.control_hz);
+  metrics_.emplace(world_->robot_pose(), world_->robot_clearance_m(), s_.sim.physics_hz,
+                   s_.sim.control_hz);
   ever_sensed_.assign(result_.unknown_cells.size(), false);
   return true;
 }
@@ -163,21 +169,23 @@ void EpisodeLoop::PlaceUnknownObstacles() {
     const std::vector<Cell> reference =
         s_.planner.global == "improved"
             ? fusion_.first_path_cells()
-            : control::PlanGlobalPath(known, start_.p_m, goal_m_, "improved", fusion_.inflation_radii_m(),
-                                      config_.smoothing, config_.tracking.spacing_m)
+            : control::PlanGlobalPath(known, start_.p_m, goal_m_, "improved",
+                                      fusion_.inflation_radii_m(), config_.smoothing,
+                                      config_.tracking.spacing_m)
                   .value_or(control::GlobalPath{})
                   .cells;
     Rng placement = Rng::ForStream(seed_, "unknown_obstacles");
     const map::OccupancyGrid with_fixed = truth;
-    for (const Cell& c : sim::PlaceOnPath(with_fixed, reference, sim::UnknownPlacement{unknown_count, 2}, placement)) {
-      world_->AddMovingBody(sim::MovingBodySpec{true, 0.5 * known.resolution_m(), 0.5,
-                                                sim::StillMotion(known.CellCenter(c)), {}, {}});
+    for (const Cell& c : sim::PlaceOnPath(with_fixed, reference,
+                                          sim::UnknownPlacement{unknown_count, 2}, placement)) {
+      world_->AddMovingBody(sim::MovingBodySpec{
+          true, 0.5 * known.resolution_m(), 0.5, sim::StillMotion(known.CellCenter(c)), {}, {}});
       result_.unknown_cells.push_back(c);
       truth.SetBlocked(c, true);
     }
   }
-  result_.shortest_path_m = ShortestPathM(truth, *known.CellContaining(start_.p_m), *known.CellContaining(goal_m_),
-                                          s_.robot.radius_m);
+  result_.shortest_path_m = ShortestPathM(truth, *known.CellContaining(start_.p_m),
+                                          *known.CellContaining(goal_m_), s_.robot.radius_m);
 }
 
 void EpisodeLoop::Invalid(const std::string& what) {
@@ -195,12 +203,15 @@ bool EpisodeLoop::Sense(std::int64_t step) {
       scan.ranges_m[0] = std::numeric_limits<double>::quiet_NaN();
     }
     if (const auto bad = NonFiniteBeam(scan)) {
-      Invalid("non-finite range " + FormatNumber(scan.ranges_m[*bad]) + " in scan beam " + std::to_string(*bad));
+      Invalid("non-finite range " + FormatNumber(scan.ranges_m[*bad]) + " in scan beam " +
+              std::to_string(*bad));
       return false;
     }
     const auto started = Clock::now();
     if (reading.delivered) {
-      fusion_.OnScan(control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m}, world_->time_s());
+      fusion_.OnScan(
+          control::ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m},
+          world_->time_s());
     }
     sense_ms_ += MillisecondsSince(started);
     if (!observer_) continue;
@@ -222,22 +233,25 @@ bool EpisodeLoop::ControlCycle() {
   const Pose2 pose = world_->robot_pose();
   const Twist2 twist = world_->robot_twist();
   Twist2 command = fusion_.Control(pose, twist, world_->time_s());
-  if (nan_.Due("command", world_->time_s())) command.v_mps = std::numeric_limits<double>::quiet_NaN();
+  if (nan_.Due("command", world_->time_s()))
+    command.v_mps = std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(command.v_mps) || !std::isfinite(command.w_radps)) {
-    Invalid("non-finite command (v " + FormatNumber(command.v_mps) + " m/s, w " + FormatNumber(command.w_radps) + " rad/s)");
+    Invalid("non-finite command (v " + FormatNumber(command.v_mps) + " m/s, w " +
+            FormatNumber(command.w_radps) + " rad/s)");
     return false;
   }
-  const auto [left, right] = sim::WheelsFromTwist(sim::DiffDriveGeometry{s_.robot.wheel_radius_m, s_.robot.wheel_base_m},
-                                                  command);
+  const auto [left, right] = sim::WheelsFromTwist(
+      sim::DiffDriveGeometry{s_.robot.wheel_radius_m, s_.robot.wheel_base_m}, command);
   world_->CommandWheels(left, right);
   const double wall_ms = sense_ms_ + MillisecondsSince(started);
   sense_ms_ = 0.0;
   const double clearance = world_->robot_clearance_m();
   metrics_->OnControlCycle(twist, clearance, wall_ms);
   if (observer_) executed_.push_back(pose.p_m);
-  result_.trace.push_back(TraceRow{world_->time_s(), pose.p_m.x(), pose.p_m.y(), pose.yaw_rad, twist.v_mps,
-                                   twist.w_radps, world_->motors().left_radps(), world_->motors().right_radps(),
-                                   command.v_mps, command.w_radps, clearance});
+  result_.trace.push_back(TraceRow{world_->time_s(), pose.p_m.x(), pose.p_m.y(), pose.yaw_rad,
+                                   twist.v_mps, twist.w_radps, world_->motors().left_radps(),
+                                   world_->motors().right_radps(), command.v_mps, command.w_radps,
+                                   clearance});
   if (fusion_.stuck()) {
     result_.outcome = Outcome::kStuck;
     return false;
@@ -271,7 +285,8 @@ bool EpisodeLoop::PhysicsStep() {
 }
 
 void EpisodeLoop::Run() {
-  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(s_.sim.time_limit_s * s_.sim.physics_hz));
+  const std::int64_t max_steps =
+      static_cast<std::int64_t>(std::ceil(s_.sim.time_limit_s * s_.sim.physics_hz));
   result_.outcome = Outcome::kTimeout;
   for (std::int64_t step = 0; step < max_steps; ++step) {
     if (!Sense(step)) return;
@@ -345,14 +360,16 @@ render::SceneInput EpisodeLoop::SceneInputNow(const std::string& outcome) const 
     render::CandidateView c;
     c.points_m.push_back(in.robot.p_m);
     for (const Pose2& p : local.arcs[k].poses) c.points_m.push_back(p.p_m);
-    c.total = k < local.arc_costs.size() ? local.arc_costs[k] : std::numeric_limits<double>::infinity();
+    c.total =
+        k < local.arc_costs.size() ? local.arc_costs[k] : std::numeric_limits<double>::infinity();
     in.candidates.push_back(std::move(c));
   }
   in.chosen = local.chosen;
   const map::OccupancyGrid& window = fusion_.window().grid();
   if (window.cell_count() > 0) {
     in.window_lo_m = window.origin_m();
-    in.window_hi_m = window.origin_m() + window.resolution_m() * Vec2(window.width(), window.height());
+    in.window_hi_m =
+        window.origin_m() + window.resolution_m() * Vec2(window.width(), window.height());
   }
   in.executed_m = executed_;
   in.outcome = outcome;

@@ -9,8 +9,12 @@
 
 namespace navbed::episode {
 
-MetricsAccumulator::MetricsAccumulator(const Pose2& start, double clearance_m, double physics_hz, double control_hz)
-    : dt_(1.0 / physics_hz), period_(1.0 / control_hz), previous_(start.p_m), hash_(kFnv1aOffset),
+MetricsAccumulator::MetricsAccumulator(const Pose2& start, double clearance_m, double physics_hz,
+                                       double control_hz)
+    : dt_(1.0 / physics_hz),
+      period_(1.0 / control_hz),
+      previous_(start.p_m),
+      hash_(kFnv1aOffset),
       min_clearance_m_(clearance_m) {}
 
 void MetricsAccumulator::OnPhysicsStep(const Pose2& pose, const Twist2& twist, double clearance_m) {
@@ -36,16 +40,20 @@ void MetricsAccumulator::Finish(EpisodeResult& r) const {
   r.total_turning_rad = turning_rad_;
   r.run_hash = hash_;
   r.p5_clearance_m = Percentile(cycle_clearance_, 0.05);
-  if (r.outcome == Outcome::kArrived && r.path_length_m > 0) r.path_efficiency = r.shortest_path_m / r.path_length_m;
+  if (r.outcome == Outcome::kArrived && r.path_length_m > 0)
+    r.path_efficiency = r.shortest_path_m / r.path_length_m;
   // Derivatives from the control-cycle samples (finite differences at the control period).
   const std::vector<Twist2>& tw = cycle_twist_;
   double abs_alpha_sum = 0.0;
-  for (std::size_t k = 1; k < tw.size(); ++k) abs_alpha_sum += std::abs(tw[k].w_radps - tw[k - 1].w_radps) / period_;
-  if (tw.size() > 1) r.mean_abs_angular_accel_radps2 = abs_alpha_sum / static_cast<double>(tw.size() - 1);
+  for (std::size_t k = 1; k < tw.size(); ++k)
+    abs_alpha_sum += std::abs(tw[k].w_radps - tw[k - 1].w_radps) / period_;
+  if (tw.size() > 1)
+    r.mean_abs_angular_accel_radps2 = abs_alpha_sum / static_cast<double>(tw.size() - 1);
   for (std::size_t k = 2; k < tw.size(); ++k) {
     // Third difference of position = second difference of the speed.
     const double jv = (tw[k].v_mps - 2.0 * tw[k - 1].v_mps + tw[k - 2].v_mps) / (period_ * period_);
-    const double jw = (tw[k].w_radps - 2.0 * tw[k - 1].w_radps + tw[k - 2].w_radps) / (period_ * period_);
+    const double jw =
+        (tw[k].w_radps - 2.0 * tw[k - 1].w_radps + tw[k - 2].w_radps) / (period_ * period_);
     r.linear_jerk_sq_integral += jv * jv * period_;
     r.angular_jerk_sq_integral += jw * jw * period_;
   }
@@ -55,8 +63,8 @@ void MetricsAccumulator::Finish(EpisodeResult& r) const {
   r.control_ms_mean = sum / static_cast<double>(control_ms_.size());
   r.control_ms_p99 = Percentile(control_ms_, 0.99);
   const double period_ms = 1000.0 * period_;
-  r.control_overruns = static_cast<int>(
-      std::count_if(control_ms_.begin(), control_ms_.end(), [&](double ms) { return ms > period_ms; }));
+  r.control_overruns = static_cast<int>(std::count_if(control_ms_.begin(), control_ms_.end(),
+                                                      [&](double ms) { return ms > period_ms; }));
 }
 
 }  // namespace navbed::episode

@@ -20,21 +20,32 @@ enum class Outcome {
 
 inline std::string_view OutcomeName(Outcome outcome) {
   switch (outcome) {
-    case Outcome::kArrived: return "arrived";
-    case Outcome::kCollision: return "collision";
-    case Outcome::kTimeout: return "timeout";
-    case Outcome::kStuck: return "stuck";
-    case Outcome::kNoPath: return "no_path";
-    case Outcome::kSimInvalid: return "sim_invalid";
-    case Outcome::kInterrupted: return "interrupted";
+    case Outcome::kArrived:
+      return "arrived";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kTimeout:
+      return "timeout";
+    case Outcome::kStuck:
+      return "stuck";
+    case Outcome::kNoPath:
+      return "no_path";
+    case Outcome::kSimInvalid:
+      return "sim_invalid";
+    case Outcome::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
 
 /// Compares with a contract name ("arrived"), as scripts and tests spell it.
-inline bool operator==(Outcome outcome, std::string_view name) { return OutcomeName(outcome) == name; }
+inline bool operator==(Outcome outcome, std::string_view name) {
+  return OutcomeName(outcome) == name;
+}
 inline bool operator!=(Outcome outcome, std::string_view name) { return !(outcome == name); }
-inline std::ostream& operator<<(std::ostream& out, Outcome outcome) { return out << OutcomeName(outcome); }
+inline std::ostream& operator<<(std::ostream& out, Outcome outcome) {
+  return out << OutcomeName(outcome);
+}
 inline std::string ToString(Outcome outcome) { return std::string(OutcomeName(outcome)); }
 
 }  // namespace navbed::episode

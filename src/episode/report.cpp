@@ -264,7 +264,8 @@ std::string Report(const ReportOptions& options) {
     row.values["sct"] = mean(sct);
     row.values["path_length_m"] = mean(lengths);
     row.values["path_efficiency"] = mean(efficiencies);
-    row.values["min_clearance_p5_m"] = clearances.empty() ? std::nan("") : Percentile(clearances, 0.05);
+    row.values["min_clearance_p5_m"] =
+        clearances.empty() ? std::nan("") : Percentile(clearances, 0.05);
     row.values["linear_jerk_sq_integral"] = mean(jerk);
     row.values["control_ms_p99_worst"] = worst_p99;
     row.values["replans_mean"] = n ? replans / n : 0.0;

@@ -32,7 +32,9 @@ bool FindDuplicatesIn(const std::string& path, const YAML::Node& node, const std
     }
   } else if (node.IsSequence()) {
     for (std::size_t k = 0; k < node.size(); ++k) {
-      if (!FindDuplicatesIn(path, node[k], prefix + "[" + std::to_string(k) + "]", problems, visited)) return false;
+      if (!FindDuplicatesIn(path, node[k], prefix + "[" + std::to_string(k) + "]", problems,
+                            visited))
+        return false;
     }
   }
   return true;

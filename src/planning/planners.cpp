@@ -50,7 +50,9 @@ std::unique_ptr<GlobalPlanner> MakeGreedy(Connectivity connectivity) {
 std::unique_ptr<GlobalPlanner> MakeAStar(Connectivity connectivity) {
   return std::make_unique<PolicyPlanner>("astar", WithConnectivity(connectivity));
 }
-std::unique_ptr<GlobalPlanner> MakeImproved(Connectivity) { return std::make_unique<ImprovedAStar>(); }
+std::unique_ptr<GlobalPlanner> MakeImproved(Connectivity) {
+  return std::make_unique<ImprovedAStar>();
+}
 std::unique_ptr<GlobalPlanner> MakeJps(Connectivity) { return std::make_unique<JumpPointSearch>(); }
 std::unique_ptr<GlobalPlanner> MakeTheta(Connectivity) { return std::make_unique<ThetaStar>(); }
 

@@ -14,7 +14,8 @@ SensorReading LidarSensor::Read(World& world) {
   SensorReading reading;
   reading.sensor = std::string(name());
   reading.time_s = world.time_s();
-  reading.scan = backend_ == Backend::kBullet ? world.ScanBullet(config_, noise_) : world.ScanGrid(config_, noise_);
+  reading.scan = backend_ == Backend::kBullet ? world.ScanBullet(config_, noise_)
+                                              : world.ScanGrid(config_, noise_);
   reading.delivered = !(scan_dropout_.Uniform01() < scan_dropout_probability_);
   world.RecordReading(reading);
   return reading;

@@ -33,7 +33,8 @@ class LidarSensor : public Sensor {
  public:
   enum class Backend { kGrid, kBullet };
 
-  LidarSensor(LidarConfig config, Backend backend, double scan_dropout_probability, std::uint64_t seed);
+  LidarSensor(LidarConfig config, Backend backend, double scan_dropout_probability,
+              std::uint64_t seed);
   std::string_view name() const override { return "lidar"; }
   double rate_hz() const override { return config_.rate_hz; }
   SensorReading Read(World& world) override;

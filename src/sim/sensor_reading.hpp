@@ -20,7 +20,7 @@ struct TrackedBody {
 };
 
 struct SensorReading {
-  std::string sensor;               ///< the sensor's name ("lidar", ...)
+  std::string sensor;  ///< the sensor's name ("lidar", ...)
   double time_s = 0.0;
   /// False when the reading was taken but lost on its way to the planner (a lost scan:
   /// lidar.scan_dropout_probability); the world still records it.

@@ -394,9 +394,16 @@ double World::robot_clearance_m() const { return impl_->clearance_m; }
 std::size_t World::static_rectangles() const { return impl_->rectangles.size(); }
 
 WorldSnapshot World::Snapshot() const {
-  return WorldSnapshot{time_s(), robot_pose(), robot_twist(), impl_->robot_spec.radius_m,
-                       moving_bodies(), &impl_->rectangles, impl_->grid.resolution_m(),
-                       impl_->grid.origin_m(), impl_->last_scan, impl_->readings};
+  return WorldSnapshot{time_s(),
+                       robot_pose(),
+                       robot_twist(),
+                       impl_->robot_spec.radius_m,
+                       moving_bodies(),
+                       &impl_->rectangles,
+                       impl_->grid.resolution_m(),
+                       impl_->grid.origin_m(),
+                       impl_->last_scan,
+                       impl_->readings};
 }
 
 void World::RecordReading(const SensorReading& reading) {

@@ -21,8 +21,8 @@
 #include "map/occupancy_grid.hpp"
 #include "map/rectangles.hpp"
 #include "sim/lidar.hpp"
-#include "sim/sensor_reading.hpp"
 #include "sim/motion.hpp"
+#include "sim/sensor_reading.hpp"
 #include "sim/wheel_motors.hpp"
 
 namespace navbed::sim {

@@ -26,7 +26,8 @@ Rollout RandomRollout(Rng& rng, const Pose2& start) {
     p.p_m += r.command.v_mps * 0.05 * Vec2(std::cos(p.yaw_rad), std::sin(p.yaw_rad));
     r.poses.push_back(p);
   }
-  r.min_clearance_m = rng.Uniform01() < 0.2 ? -rng.Uniform(0.0, 0.1) * (rng.Uniform01() < 0.5) : rng.Uniform(0.0, 3.0);
+  r.min_clearance_m = rng.Uniform01() < 0.2 ? -rng.Uniform(0.0, 0.1) * (rng.Uniform01() < 0.5)
+                                            : rng.Uniform(0.0, 3.0);
   if (r.min_clearance_m <= 0.0) r.distance_to_collision_m = rng.Uniform(0.0, 1.0);
   return r;
 }
@@ -36,7 +37,8 @@ CriticContext RandomContext(Rng& rng) {
   c.pose = Pose2{Vec2(rng.Uniform(-5, 5), rng.Uniform(-5, 5)), rng.Uniform(-3, 3)};
   c.guide_point_m = c.pose.p_m + Vec2(rng.Uniform(-3, 3), rng.Uniform(-3, 3));
   const int n = static_cast<int>(rng.Uniform(0.0, 20.0));
-  for (int k = 0; k < n; ++k) c.path_m.push_back(c.pose.p_m + Vec2(0.1 * k, rng.Uniform(-0.5, 0.5)));
+  for (int k = 0; k < n; ++k)
+    c.path_m.push_back(c.pose.p_m + Vec2(0.1 * k, rng.Uniform(-0.5, 0.5)));
   c.max_speed_mps = 1.0;
   c.clearance_horizon_m = rng.Uniform(0.05, 2.0);
   return c;

@@ -1,13 +1,12 @@
-#include "control/dwa_planner.hpp"
-#include "control/critics/clearance_critic.hpp"
-#include "control/critics/heading_critic.hpp"
-#include "control/critics/path_critic.hpp"
-#include "control/critics/velocity_critic.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "control/critics/clearance_critic.hpp"
+#include "control/critics/heading_critic.hpp"
+#include "control/critics/path_critic.hpp"
+#include "control/critics/velocity_critic.hpp"
+#include "control/dwa_planner.hpp"
 #include "core/angles.hpp"
 #include "core/rng.hpp"
 

@@ -50,7 +50,8 @@ std::vector<Vec2> Line(const Vec2& from, const Vec2& to) {
   return points;
 }
 
-LocalPlanInput Input(const Pose2& pose, const Twist2& twist, const RollingWindow& window, const Vec2& goal) {
+LocalPlanInput Input(const Pose2& pose, const Twist2& twist, const RollingWindow& window,
+                     const Vec2& goal) {
   LocalPlanInput in;
   in.pose = pose;
   in.twist = twist;
@@ -103,7 +104,8 @@ TEST_P(EveryLocalPlanner, DrivesTowardsAGoalAheadWithinItsLimits) {
       pose.p_m += c.v_mps * s.period_s * Vec2(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
     } else {
       const double r = c.v_mps / c.w_radps;
-      pose.p_m += r * Vec2(std::sin(yaw) - std::sin(pose.yaw_rad), std::cos(pose.yaw_rad) - std::cos(yaw));
+      pose.p_m +=
+          r * Vec2(std::sin(yaw) - std::sin(pose.yaw_rad), std::cos(pose.yaw_rad) - std::cos(yaw));
     }
     pose.yaw_rad = WrapToPi(yaw);
     twist = c;
@@ -124,7 +126,8 @@ TEST_P(EveryLocalPlanner, NeverDrivesOnIntoAWall) {
   EXPECT_TRUE(plan.stoppable);
   const Rollout arc = Simulate(pose, plan.command, Settings().rollout,
                                [&window](const Vec2& p) { return window.Clearance(p); });
-  EXPECT_TRUE(plan.braking || Admissible(plan.command, arc.distance_to_collision_m, Settings().limits))
+  EXPECT_TRUE(plan.braking ||
+              Admissible(plan.command, arc.distance_to_collision_m, Settings().limits))
       << "v " << plan.command.v_mps << " w " << plan.command.w_radps;
 }
 
@@ -169,7 +172,8 @@ TEST(RppPlanner, CurvatureIsPurePursuits) {
   const double lookahead = 0.75;  // 0.5 m/s x 1.5 s, within [0.3, 0.9]
   const Vec2 carrot = RppPlanner::Carrot(in.path_m, pose.p_m, lookahead);
   const double dx = carrot.x() - pose.p_m.x(), dy = carrot.y() - pose.p_m.y();
-  const double x = std::cos(0.3) * dx + std::sin(0.3) * dy, y = -std::sin(0.3) * dx + std::cos(0.3) * dy;
+  const double x = std::cos(0.3) * dx + std::sin(0.3) * dy,
+               y = -std::sin(0.3) * dx + std::cos(0.3) * dy;
   const LocalPlan plan = rpp.Compute(in);
   ASSERT_FALSE(plan.braking);
   ASSERT_GT(plan.command.v_mps, 0.0);
@@ -182,7 +186,8 @@ TEST(RppPlanner, RotatesToHeadingFirst) {
   RppPlanner rpp(Settings());
   const Pose2 pose{Vec2(10.0, 10.0), 0.0};
   const RollingWindow window = WindowAt(known, pose);
-  const LocalPlan plan = rpp.Compute(Input(pose, Twist2{0.0, 0.0}, window, Vec2(8.0, 12.0)));  // behind, left
+  const LocalPlan plan =
+      rpp.Compute(Input(pose, Twist2{0.0, 0.0}, window, Vec2(8.0, 12.0)));  // behind, left
   EXPECT_EQ(plan.command.v_mps, 0.0);
   EXPECT_GT(plan.command.w_radps, 0.0);
   EXPECT_LE(plan.command.w_radps, Settings().limits.max_yaw_accel_radps2 * 0.1 + 1e-12);
@@ -209,16 +214,20 @@ TEST(RppPlanner, SlowsDownNearObstacles) {
   RppPlanner rpp(Settings());
   const Pose2 pose{Vec2(5.0, 10.4), 0.0};
   const map::OccupancyGrid open = Room();
-  const map::OccupancyGrid walled = Room({{3, 11}, {4, 11}, {5, 11}, {6, 11}, {7, 11}, {8, 11}, {9, 11}});
-  const RollingWindow open_window = WindowAt(open, pose, 2.0), walled_window = WindowAt(walled, pose, 2.0);
+  const map::OccupancyGrid walled =
+      Room({{3, 11}, {4, 11}, {5, 11}, {6, 11}, {7, 11}, {8, 11}, {9, 11}});
+  const RollingWindow open_window = WindowAt(open, pose, 2.0),
+                      walled_window = WindowAt(walled, pose, 2.0);
   // Wall face at y = 11, 0.6 m away: the footprint (0.25 m) keeps 0.35 m, so the speed is
   // regulated to 0.35 / 0.6 of 1 m/s. The window's clearance is a lower bound: the centre's
   // distance less the offset from the centre, so up to a whole fine-cell diagonal short
   // (0.0707 m at 0.05 m cells; here, at a corner, 0.060), 0.118 of the ratio.
   // Moving at 0.5 m/s, one period reaches 0.4-0.6.
   const Pose2 beside{Vec2(5.0, 10.4), 0.0};
-  const double v_open = rpp.Compute(Input(beside, Twist2{0.5, 0.0}, open_window, Vec2(15.5, 10.4))).command.v_mps;
-  const double v_walled = rpp.Compute(Input(beside, Twist2{0.5, 0.0}, walled_window, Vec2(15.5, 10.4))).command.v_mps;
+  const double v_open =
+      rpp.Compute(Input(beside, Twist2{0.5, 0.0}, open_window, Vec2(15.5, 10.4))).command.v_mps;
+  const double v_walled =
+      rpp.Compute(Input(beside, Twist2{0.5, 0.0}, walled_window, Vec2(15.5, 10.4))).command.v_mps;
   EXPECT_NEAR(v_open, 0.6, 1e-12);
   EXPECT_LE(v_walled, 0.35 / 0.6 + 1e-12);
   EXPECT_GE(v_walled, (0.35 - 0.05 * std::sqrt(2.0)) / 0.6);

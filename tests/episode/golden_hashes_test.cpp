@@ -3,7 +3,8 @@
 // refactor that changes none of navbed's behaviour leaves them all equal; a change that moves
 // any trajectory fails here, and its commit must say why and regenerate them:
 //
-//   NAVBED_REGENERATE_GOLDEN=1 build/release/tests/regression_test --gtest_filter='GoldenRunHashes.*'
+//   NAVBED_REGENERATE_GOLDEN=1 build/release/tests/regression_test
+//   --gtest_filter='GoldenRunHashes.*'
 //
 // (rewrites the file from the current code; review the diff before committing it).
 
@@ -79,7 +80,8 @@ TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
   }
   std::map<std::string, scenario::LoadedScenario> loaded;
   for (const Job& job : jobs) {
-    if (!loaded.count(job.file)) loaded.emplace(job.file, scenario::LoadScenario(kSource + job.file));
+    if (!loaded.count(job.file))
+      loaded.emplace(job.file, scenario::LoadScenario(kSource + job.file));
   }
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
@@ -96,12 +98,14 @@ TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
     out << "# scenario seed outcome run_hash: regenerate with NAVBED_REGENERATE_GOLDEN=1 (see\n"
            "# tests/episode/golden_hashes_test.cpp); a commit that changes a line says why.\n";
     for (const Job& job : jobs) {
-      out << job.file << ' ' << job.seed << ' ' << job.result.outcome << ' ' << Hex(job.result.run_hash) << '\n';
+      out << job.file << ' ' << job.seed << ' ' << job.result.outcome << ' '
+          << Hex(job.result.run_hash) << '\n';
     }
     GTEST_SKIP() << "regenerated " << kGoldenFile;
   }
   const std::map<std::string, Golden> golden = ReadGolden();
-  ASSERT_EQ(golden.size(), jobs.size()) << kGoldenFile << " lists other scenarios than scenarios/ holds";
+  ASSERT_EQ(golden.size(), jobs.size())
+      << kGoldenFile << " lists other scenarios than scenarios/ holds";
   for (const Job& job : jobs) {
     const std::string key = job.file + " " + std::to_string(job.seed);
     SCOPED_TRACE(key);

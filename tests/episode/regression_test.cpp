@@ -105,7 +105,8 @@ std::vector<Case> Cases() {
   std::vector<Case> cases;
   for (const std::string& file : ScenarioFiles()) cases.push_back({file, "dwa"});
   for (const std::string& file : ScenarioFiles()) {
-    if (std::find(rpp_not_expected.begin(), rpp_not_expected.end(), file) == rpp_not_expected.end()) {
+    if (std::find(rpp_not_expected.begin(), rpp_not_expected.end(), file) ==
+        rpp_not_expected.end()) {
       cases.push_back({file, "rpp"});
     }
   }
@@ -114,7 +115,9 @@ std::vector<Case> Cases() {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, testing::ValuesIn(Cases()),
                          [](const testing::TestParamInfo<Case>& param) {
-                           std::string name = param.param.local + "_" + param.param.file.substr(0, param.param.file.size() - 5);
+                           std::string name =
+                               param.param.local + "_" +
+                               param.param.file.substr(0, param.param.file.size() - 5);
                            std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
                            return name;
                          });

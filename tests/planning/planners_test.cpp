@@ -192,7 +192,8 @@ TEST_P(PlannerConformance, FourConnectedExactlyWhenClaimed) {
   const PlanResult r = four->Plan(grid, PlanRequest{Cell{1, 1}, Cell{7, 5}, {}});
   ASSERT_EQ(r.status, PlanStatus::kSuccess);
   for (std::size_t k = 1; k < r.cells.size(); ++k) {
-    EXPECT_EQ(std::abs(r.cells[k].i - r.cells[k - 1].i) + std::abs(r.cells[k].j - r.cells[k - 1].j), 1);
+    EXPECT_EQ(std::abs(r.cells[k].i - r.cells[k - 1].i) + std::abs(r.cells[k].j - r.cells[k - 1].j),
+              1);
   }
   if (capabilities_.optimal) {
     EXPECT_NEAR(r.length_cells, 6.0 + 4.0, 1e-12);

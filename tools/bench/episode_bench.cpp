@@ -34,9 +34,7 @@ double WorldOnlySeconds(const scenario::LoadedScenario& loaded, std::uint64_t se
   const scenario::Scenario& s = loaded.scenario;
   const auto started = Clock::now();
   auto world = episode::BuildWorld(loaded, seed);
-  sim::LidarConfig lidar;
-  lidar.beams = s.lidar.beams;
-  lidar.max_range_m = s.lidar.range_m;
+  const sim::LidarConfig lidar = episode::LidarConfigFor(s);
   Rng rng = Rng::ForStream(seed, "lidar");
   const int per_scan = static_cast<int>(std::lround(s.sim.physics_hz / s.lidar.rate_hz));
   const auto steps = static_cast<std::int64_t>(sim_s * s.sim.physics_hz);
@@ -78,10 +76,11 @@ int main(int argc, char** argv) {
     }
     double mean_cycle = 0.0;
     for (double m : cycle_mean) mean_cycle += m / static_cast<double>(cycle_mean.size());
-    std::printf("| %s | %d | %d | %.1f | %.0f | %.0f | %.3f | %.3f / %.3f | %.0f | %.0f %% |\n", name.c_str(),
-                seeds, arrived, sim_total / seeds, Percentile(rtf, 0.5), Percentile(rtf, 0.0), mean_cycle,
-                Percentile(cycle_p99, 0.5), *std::max_element(cycle_p99.begin(), cycle_p99.end()),
-                sim_total / world_total, 100.0 * (wall_total - world_total) / wall_total);
+    std::printf("| %s | %d | %d | %.1f | %.0f | %.0f | %.3f | %.3f / %.3f | %.0f | %.0f %% |\n",
+                name.c_str(), seeds, arrived, sim_total / seeds, Percentile(rtf, 0.5),
+                Percentile(rtf, 0.0), mean_cycle, Percentile(cycle_p99, 0.5),
+                *std::max_element(cycle_p99.begin(), cycle_p99.end()), sim_total / world_total,
+                100.0 * (wall_total - world_total) / wall_total);
     std::fflush(stdout);
   }
   return 0;

@@ -1,0 +1,3 @@
+#pragma once
+// Bullet outside sim: tools/check_layers must reject it.
+#include <btBulletDynamicsCommon.h>
