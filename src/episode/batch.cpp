@@ -160,10 +160,10 @@ void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t see
   video.Finish();
 }
 
-BatchProgress RunBatch(const BatchOptions& options, const std::function<void(const BatchProgress&)>& progress,
-                       const std::function<bool()>& stop) {
-  const auto stop_requested = [&stop] { return stop && stop(); };
-  const auto started = std::chrono::steady_clock::now();
+namespace {
+
+/// The flags' own problems, before anything is loaded (exit 2).
+void CheckBatchOptions(const BatchOptions& options) {
   if (!options.videos_of.empty() && options.videos_of != "failures") Fail("--videos-of", options.videos_of, "must be failures");
   if (!options.videos_of.empty()) {
     if (options.video_dir.empty()) Fail("--video-dir", "", "is required with --videos-of");
@@ -174,9 +174,12 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   }
   if (options.scenarios.empty()) Fail("batch", "", "needs at least one scenario");
   if (options.out.empty()) Fail("--out", "", "is required");
-  const auto variants = Variants(options.vary, options.variants);
-  // Load every (scenario, variant) once, before anything runs: a bad file or key stops the
-  // batch at once.
+}
+
+/// Every (scenario, variant) loaded once, before anything runs: a bad file or key stops the
+/// batch at once. [scenario][variant].
+std::vector<std::vector<scenario::LoadedScenario>> LoadEveryVariant(
+    const BatchOptions& options, const std::vector<std::vector<std::string>>& variants) {
   std::vector<std::vector<scenario::LoadedScenario>> loaded(options.scenarios.size());
   for (std::size_t s = 0; s < options.scenarios.size(); ++s) {
     for (const auto& variant : variants) {
@@ -186,9 +189,13 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
       loaded[s].push_back(scenario::LoadScenario(options.scenarios[s], overrides));
     }
   }
+  return loaded;
+}
+
+/// This shard's jobs not yet in the output file; counts the skipped ones.
+std::vector<BatchJob> PendingJobs(const BatchOptions& options, BatchProgress& counts) {
   const std::set<std::string> done = ReadDone(options.out);
   std::vector<BatchJob> todo;
-  BatchProgress counts;
   for (BatchJob& job : PlanJobs(options)) {
     if (static_cast<int>(job.number % static_cast<std::size_t>(options.shards)) != options.shard) continue;
     if (done.count(job.key)) {
@@ -197,6 +204,74 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
     }
     todo.push_back(std::move(job));
   }
+  return todo;
+}
+
+/// The JSON Lines record of one finished job.
+std::string RecordLine(const BatchJob& job, const EpisodeResult& r, const BatchOptions& options,
+                       const std::vector<std::string>& variant_settings,
+                       const scenario::Scenario& scenario) {
+  nlohmann::json record = nlohmann::json::parse(EpisodeJson(r, -1));
+  record["job"] = job.number;
+  record["job_key"] = job.key;
+  record["scenario_file"] = options.scenarios[job.scenario];
+  nlohmann::json variant = nlohmann::json::object();
+  for (const std::string& setting : variant_settings) {
+    const std::size_t eq = setting.find('=');
+    variant[setting.substr(0, eq)] = setting.substr(eq + 1);
+  }
+  record["variant"] = variant;
+  record["t_star_s"] =
+      TimeOptimal(r.shortest_path_m, scenario.robot.max_speed_mps, scenario.robot.max_accel_mps2);
+  return record.dump(-1) + "\n";
+}
+
+/// One write of the whole line on an O_APPEND descriptor (a killed run leaves at most a
+/// partial last line, which the next run cuts off); false with errno set when it fails.
+bool AppendLine(int fd, const std::string& line) {
+  std::size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    written += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+/// Failure videos, one after another (one GL context) and in job order.
+void WriteFailureVideos(const BatchOptions& options, const std::vector<BatchJob>& todo,
+                        std::vector<std::size_t> failures,
+                        const std::vector<std::vector<std::string>>& variants,
+                        const std::vector<std::vector<scenario::LoadedScenario>>& loaded) {
+  std::sort(failures.begin(), failures.end());
+  for (std::size_t k : failures) {
+    const BatchJob& job = todo[k];
+    std::string name =
+        std::filesystem::path(options.scenarios[job.scenario]).stem().string() + "_" +
+        (variants[job.variant].empty() ? std::string("base") : Join(variants[job.variant], "_")) +
+        "_seed" + std::to_string(job.seed);
+    for (char& ch : name) {
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')
+        ch = '-';
+    }
+    WriteEpisodeVideo(loaded[job.scenario][job.variant], job.seed,
+                      options.video_dir + "/" + name + ".mp4");
+  }
+}
+
+}  // namespace
+
+BatchProgress RunBatch(const BatchOptions& options,
+                       const std::function<void(const BatchProgress&)>& progress,
+                       const std::function<bool()>& stop) {
+  const auto stop_requested = [&stop] { return stop && stop(); };
+  const auto started = std::chrono::steady_clock::now();
+  CheckBatchOptions(options);
+  const auto variants = Variants(options.vary, options.variants);
+  const auto loaded = LoadEveryVariant(options, variants);
+  BatchProgress counts;
+  const std::vector<BatchJob> todo = PendingJobs(options, counts);
   counts.total = todo.size();
   const int fd = ::open(options.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) Fail(options.out, "", std::string("cannot open for appending: ") + std::strerror(errno));
@@ -221,35 +296,16 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
         next = todo.size();
         return;
       }
-      nlohmann::json record = nlohmann::json::parse(EpisodeJson(r, -1));
-      record["job"] = job.number;
-      record["job_key"] = job.key;
-      record["scenario_file"] = options.scenarios[job.scenario];
-      nlohmann::json variant = nlohmann::json::object();
-      for (const std::string& setting : variants[job.variant]) {
-        const std::size_t eq = setting.find('=');
-        variant[setting.substr(0, eq)] = setting.substr(eq + 1);
-      }
-      record["variant"] = variant;
-      const scenario::RobotConfig& robot = scenario_file.scenario.robot;
-      record["t_star_s"] = TimeOptimal(r.shortest_path_m, robot.max_speed_mps, robot.max_accel_mps2);
-      const std::string line = record.dump(-1) + "\n";
+      const std::string line =
+          RecordLine(job, r, options, variants[job.variant], scenario_file.scenario);
       std::lock_guard<std::mutex> guard(lock);
-      // One write of the whole line on an O_APPEND descriptor: a killed run leaves at most a
-      // partial last line, which the next run cuts off.
-      std::size_t written = 0;
-      while (written < line.size()) {
-        const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-          if (error.empty()) error = options.out + ": cannot write: " + std::strerror(errno);
-          next = todo.size();
-          return;
-        }
-        written += static_cast<std::size_t>(n);
+      if (!AppendLine(fd, line)) {
+        if (error.empty()) error = options.out + ": cannot write: " + std::strerror(errno);
+        next = todo.size();
+        return;
       }
       ++counts.done;
-      if (r.outcome != "arrived" || r.collisions > 0) {
+      if (r.outcome != Outcome::kArrived || r.collisions > 0) {
         ++counts.failed;
         failures.push_back(k);
       }
@@ -266,20 +322,8 @@ BatchProgress RunBatch(const BatchOptions& options, const std::function<void(con
   if (!error.empty() && internal_error) throw CheckError(error);  // exit 3: a bug, not the input
   if (!error.empty()) throw InputError(Problem{SourceLocation{"batch", 0, 0}, "", "", error});
   counts.interrupted = stop_requested() && counts.done < counts.total;
-  // Failure videos, one after another (one GL context) and in job order.
-  if (!options.videos_of.empty() && !counts.interrupted) {
-    std::sort(failures.begin(), failures.end());
-    for (std::size_t k : failures) {
-      const BatchJob& job = todo[k];
-      std::string name = std::filesystem::path(options.scenarios[job.scenario]).stem().string() + "_" +
-                         (variants[job.variant].empty() ? std::string("base") : Join(variants[job.variant], "_")) +
-                         "_seed" + std::to_string(job.seed);
-      for (char& ch : name) {
-        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.') ch = '-';
-      }
-      WriteEpisodeVideo(loaded[job.scenario][job.variant], job.seed, options.video_dir + "/" + name + ".mp4");
-    }
-  }
+  if (!options.videos_of.empty() && !counts.interrupted)
+    WriteFailureVideos(options, todo, failures, variants, loaded);
   return counts;
 }
 

@@ -193,173 +193,205 @@ std::string ObstacleChart(const std::vector<Row>& rows) {
   return svg.str();
 }
 
-}  // namespace
-
-std::string Report(const ReportOptions& options) {
-  if (options.format != "md" && options.format != "csv" && options.format != "json") {
-    throw InputError(Problem{SourceLocation{"--format", 0, 0}, "", options.format, "must be md, csv or json"});
+/// One row of the table: the statistics of one group's records.
+Row SummariseGroup(const std::vector<std::string>& group, const std::vector<const Json*>& members) {
+  const int n = static_cast<int>(members.size());
+  int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0, invalid = 0,
+      overruns = 0;
+  std::vector<double> times, lengths, efficiencies, clearances, sct, jerk;
+  double replans = 0, worst_p99 = 0;
+  for (const Json* r : members) {
+    const bool ok = Success(*r);
+    successes += ok;
+    collisions += Number(*r, "collisions") > 0;
+    bool fault = false;
+    for (const Json& e : r->value("collision_events", Json::array()))
+      fault = fault || e.value("robot_at_fault", false);
+    at_fault += fault;
+    timeouts += r->value("outcome", "") == "timeout";
+    non_stoppable += static_cast<int>(Number(*r, "non_stoppable_cycles"));
+    invalid += r->value("outcome", "") == "sim_invalid";
+    overruns += static_cast<int>(Number(*r, "control_overruns"));
+    const double t = Number(*r, "time_s"), t_star = Number(*r, "t_star_s");
+    if (ok) {
+      times.push_back(t);
+      lengths.push_back(Number(*r, "path_length_m"));
+      efficiencies.push_back(Number(*r, "path_efficiency"));
+    }
+    sct.push_back(ok && t_star > 0 ? t_star / std::max(t, t_star) : 0.0);
+    clearances.push_back(Number(*r, "min_clearance_m"));
+    jerk.push_back(Number(*r, "linear_jerk_sq_integral"));
+    replans += Number(*r, "replans");
+    worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
   }
-  const std::vector<Json> records = Load(options.files);
-  const std::vector<std::string> keys = options.group_by.empty() ? std::vector<std::string>{"scenario", "variant"} : options.group_by;
-  std::map<std::vector<std::string>, std::vector<const Json*>> groups;
-  for (const Json& r : records) {
-    std::vector<std::string> group;
-    for (const std::string& key : keys) group.push_back(Field(r, key));
-    groups[group].push_back(&r);
-  }
-  std::vector<Row> rows;
-  for (const auto& [group, members] : groups) {
-    const int n = static_cast<int>(members.size());
-    int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0, invalid = 0, overruns = 0;
-    std::vector<double> times, lengths, efficiencies, clearances, sct, jerk;
-    double replans = 0, worst_p99 = 0;
-    for (const Json* r : members) {
-      const bool ok = Success(*r);
-      successes += ok;
-      collisions += Number(*r, "collisions") > 0;
-      bool fault = false;
-      for (const Json& e : r->value("collision_events", Json::array())) fault = fault || e.value("robot_at_fault", false);
-      at_fault += fault;
-      timeouts += r->value("outcome", "") == "timeout";
-      non_stoppable += static_cast<int>(Number(*r, "non_stoppable_cycles"));
-      invalid += r->value("outcome", "") == "sim_invalid";
-      overruns += static_cast<int>(Number(*r, "control_overruns"));
-      const double t = Number(*r, "time_s"), t_star = Number(*r, "t_star_s");
-      if (ok) {
-        times.push_back(t);
-        lengths.push_back(Number(*r, "path_length_m"));
-        efficiencies.push_back(Number(*r, "path_efficiency"));
-      }
-      sct.push_back(ok && t_star > 0 ? t_star / std::max(t, t_star) : 0.0);
-      clearances.push_back(Number(*r, "min_clearance_m"));
-      jerk.push_back(Number(*r, "linear_jerk_sq_integral"));
-      replans += Number(*r, "replans");
-      worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
-    }
-    const auto mean = [](const std::vector<double>& v) {
-      if (v.empty()) return std::nan("");
-      double s = 0;
-      for (double x : v) s += x;
-      return s / static_cast<double>(v.size());
-    };
-    std::sort(clearances.begin(), clearances.end());
-    const Interval success = Wilson(successes, n), collision = Wilson(collisions, n), timeout = Wilson(timeouts, n);
-    const Interval fault = Wilson(at_fault, n);
-    const Interval time = BootstrapMean(times);
-    Row row;
-    row.group = group;
-    row.values["episodes"] = n;
-    row.values["success"] = {success.estimate, success.lo, success.hi};
-    row.values["collision"] = {collision.estimate, collision.lo, collision.hi};
-    row.values["timeout"] = {timeout.estimate, timeout.lo, timeout.hi};
-    row.values["collision_at_fault"] = {fault.estimate, fault.lo, fault.hi};
-    row.times = times;
-    for (const Json* r : members) {
-      const std::size_t obstacles = r->value("unknown_cells", Json::array()).size();
-      auto& [k, total] = row.by_obstacles[obstacles];
-      k += Success(*r);
-      ++total;
-    }
-    row.values["time_s"] = {time.estimate, time.lo, time.hi};
-    row.values["sct"] = mean(sct);
-    row.values["path_length_m"] = mean(lengths);
-    row.values["path_efficiency"] = mean(efficiencies);
-    row.values["min_clearance_p5_m"] =
-        clearances.empty() ? std::nan("") : Percentile(clearances, 0.05);
-    row.values["linear_jerk_sq_integral"] = mean(jerk);
-    row.values["control_ms_p99_worst"] = worst_p99;
-    row.values["replans_mean"] = n ? replans / n : 0.0;
-    row.values["non_stoppable_cycles"] = non_stoppable;
-    row.values["sim_invalid"] = invalid;
-    row.values["control_overruns"] = overruns;
-    rows.push_back(std::move(row));
-  }
-  // The paired comparison.
-  Json paired = nullptr;
-  if (!options.pair.empty()) {
-    const std::size_t eq = options.pair.find('='), comma = options.pair.find(',');
-    if (eq == std::string::npos || comma == std::string::npos || comma < eq) {
-      throw InputError(Problem{SourceLocation{"--pair", 0, 0}, "", options.pair, "must be KEY=A,B"});
-    }
-    const std::string key = options.pair.substr(0, eq), a = options.pair.substr(eq + 1, comma - eq - 1),
-                      b = options.pair.substr(comma + 1);
-    // Match on scenario file, seed and every other variant setting.
-    const auto match_key = [&](const Json& r) {
-      Json variant = r.value("variant", Json::object());
-      variant.erase(key);
-      return r.value("scenario_file", r.value("scenario", "")) + "|" + variant.dump() + "|" + std::to_string(r.value("seed", 0ull));
-    };
-    std::map<std::string, const Json*> first, second;
-    for (const Json& r : records) {
-      const std::string value = Field(r, "variant." + key);
-      if (value == a) first[match_key(r)] = &r;
-      if (value == b) second[match_key(r)] = &r;
-    }
-    int both = 0, only_a = 0, only_b = 0, neither = 0;
-    std::vector<double> differences;
-    for (const auto& [k, ra] : first) {
-      const auto it = second.find(k);
-      if (it == second.end()) continue;
-      const bool sa = Success(*ra), sb = Success(*it->second);
-      both += sa && sb, only_a += sa && !sb, only_b += !sa && sb, neither += !sa && !sb;
-      if (sa && sb) differences.push_back(Number(*it->second, "time_s") - Number(*ra, "time_s"));
-    }
-    const Interval diff = BootstrapMean(differences);
-    paired = {{"key", key}, {"a", a}, {"b", b}, {"pairs", both + only_a + only_b + neither}, {"both", both},
-              {"only_a", only_a}, {"only_b", only_b}, {"neither", neither}, {"mcnemar_p", McNemarExactP(only_a, only_b)},
-              {"time_difference_s", {diff.estimate, diff.lo, diff.hi}}};
-  }
-  if (!options.plots_dir.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(options.plots_dir, error);
-    if (!std::filesystem::is_directory(options.plots_dir)) {
-      throw InputError(Problem{SourceLocation{"--plots", 0, 0}, "", options.plots_dir, "cannot make this folder"});
-    }
-    const std::string dir = options.plots_dir + "/";
-    WriteFileAtomically(dir + "success.svg", SuccessChart(rows));
-    WriteFileAtomically(dir + "time.svg", TimeChart(rows));
-    WriteFileAtomically(dir + "success_by_obstacles.svg", ObstacleChart(rows));
-  }
-  std::ostringstream out;
-  if (options.format == "json") {
-    Json all = Json::array();
-    for (const Row& row : rows) {
-      Json object = row.values;
-      for (std::size_t k = 0; k < keys.size(); ++k) object[keys[k]] = row.group[k];
-      all.push_back(object);
-    }
-    Json doc = {{"groups", all}};
-    if (!paired.is_null()) doc["paired"] = paired;
-    out << doc.dump(2) << "\n";
-    return out.str();
-  }
-  const std::vector<std::string> headers{"episodes", "success (95% CI)", "collision", "at fault", "timeout", "time to goal s (95% CI)",
-                                         "SCT", "path m", "efficiency", "min clearance p5 m", "jerk", "cycle p99 ms",
-                                         "replans", "non-stoppable", "sim invalid", "overruns"};
-  const auto cells = [](const Json& v) {
-    const auto triple = [](const Json& t) { return Interval{t[0].get<double>(), t[1].get<double>(), t[2].get<double>()}; };
-    const Interval time = triple(v["time_s"]);
-    const auto number = [](const Json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };
-    return std::vector<std::string>{
-        std::to_string(v["episodes"].get<int>()), Rate(triple(v["success"])), Rate(triple(v["collision"])),
-        Rate(triple(v["collision_at_fault"])), Rate(triple(v["timeout"])),
-        std::isnan(time.estimate) ? "-" : Fixed(time.estimate, 1) + " [" + Fixed(time.lo, 1) + ", " + Fixed(time.hi, 1) + "]",
-        Fixed(number(v["sct"]), 3), Fixed(number(v["path_length_m"]), 1), Fixed(number(v["path_efficiency"]), 3),
-        Fixed(number(v["min_clearance_p5_m"]), 3), Fixed(number(v["linear_jerk_sq_integral"]), 1),
-        Fixed(number(v["control_ms_p99_worst"]), 3), Fixed(number(v["replans_mean"]), 1),
-        std::to_string(v["non_stoppable_cycles"].get<int>()), std::to_string(v["sim_invalid"].get<int>()),
-        std::to_string(v["control_overruns"].get<int>())};
+  const auto mean = [](const std::vector<double>& v) {
+    if (v.empty()) return std::nan("");
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
   };
-  if (options.format == "csv") {
-    for (const std::string& k : keys) out << k << ",";
-    for (std::size_t k = 0; k < headers.size(); ++k) out << '"' << headers[k] << '"' << (k + 1 < headers.size() ? "," : "\n");
-    for (const Row& row : rows) {
-      for (const std::string& g : row.group) out << '"' << g << "\",";
-      const auto c = cells(row.values);
-      for (std::size_t k = 0; k < c.size(); ++k) out << '"' << c[k] << '"' << (k + 1 < c.size() ? "," : "\n");
-    }
-    return out.str();
+  std::sort(clearances.begin(), clearances.end());
+  const Interval success = Wilson(successes, n), collision = Wilson(collisions, n),
+                 timeout = Wilson(timeouts, n);
+  const Interval fault = Wilson(at_fault, n);
+  const Interval time = BootstrapMean(times);
+  Row row;
+  row.group = group;
+  row.values["episodes"] = n;
+  row.values["success"] = {success.estimate, success.lo, success.hi};
+  row.values["collision"] = {collision.estimate, collision.lo, collision.hi};
+  row.values["timeout"] = {timeout.estimate, timeout.lo, timeout.hi};
+  row.values["collision_at_fault"] = {fault.estimate, fault.lo, fault.hi};
+  row.times = times;
+  for (const Json* r : members) {
+    const std::size_t obstacles = r->value("unknown_cells", Json::array()).size();
+    auto& [k, total] = row.by_obstacles[obstacles];
+    k += Success(*r);
+    ++total;
   }
+  row.values["time_s"] = {time.estimate, time.lo, time.hi};
+  row.values["sct"] = mean(sct);
+  row.values["path_length_m"] = mean(lengths);
+  row.values["path_efficiency"] = mean(efficiencies);
+  row.values["min_clearance_p5_m"] =
+      clearances.empty() ? std::nan("") : Percentile(clearances, 0.05);
+  row.values["linear_jerk_sq_integral"] = mean(jerk);
+  row.values["control_ms_p99_worst"] = worst_p99;
+  row.values["replans_mean"] = n ? replans / n : 0.0;
+  row.values["non_stoppable_cycles"] = non_stoppable;
+  row.values["sim_invalid"] = invalid;
+  row.values["control_overruns"] = overruns;
+  return row;
+}
+
+/// The paired comparison `pair` ("KEY=A,B") over `records`, matched on scenario file, seed and
+/// every other variant setting.
+Json PairedComparison(const std::vector<Json>& records, const std::string& pair) {
+  const std::size_t eq = pair.find('='), comma = pair.find(',');
+  if (eq == std::string::npos || comma == std::string::npos || comma < eq) {
+    throw InputError(Problem{SourceLocation{"--pair", 0, 0}, "", pair, "must be KEY=A,B"});
+  }
+  const std::string key = pair.substr(0, eq), a = pair.substr(eq + 1, comma - eq - 1),
+                    b = pair.substr(comma + 1);
+  // Match on scenario file, seed and every other variant setting.
+  const auto match_key = [&](const Json& r) {
+    Json variant = r.value("variant", Json::object());
+    variant.erase(key);
+    return r.value("scenario_file", r.value("scenario", "")) + "|" + variant.dump() + "|" +
+           std::to_string(r.value("seed", 0ull));
+  };
+  std::map<std::string, const Json*> first, second;
+  for (const Json& r : records) {
+    const std::string value = Field(r, "variant." + key);
+    if (value == a) first[match_key(r)] = &r;
+    if (value == b) second[match_key(r)] = &r;
+  }
+  int both = 0, only_a = 0, only_b = 0, neither = 0;
+  std::vector<double> differences;
+  for (const auto& [k, ra] : first) {
+    const auto it = second.find(k);
+    if (it == second.end()) continue;
+    const bool sa = Success(*ra), sb = Success(*it->second);
+    both += sa && sb, only_a += sa && !sb, only_b += !sa && sb, neither += !sa && !sb;
+    if (sa && sb) differences.push_back(Number(*it->second, "time_s") - Number(*ra, "time_s"));
+  }
+  const Interval diff = BootstrapMean(differences);
+  return {{"key", key},
+          {"a", a},
+          {"b", b},
+          {"pairs", both + only_a + only_b + neither},
+          {"both", both},
+          {"only_a", only_a},
+          {"only_b", only_b},
+          {"neither", neither},
+          {"mcnemar_p", McNemarExactP(only_a, only_b)},
+          {"time_difference_s", {diff.estimate, diff.lo, diff.hi}}};
+}
+
+void WritePlots(const std::string& plots_dir, const std::vector<Row>& rows) {
+  std::error_code error;
+  std::filesystem::create_directories(plots_dir, error);
+  if (!std::filesystem::is_directory(plots_dir)) {
+    throw InputError(
+        Problem{SourceLocation{"--plots", 0, 0}, "", plots_dir, "cannot make this folder"});
+  }
+  const std::string dir = plots_dir + "/";
+  WriteFileAtomically(dir + "success.svg", SuccessChart(rows));
+  WriteFileAtomically(dir + "time.svg", TimeChart(rows));
+  WriteFileAtomically(dir + "success_by_obstacles.svg", ObstacleChart(rows));
+}
+
+/// The table's headers, and one row's cells under them.
+const std::vector<std::string>& TableHeaders() {
+  static const std::vector<std::string> headers{
+      "episodes",   "success (95% CI)",        "collision",   "at fault",
+      "timeout",    "time to goal s (95% CI)", "SCT",         "path m",
+      "efficiency", "min clearance p5 m",      "jerk",        "cycle p99 ms",
+      "replans",    "non-stoppable",           "sim invalid", "overruns"};
+  return headers;
+}
+
+std::vector<std::string> TableCells(const Json& v) {
+  const auto triple = [](const Json& t) {
+    return Interval{t[0].get<double>(), t[1].get<double>(), t[2].get<double>()};
+  };
+  const Interval time = triple(v["time_s"]);
+  const auto number = [](const Json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };
+  return std::vector<std::string>{
+      std::to_string(v["episodes"].get<int>()),
+      Rate(triple(v["success"])),
+      Rate(triple(v["collision"])),
+      Rate(triple(v["collision_at_fault"])),
+      Rate(triple(v["timeout"])),
+      std::isnan(time.estimate)
+          ? "-"
+          : Fixed(time.estimate, 1) + " [" + Fixed(time.lo, 1) + ", " + Fixed(time.hi, 1) + "]",
+      Fixed(number(v["sct"]), 3),
+      Fixed(number(v["path_length_m"]), 1),
+      Fixed(number(v["path_efficiency"]), 3),
+      Fixed(number(v["min_clearance_p5_m"]), 3),
+      Fixed(number(v["linear_jerk_sq_integral"]), 1),
+      Fixed(number(v["control_ms_p99_worst"]), 3),
+      Fixed(number(v["replans_mean"]), 1),
+      std::to_string(v["non_stoppable_cycles"].get<int>()),
+      std::to_string(v["sim_invalid"].get<int>()),
+      std::to_string(v["control_overruns"].get<int>())};
+}
+
+std::string FormatJson(const std::vector<Row>& rows, const std::vector<std::string>& keys,
+                       const Json& paired) {
+  std::ostringstream out;
+  Json all = Json::array();
+  for (const Row& row : rows) {
+    Json object = row.values;
+    for (std::size_t k = 0; k < keys.size(); ++k) object[keys[k]] = row.group[k];
+    all.push_back(object);
+  }
+  Json doc = {{"groups", all}};
+  if (!paired.is_null()) doc["paired"] = paired;
+  out << doc.dump(2) << "\n";
+  return out.str();
+}
+
+std::string FormatCsv(const std::vector<Row>& rows, const std::vector<std::string>& keys) {
+  const std::vector<std::string>& headers = TableHeaders();
+  std::ostringstream out;
+  for (const std::string& k : keys) out << k << ",";
+  for (std::size_t k = 0; k < headers.size(); ++k)
+    out << '"' << headers[k] << '"' << (k + 1 < headers.size() ? "," : "\n");
+  for (const Row& row : rows) {
+    for (const std::string& g : row.group) out << '"' << g << "\",";
+    const auto c = TableCells(row.values);
+    for (std::size_t k = 0; k < c.size(); ++k)
+      out << '"' << c[k] << '"' << (k + 1 < c.size() ? "," : "\n");
+  }
+  return out.str();
+}
+
+std::string FormatMarkdown(const std::vector<Row>& rows, const std::vector<std::string>& keys,
+                           const Json& paired) {
+  const std::vector<std::string>& headers = TableHeaders();
+  std::ostringstream out;
   out << "|";
   for (const std::string& k : keys) out << " " << k << " |";
   for (const std::string& h : headers) out << " " << h << " |";
@@ -369,7 +401,7 @@ std::string Report(const ReportOptions& options) {
   for (const Row& row : rows) {
     out << "|";
     for (const std::string& g : row.group) out << " " << g << " |";
-    for (const std::string& c : cells(row.values)) out << " " << c << " |";
+    for (const std::string& c : TableCells(row.values)) out << " " << c << " |";
     out << "\n";
   }
   if (!paired.is_null()) {
@@ -382,6 +414,32 @@ std::string Report(const ReportOptions& options) {
         << "]\n";
   }
   return out.str();
+}
+
+}  // namespace
+
+std::string Report(const ReportOptions& options) {
+  if (options.format != "md" && options.format != "csv" && options.format != "json") {
+    throw InputError(
+        Problem{SourceLocation{"--format", 0, 0}, "", options.format, "must be md, csv or json"});
+  }
+  const std::vector<Json> records = Load(options.files);
+  const std::vector<std::string> keys =
+      options.group_by.empty() ? std::vector<std::string>{"scenario", "variant"} : options.group_by;
+  std::map<std::vector<std::string>, std::vector<const Json*>> groups;
+  for (const Json& r : records) {
+    std::vector<std::string> group;
+    for (const std::string& key : keys) group.push_back(Field(r, key));
+    groups[group].push_back(&r);
+  }
+  std::vector<Row> rows;
+  for (const auto& [group, members] : groups) rows.push_back(SummariseGroup(group, members));
+  const Json paired =
+      options.pair.empty() ? Json(nullptr) : PairedComparison(records, options.pair);
+  if (!options.plots_dir.empty()) WritePlots(options.plots_dir, rows);
+  if (options.format == "json") return FormatJson(rows, keys, paired);
+  if (options.format == "csv") return FormatCsv(rows, keys);
+  return FormatMarkdown(rows, keys, paired);
 }
 
 }  // namespace navbed::episode

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/angles.hpp"
 #include "core/check.hpp"
 #include "map/distance_field.hpp"
 #include "planning/line_of_sight.hpp"
+#include "planning/planners.hpp"
 
 namespace navbed::planning {
 
@@ -179,10 +181,43 @@ SmoothPath FitArcs(const map::OccupancyGrid& grid, const std::vector<Vec2>& poin
   return path;
 }
 
+std::vector<Cell> RegridUnsafeSegments(const map::OccupancyGrid& grid,
+                                       const std::vector<Cell>& cells, double safety_distance_m) {
+  std::vector<Cell> out;
+  std::unique_ptr<GlobalPlanner> astar;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (k == 0) {
+      out.push_back(cells[0]);
+      continue;
+    }
+    const Cell a = cells[k - 1], b = cells[k];
+    // A legal grid move (orthogonal, or diagonal past two free cells) keeps half a cell; a
+    // Theta* step to a diagonal neighbour may touch a blocked cell's corner instead.
+    const int di = b.i - a.i, dj = b.j - a.j;
+    const bool grid_move = std::abs(di) + std::abs(dj) == 1 ||
+                           (std::abs(di) == 1 && std::abs(dj) == 1 && grid.IsFree(Cell{a.i + di, a.j}) &&
+                            grid.IsFree(Cell{a.i, a.j + dj}));
+    if (grid_move || SegmentClearance(grid, grid.CellCenter(a), grid.CellCenter(b),
+                                       safety_distance_m) >= safety_distance_m) {
+      out.push_back(b);
+      continue;
+    }
+    if (!astar) astar = MakeGridPlanner("astar");
+    const PlanResult moves = astar->Plan(grid, PlanRequest{a, b, {}});
+    if (moves.status != PlanStatus::kSuccess) {  // cannot happen for a clear segment; keep it
+      out.push_back(b);
+      continue;
+    }
+    out.insert(out.end(), moves.cells.begin() + 1, moves.cells.end());
+  }
+  return out;
+}
+
 SmoothPath SmoothCells(const map::OccupancyGrid& grid, const std::vector<Cell>& cells,
                        const SmoothingConfig& config) {
   std::vector<Vec2> points;
-  for (const Cell& cell : DropCollinear(cells)) points.push_back(grid.CellCenter(cell));
+  const std::vector<Cell> moves = RegridUnsafeSegments(grid, cells, config.safety_distance_m);
+  for (const Cell& cell : DropCollinear(moves)) points.push_back(grid.CellCenter(cell));
   return FitArcs(grid, Shortcut(grid, points, config.safety_distance_m), config);
 }
 

@@ -77,11 +77,19 @@ std::vector<Cell> DropCollinear(const std::vector<Cell>& cells);
 std::vector<Vec2> Shortcut(const map::OccupancyGrid& grid, const std::vector<Vec2>& points_m,
                            double safety_distance_m);
 
+/// Before (a), for any-angle input (Theta*'s corners): each segment between consecutive cells
+/// that is not a legal grid move and comes closer than `safety_distance_m` to an obstacle (a
+/// Theta* segment grazing a corner) is replaced by the 8-connected A* moves between its ends,
+/// whose cell centres keep half a cell from every obstacle, so that (b) can find shortcuts that
+/// keep the safety distance. Grid paths come back unchanged.
+std::vector<Cell> RegridUnsafeSegments(const map::OccupancyGrid& grid,
+                                       const std::vector<Cell>& cells, double safety_distance_m);
 /// (c) Lines joined by tangent arcs at the bends of the polyline `points_m`.
 SmoothPath FitArcs(const map::OccupancyGrid& grid, const std::vector<Vec2>& points_m,
                    const SmoothingConfig& config);
 
-/// (a), (b) and (c) on a planner's cells (grid moves or any-angle corners alike).
+/// RegridUnsafeSegments, then (a), (b) and (c) on a planner's cells (grid moves or any-angle
+/// corners alike).
 SmoothPath SmoothCells(const map::OccupancyGrid& grid, const std::vector<Cell>& cells,
                        const SmoothingConfig& config);
 

@@ -139,6 +139,134 @@ void Prism(const std::vector<Vec2>& rim, double height, const Rgba& c) {
   glEnd();
 }
 
+/// The chase camera behind the robot, the floor drawn; metres per pixel for the discs' detail.
+double SetUpChaseView(const Scene& scene, int width, int height) {
+  const Matrix projection = Perspective(60.0 * kPi / 180.0, double(width) / height, 0.1, 500.0);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(projection.data());
+  const Vec2 f(std::cos(scene.robot.yaw_rad), std::sin(scene.robot.yaw_rad));
+  const Vec2 eye = scene.robot.p_m - 4.0 * f, at = scene.robot.p_m + 2.5 * f;
+  const Matrix look = LookAt({eye.x(), eye.y(), 3.0}, {at.x(), at.y(), 0.0});
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(look.data());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  // The floor: the map's extent, white, with the background beyond it pale grey.
+  glClearColor(0.85f, 0.87f, 0.9f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  Colour(colours::kFloor);
+  glBegin(GL_QUADS);
+  glVertex3d(scene.world_lo_m.x(), scene.world_lo_m.y(), 0);
+  glVertex3d(scene.world_hi_m.x(), scene.world_lo_m.y(), 0);
+  glVertex3d(scene.world_hi_m.x(), scene.world_hi_m.y(), 0);
+  glVertex3d(scene.world_lo_m.x(), scene.world_hi_m.y(), 0);
+  glEnd();
+  return 0.01;
+}
+
+/// The top view fitting the map; metres per pixel.
+double SetUpTopView(const Scene& scene, int width, int height) {
+  // Fit the map with a 2 % margin, keeping its aspect.
+  const Vec2 size = scene.world_hi_m - scene.world_lo_m;
+  const double scale = std::min(width / size.x(), height / size.y()) / 1.04;
+  const Vec2 centre = 0.5 * (scene.world_lo_m + scene.world_hi_m);
+  const double half_w = 0.5 * width / scale, half_h = 0.5 * height / scale;
+  glMatrixMode(GL_PROJECTION);
+  glOrtho(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h, centre.y() + half_h, -10,
+          10);
+  glMatrixMode(GL_MODELVIEW);
+  glDisable(GL_DEPTH_TEST);
+  return 1.0 / scale;
+}
+
+/// The items of one layer. Ground items are drawn at a small height per layer so that the
+/// chase view's depth test keeps their order; lines are never thinner than a pixel.
+void DrawLayer(const Scene& scene, int layer, bool chase, double metres_per_pixel) {
+  const auto ground = [chase](Kind kind) { return chase ? 0.002 * (1 + LayerOf(kind)) : 0.0; };
+  for (const Box& b : scene.boxes) {
+    if (LayerOf(b.kind) != layer) continue;
+    const auto c = Corners(b);
+    std::vector<Vec2> rim(c.begin(), c.end());
+    rim.push_back(c[0]);
+    if (b.outline) {
+      Strip(rim, b.colour, 2.0, ground(b.kind));
+    } else if (chase && b.height_m > 0) {
+      Prism(rim, b.height_m, b.kind == Kind::kStatic ? colours::kStaticChase : b.colour);
+    } else {
+      Colour(b.colour);
+      glBegin(GL_QUADS);
+      for (int k = 0; k < 4; ++k) glVertex3d(c[k].x(), c[k].y(), ground(b.kind));
+      glEnd();
+    }
+  }
+  for (const Line& l : scene.lines) {
+    if (LayerOf(l.kind) != layer || l.points_m.size() < 2) continue;
+    if (l.dashed) {
+      glEnable(GL_LINE_STIPPLE);
+      glLineStipple(3, 0x0F0F);
+    }
+    Strip(l.points_m, l.colour, std::max(1.0, l.width_px), ground(l.kind));
+    if (l.dashed) glDisable(GL_LINE_STIPPLE);
+  }
+  for (const Disc& d : scene.discs) {
+    if (LayerOf(d.kind) != layer) continue;
+    const int segments = std::clamp(static_cast<int>(d.radius_m / metres_per_pixel), 8, 48);
+    const std::vector<Vec2> rim = CircleRim(d.centre_m, d.radius_m, segments);
+    if (d.outline) {
+      Strip(rim, d.colour, 3.0, ground(d.kind));
+    } else if (chase && d.height_m > 0) {
+      Prism(rim, d.height_m, d.colour);
+    } else {
+      FilledFan(d.centre_m, rim, d.colour, ground(d.kind));
+    }
+  }
+  for (const Fan& f : scene.fans) {
+    if (LayerOf(f.kind) != layer) continue;
+    FilledFan(f.centre_m, f.rim_m, f.colour, ground(f.kind));
+  }
+}
+
+/// The text overlay: pixel coordinates from the top-left, each font pixel a dot x dot square.
+void DrawOverlay(const std::vector<std::string>& overlay, int width, int height) {
+  glDisable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, height, 0, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const int dot = std::max(1, height / 360);
+  int y0 = 3 * dot;
+  for (const std::string& text : overlay) {
+    const int w = static_cast<int>(text.size()) * (kGlyphWidth + 1) * dot + 4 * dot;
+    glColor4ub(255, 255, 255, 200);
+    glBegin(GL_QUADS);
+    glVertex2i(dot, y0 - 2 * dot);
+    glVertex2i(dot + w, y0 - 2 * dot);
+    glVertex2i(dot + w, y0 + (kGlyphHeight + 2) * dot);
+    glVertex2i(dot, y0 + (kGlyphHeight + 2) * dot);
+    glEnd();
+    Colour(colours::kText);
+    glBegin(GL_QUADS);
+    int x0 = 3 * dot;
+    for (char ch : text) {
+      const auto& rows = Glyph(ch);
+      for (int r = 0; r < kGlyphHeight; ++r) {
+        for (int col = 0; col < kGlyphWidth; ++col) {
+          if (!(rows[static_cast<std::size_t>(r)] >> (kGlyphWidth - 1 - col) & 1)) continue;
+          const int x = x0 + col * dot, y = y0 + r * dot;
+          glVertex2i(x, y);
+          glVertex2i(x + dot, y);
+          glVertex2i(x + dot, y + dot);
+          glVertex2i(x, y + dot);
+        }
+      }
+      x0 += (kGlyphWidth + 1) * dot;
+    }
+    glEnd();
+    y0 += (kGlyphHeight + 5) * dot;
+  }
+}
+
 }  // namespace
 
 ViewMode ParseViewMode(const std::string& text, const std::string& flag) {
@@ -186,125 +314,10 @@ const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode vie
   glLoadIdentity();
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  double metres_per_pixel = 0.0;
-  if (chase) {
-    const Matrix projection = Perspective(60.0 * kPi / 180.0, double(width_) / height_, 0.1, 500.0);
-    glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(projection.data());
-    const Vec2 f(std::cos(scene.robot.yaw_rad), std::sin(scene.robot.yaw_rad));
-    const Vec2 eye = scene.robot.p_m - 4.0 * f, at = scene.robot.p_m + 2.5 * f;
-    const Matrix look = LookAt({eye.x(), eye.y(), 3.0}, {at.x(), at.y(), 0.0});
-    glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixd(look.data());
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    // The floor: the map's extent, white, with the background beyond it pale grey.
-    glClearColor(0.85f, 0.87f, 0.9f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    Colour(colours::kFloor);
-    glBegin(GL_QUADS);
-    glVertex3d(scene.world_lo_m.x(), scene.world_lo_m.y(), 0);
-    glVertex3d(scene.world_hi_m.x(), scene.world_lo_m.y(), 0);
-    glVertex3d(scene.world_hi_m.x(), scene.world_hi_m.y(), 0);
-    glVertex3d(scene.world_lo_m.x(), scene.world_hi_m.y(), 0);
-    glEnd();
-    metres_per_pixel = 0.01;
-  } else {
-    // Fit the map with a 2 % margin, keeping its aspect.
-    const Vec2 size = scene.world_hi_m - scene.world_lo_m;
-    const double scale = std::min(width_ / size.x(), height_ / size.y()) / 1.04;
-    metres_per_pixel = 1.0 / scale;
-    const Vec2 centre = 0.5 * (scene.world_lo_m + scene.world_hi_m);
-    const double half_w = 0.5 * width_ / scale, half_h = 0.5 * height_ / scale;
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h, centre.y() + half_h, -10, 10);
-    glMatrixMode(GL_MODELVIEW);
-    glDisable(GL_DEPTH_TEST);
-  }
-  // Ground items are drawn at a small height per layer so that the chase view's depth test
-  // keeps their order; lines are never thinner than a pixel.
-  const auto ground = [chase](Kind kind) { return chase ? 0.002 * (1 + LayerOf(kind)) : 0.0; };
-  for (int layer = 0; layer <= 15; ++layer) {
-    for (const Box& b : scene.boxes) {
-      if (LayerOf(b.kind) != layer) continue;
-      const auto c = Corners(b);
-      std::vector<Vec2> rim(c.begin(), c.end());
-      rim.push_back(c[0]);
-      if (b.outline) {
-        Strip(rim, b.colour, 2.0, ground(b.kind));
-      } else if (chase && b.height_m > 0) {
-        Prism(rim, b.height_m, b.kind == Kind::kStatic ? colours::kStaticChase : b.colour);
-      } else {
-        Colour(b.colour);
-        glBegin(GL_QUADS);
-        for (int k = 0; k < 4; ++k) glVertex3d(c[k].x(), c[k].y(), ground(b.kind));
-        glEnd();
-      }
-    }
-    for (const Line& l : scene.lines) {
-      if (LayerOf(l.kind) != layer || l.points_m.size() < 2) continue;
-      if (l.dashed) {
-        glEnable(GL_LINE_STIPPLE);
-        glLineStipple(3, 0x0F0F);
-      }
-      Strip(l.points_m, l.colour, std::max(1.0, l.width_px), ground(l.kind));
-      if (l.dashed) glDisable(GL_LINE_STIPPLE);
-    }
-    for (const Disc& d : scene.discs) {
-      if (LayerOf(d.kind) != layer) continue;
-      const int segments = std::clamp(static_cast<int>(d.radius_m / metres_per_pixel), 8, 48);
-      const std::vector<Vec2> rim = CircleRim(d.centre_m, d.radius_m, segments);
-      if (d.outline) {
-        Strip(rim, d.colour, 3.0, ground(d.kind));
-      } else if (chase && d.height_m > 0) {
-        Prism(rim, d.height_m, d.colour);
-      } else {
-        FilledFan(d.centre_m, rim, d.colour, ground(d.kind));
-      }
-    }
-    for (const Fan& f : scene.fans) {
-      if (LayerOf(f.kind) != layer) continue;
-      FilledFan(f.centre_m, f.rim_m, f.colour, ground(f.kind));
-    }
-  }
-  // The overlay: pixel coordinates from the top-left, each font pixel a 2x2 square.
-  glDisable(GL_DEPTH_TEST);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width_, height_, 0, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  const int dot = std::max(1, height_ / 360);
-  int y0 = 3 * dot;
-  for (const std::string& text : scene.overlay) {
-    const int w = static_cast<int>(text.size()) * (kGlyphWidth + 1) * dot + 4 * dot;
-    glColor4ub(255, 255, 255, 200);
-    glBegin(GL_QUADS);
-    glVertex2i(dot, y0 - 2 * dot);
-    glVertex2i(dot + w, y0 - 2 * dot);
-    glVertex2i(dot + w, y0 + (kGlyphHeight + 2) * dot);
-    glVertex2i(dot, y0 + (kGlyphHeight + 2) * dot);
-    glEnd();
-    Colour(colours::kText);
-    glBegin(GL_QUADS);
-    int x0 = 3 * dot;
-    for (char ch : text) {
-      const auto& rows = Glyph(ch);
-      for (int r = 0; r < kGlyphHeight; ++r) {
-        for (int col = 0; col < kGlyphWidth; ++col) {
-          if (!(rows[static_cast<std::size_t>(r)] >> (kGlyphWidth - 1 - col) & 1)) continue;
-          const int x = x0 + col * dot, y = y0 + r * dot;
-          glVertex2i(x, y);
-          glVertex2i(x + dot, y);
-          glVertex2i(x + dot, y + dot);
-          glVertex2i(x, y + dot);
-        }
-      }
-      x0 += (kGlyphWidth + 1) * dot;
-    }
-    glEnd();
-    y0 += (kGlyphHeight + 5) * dot;
-  }
+  const double metres_per_pixel =
+      chase ? SetUpChaseView(scene, width_, height_) : SetUpTopView(scene, width_, height_);
+  for (int layer = 0; layer <= 15; ++layer) DrawLayer(scene, layer, chase, metres_per_pixel);
+  DrawOverlay(scene.overlay, width_, height_);
   glFinish();
   return pixels_;
 }

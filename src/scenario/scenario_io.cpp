@@ -457,18 +457,15 @@ void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& prob
   }
 }
 
-void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
-                   ProblemList& problems) {
-  const Scenario& s = loaded.scenario;
-  const map::OccupancyGrid& grid = loaded.grid;
-  const map::DistanceField field(grid);
-  const double radius = s.robot.radius_m;
-  struct End {
-    const char* name;
-    Vec2 p_m;
-  };
-  const End ends[] = {{"start", Vec2(s.start.x_m, s.start.y_m)},
-                      {"goal", Vec2(s.goal.x_m, s.goal.y_m)}};
+/// A point of the scenario that the robot must stand on: the start or the goal.
+struct End {
+  const char* name;
+  Vec2 p_m;
+};
+
+/// The start and the goal: on the map, free, and room for the robot there. False when not.
+bool CheckEnds(const map::OccupancyGrid& grid, const End (&ends)[2], double radius,
+               const ReadContext& context, ProblemList& problems) {
   bool ends_ok = true;
   for (const End& end : ends) {
     const std::string field_name = std::string(end.name) + ".x_m";
@@ -494,6 +491,11 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
       }
     }
   }
+  return ends_ok;
+}
+
+void CheckUnknownCells(const Scenario& s, const map::OccupancyGrid& grid, const End (&ends)[2],
+                       const ReadContext& context, ProblemList& problems) {
   for (std::size_t k = 0; k < s.unknown_obstacles.cells.size(); ++k) {
     const Cell c = s.unknown_obstacles.cells[k];
     const std::string name = "unknown_obstacles.cells[" + std::to_string(k) + "]";
@@ -507,54 +509,63 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
       problems.Add(where, name, shown, "must not be the start's or the goal's cell");
     }
   }
-  for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
-    const MotionSpec& motion = s.dynamic_obstacles[k].motion;
-    const std::string prefix = "dynamic_obstacles[" + std::to_string(k) + "].motion";
-    auto where = [&](const char* key) {
-      const SourceLocation at = context.WhereField(prefix + "." + key);
-      return at.line > 0 ? at : context.WhereField(prefix + ".type");
-    };
-    auto point_text = [](const Vec2& p) {
-      return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")";
-    };
-    auto inside = [&](const char* key, const Vec2& p) {
-      if (!grid.CellContaining(p)) {
-        problems.Add(where(key), prefix + "." + key, point_text(p), "is outside the map");
-      }
-    };
-    const bool uses_position = motion.type != "waypoints";
-    if (uses_position && context.locations.count(prefix + ".position_m") == 0) {
-      problems.Add(where("type"), prefix + ".position_m", "", "is required for " + motion.type);
-    } else if (uses_position) {
-      inside("position_m", motion.position_m);
+}
+
+/// The motion of dynamic obstacle `k`: the keys its type needs, its points on the map.
+void CheckMotion(const Scenario& s, std::size_t k, const map::OccupancyGrid& grid,
+                 const ReadContext& context, ProblemList& problems) {
+  const MotionSpec& motion = s.dynamic_obstacles[k].motion;
+  const std::string prefix = "dynamic_obstacles[" + std::to_string(k) + "].motion";
+  auto where = [&](const char* key) {
+    const SourceLocation at = context.WhereField(prefix + "." + key);
+    return at.line > 0 ? at : context.WhereField(prefix + ".type");
+  };
+  auto point_text = [](const Vec2& p) {
+    return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")";
+  };
+  auto inside = [&](const char* key, const Vec2& p) {
+    if (!grid.CellContaining(p)) {
+      problems.Add(where(key), prefix + "." + key, point_text(p), "is outside the map");
     }
-    if (motion.type == "waypoints") {
-      if (motion.points_m.size() < 2) {
-        problems.Add(where("points_m"), prefix + ".points_m",
-                     std::to_string(motion.points_m.size()) + " points",
-                     "waypoints need at least 2 points");
-      }
-      for (const Vec2& p : motion.points_m) inside("points_m", p);
-    } else if (motion.type == "linear") {
-      if (motion.velocity_mps.norm() == 0.0) {
-        problems.Add(where("velocity_mps"), prefix + ".velocity_mps", "", "must be non-zero for linear");
-      }
-    } else if (motion.type == "random_walk") {
-      if (motion.area_m.size() != 2 || motion.area_m[0].x() >= motion.area_m[1].x() ||
-          motion.area_m[0].y() >= motion.area_m[1].y()) {
-        problems.Add(where("area_m"), prefix + ".area_m", "",
-                     "must be [[x0, y0], [x1, y1]] with x0 < x1 and y0 < y1");
-      } else if ((motion.position_m.array() < motion.area_m[0].array()).any() ||
-                 (motion.position_m.array() > motion.area_m[1].array()).any()) {
-        problems.Add(where("position_m"), prefix + ".position_m", point_text(motion.position_m),
-                     "must lie inside area_m");
-      }
-    } else if (motion.type == "appear" && motion.at_s.has_value() == motion.within_m.has_value()) {
-      problems.Add(where("type"), prefix, "", "appear needs exactly one of at_s and within_m");
-    }
+  };
+  const bool uses_position = motion.type != "waypoints";
+  if (uses_position && context.locations.count(prefix + ".position_m") == 0) {
+    problems.Add(where("type"), prefix + ".position_m", "", "is required for " + motion.type);
+  } else if (uses_position) {
+    inside("position_m", motion.position_m);
   }
-  if (!ends_ok) return;
-  // Reachability for the robot's footprint: flood fill over the map inflated by its radius.
+  if (motion.type == "waypoints") {
+    if (motion.points_m.size() < 2) {
+      problems.Add(where("points_m"), prefix + ".points_m",
+                   std::to_string(motion.points_m.size()) + " points",
+                   "waypoints need at least 2 points");
+    }
+    for (const Vec2& p : motion.points_m) inside("points_m", p);
+  } else if (motion.type == "linear") {
+    if (motion.velocity_mps.norm() == 0.0) {
+      problems.Add(where("velocity_mps"), prefix + ".velocity_mps", "",
+                   "must be non-zero for linear");
+    }
+  } else if (motion.type == "random_walk") {
+    if (motion.area_m.size() != 2 || motion.area_m[0].x() >= motion.area_m[1].x() ||
+        motion.area_m[0].y() >= motion.area_m[1].y()) {
+      problems.Add(where("area_m"), prefix + ".area_m", "",
+                   "must be [[x0, y0], [x1, y1]] with x0 < x1 and y0 < y1");
+    } else if ((motion.position_m.array() < motion.area_m[0].array()).any() ||
+               (motion.position_m.array() > motion.area_m[1].array()).any()) {
+      problems.Add(where("position_m"), prefix + ".position_m", point_text(motion.position_m),
+                   "must lie inside area_m");
+    }
+  } else if (motion.type == "appear" && motion.at_s.has_value() == motion.within_m.has_value()) {
+    problems.Add(where("type"), prefix, "", "appear needs exactly one of at_s and within_m");
+  }
+}
+
+/// The goal reachable from the start for the robot's footprint: a flood fill over the map
+/// inflated by its radius.
+void CheckReachable(const Scenario& s, const map::OccupancyGrid& grid, const End (&ends)[2],
+                    double radius, const ReadContext& context, ProblemList& problems) {
+  const map::DistanceField field(grid);
   const map::OccupancyGrid inflated = map::Inflate(grid, field, radius);
   const Cell start = *grid.CellContaining(ends[0].p_m);
   const Cell goal = *grid.CellContaining(ends[1].p_m);
@@ -573,6 +584,20 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
                  "is unreachable from the start on the known map for a robot of radius " +
                      FormatNumber(radius) + " m");
   }
+}
+
+void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
+                   ProblemList& problems) {
+  const Scenario& s = loaded.scenario;
+  const map::OccupancyGrid& grid = loaded.grid;
+  const double radius = s.robot.radius_m;
+  const End ends[2] = {{"start", Vec2(s.start.x_m, s.start.y_m)},
+                       {"goal", Vec2(s.goal.x_m, s.goal.y_m)}};
+  const bool ends_ok = CheckEnds(grid, ends, radius, context, problems);
+  CheckUnknownCells(s, grid, ends, context, problems);
+  for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k)
+    CheckMotion(s, k, grid, context, problems);
+  if (ends_ok) CheckReachable(s, grid, ends, radius, context, problems);
 }
 
 }  // namespace

@@ -286,9 +286,11 @@ TEST(Smoothing, BoundsOnRandomGrids) {
   }
 }
 
-// With a safety distance, every shortcut keeps it: on the paper's kind of map, the smoothed
-// A* path never comes closer than the safety distance (its raw grid segments are 0.5 m from
-// the walls, farther than 0.3 m, so nothing is kept unchanged below it).
+// With a safety distance, every shortcut keeps it: on the paper's kind of map, every planner's
+// smoothed path never comes closer than the safety distance (grid segments are 0.5 m from the
+// walls, farther than 0.3 m, so nothing is kept unchanged below it; Theta*'s segments that
+// graze a corner are replaced by grid moves first, RegridUnsafeSegments). Measured against
+// the exact segment-to-square clearance, sampled every centimetre.
 TEST(Smoothing, KeepsTheSafetyDistance) {
   Rng rng(5);
   SmoothingConfig config;
@@ -297,11 +299,34 @@ TEST(Smoothing, KeepsTheSafetyDistance) {
     const OccupancyGrid grid = map::testing::RandomGrid(rng, 20, 20, 0.25, 1.0);
     const Cell start{0, 0}, goal{19, 19};
     if (grid.IsBlocked(start) || grid.IsBlocked(goal)) continue;
-    const auto raw = MakeGridPlanner("astar")->Plan(grid, PlanRequest{start, goal, {}});
-    if (raw.status != PlanStatus::kSuccess) continue;
-    const PathMetrics metrics = MeasurePath(grid, SmoothCells(grid, raw.cells, config), 0.01);
-    EXPECT_GE(metrics.min_clearance_m, 0.3 - 1e-9) << trial;
+    for (const std::string& name : GlobalPlannerNames()) {
+      const auto raw = MakeGridPlanner(name)->Plan(grid, PlanRequest{start, goal, {}});
+      if (raw.status != PlanStatus::kSuccess) continue;
+      const PathMetrics metrics = MeasurePath(grid, SmoothCells(grid, raw.cells, config), 0.01);
+      EXPECT_GE(metrics.min_clearance_m, 0.3 - 1e-9) << name << " " << trial;
+    }
   }
+}
+
+// A Theta* path whose corner segment grazes a wall corner is re-planned there on the grid; a
+// grid path comes back as it was.
+TEST(Smoothing, RegridsOnlyUnsafeAnyAngleSegments) {
+  const OccupancyGrid grid = map::testing::GridFromRows({"......", "..#...", "......", "......"});
+  // From (0, 0) to (4, 2) the straight segment passes the blocked cell (2, 2)'s corner (3, 2)
+  // at 1 / sqrt(20) = 0.224 m: closer than 0.3 m, so it becomes grid moves; at a 0.1 m safety
+  // distance it stays.
+  const std::vector<Cell> corner{{0, 0}, {4, 2}};
+  const std::vector<Cell> moves = RegridUnsafeSegments(grid, corner, 0.3);
+  EXPECT_GT(moves.size(), 2u);
+  EXPECT_EQ(moves.front(), (Cell{0, 0}));
+  EXPECT_EQ(moves.back(), (Cell{4, 2}));
+  for (std::size_t k = 1; k < moves.size(); ++k) {
+    EXPECT_LE(std::abs(moves[k].i - moves[k - 1].i), 1);
+    EXPECT_LE(std::abs(moves[k].j - moves[k - 1].j), 1);
+  }
+  EXPECT_EQ(RegridUnsafeSegments(grid, corner, 0.1), corner);
+  const auto astar = MakeGridPlanner("astar")->Plan(grid, PlanRequest{Cell{0, 0}, Cell{5, 3}, {}});
+  EXPECT_EQ(RegridUnsafeSegments(grid, astar.cells, 0.3), astar.cells);
 }
 
 }  // namespace
