@@ -126,24 +126,53 @@ int RunRender(const RenderOptions& options) {
   return 0;
 }
 
-int RunRun(const RunOptions& options) {
-  // Ctrl-C from here on ends the episode at the next control cycle; a partial run is no
-  // result, so nothing is written (the encoder is killed and its hidden partial file removed).
-  CatchInterrupts();
+namespace {
+
+/// The options' own problems, and every output probed, before anything runs (exit 2).
+void CheckRunOptions(const RunOptions& options) {
   CheckWritable(options.json_file, "--json");
   CheckWritable(options.trace_file, "--trace");
   CheckWritable(options.video_file, "--video");
   CheckWritable(options.snapshot_file, "--snapshot");
   CheckWritable(options.figure_file, "--figure");
-  const bool rendering = !options.video_file.empty() || !options.snapshot_file.empty();
-  const Size size = ParseSize(options.size, "--size");
-  const render::ViewMode view = render::ParseViewMode(options.view, "--view");
+  ParseSize(options.size, "--size");
+  render::ParseViewMode(options.view, "--view");
   if (!(options.speed > 0.0 && options.speed <= 1000.0)) {
     throw InputError(Problem{SourceLocation{"--speed", 0, 0}, "", std::to_string(options.speed), "must be in (0, 1000]"});
   }
   if (options.snapshot_at_s && options.snapshot_file.empty()) {
     throw InputError(Problem{SourceLocation{"--snapshot-at", 0, 0}, "", "", "needs --snapshot FILE.png"});
   }
+}
+
+/// The one-line summary on stderr, with the outcome's detail and the overruns when any.
+void PrintSummary(const episode::EpisodeResult& r) {
+  std::fprintf(stderr,
+               "%s seed %llu: %s after %.1f s, %.2f m travelled (shortest %.2f m), min clearance "
+               "%.3f m, %d replans, %d recoveries, %d collisions, control p99 %.3f ms, %.0fx real "
+               "time\n",
+               r.scenario.c_str(), static_cast<unsigned long long>(r.seed),
+               ToString(r.outcome).c_str(), r.time_s, r.path_length_m, r.shortest_path_m,
+               r.min_clearance_m, r.replans, r.recoveries, r.collisions, r.control_ms_p99,
+               r.real_time_factor);
+  if (!r.outcome_detail.empty())
+    std::fprintf(stderr, "%s: %s\n", ToString(r.outcome).c_str(), r.outcome_detail.c_str());
+  if (r.control_overruns > 0) {
+    std::fprintf(stderr, "%d control cycles took longer than the control period\n",
+                 r.control_overruns);
+  }
+}
+
+}  // namespace
+
+int RunRun(const RunOptions& options) {
+  // Ctrl-C from here on ends the episode at the next control cycle; a partial run is no
+  // result, so nothing is written (the encoder is killed and its hidden partial file removed).
+  CatchInterrupts();
+  CheckRunOptions(options);
+  const bool rendering = !options.video_file.empty() || !options.snapshot_file.empty();
+  const Size size = ParseSize(options.size, "--size");
+  const render::ViewMode view = render::ParseViewMode(options.view, "--view");
   std::vector<scenario::Override> overrides;
   for (const std::string& text : options.overrides) overrides.push_back({text});
   const scenario::LoadedScenario loaded = scenario::LoadScenario(options.scenario, overrides);
@@ -192,19 +221,7 @@ int RunRun(const RunOptions& options) {
 
   if (!options.json_file.empty()) WriteFileAtomically(options.json_file, episode::EpisodeJson(r) + "\n");
   if (!options.trace_file.empty()) WriteFileAtomically(options.trace_file, episode::TraceCsv(r));
-  std::fprintf(stderr,
-               "%s seed %llu: %s after %.1f s, %.2f m travelled (shortest %.2f m), min clearance "
-               "%.3f m, %d replans, %d recoveries, %d collisions, control p99 %.3f ms, %.0fx real "
-               "time\n",
-               r.scenario.c_str(), static_cast<unsigned long long>(r.seed),
-               ToString(r.outcome).c_str(), r.time_s, r.path_length_m, r.shortest_path_m,
-               r.min_clearance_m, r.replans, r.recoveries, r.collisions, r.control_ms_p99,
-               r.real_time_factor);
-  if (!r.outcome_detail.empty())
-    std::fprintf(stderr, "%s: %s\n", ToString(r.outcome).c_str(), r.outcome_detail.c_str());
-  if (r.control_overruns > 0) {
-    std::fprintf(stderr, "%d control cycles took longer than the control period\n", r.control_overruns);
-  }
+  PrintSummary(r);
   if (figure_skipped) return kExitInterrupted;
   return options.require_arrival && r.outcome != "arrived" ? 1 : 0;
 }

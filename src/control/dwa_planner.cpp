@@ -38,6 +38,30 @@ std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::
   return out;
 }
 
+namespace {
+
+/// Each critic's costs (candidate-major, `critics.size()` a candidate) normalised over the
+/// surviving candidates, then weighted and summed in the critics' order; +inf for the dropped.
+std::vector<double> WeightedTotals(const std::vector<double>& costs, const std::vector<bool>& alive,
+                                   const std::vector<CriticEntry>& critics) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::size_t n_critics = critics.size(), n = alive.size();
+  std::vector<double> totals(n, 0.0);
+  std::vector<double> column(n);
+  for (std::size_t c = 0; c < n_critics; ++c) {
+    for (std::size_t k = 0; k < n; ++k) column[k] = costs[k * n_critics + c];
+    const std::vector<double> normalised = NormaliseCosts(column, alive, critics[c].min_span);
+    for (std::size_t k = 0; k < n; ++k)
+      totals[k] = alive[k] ? totals[k] + critics[c].weight * normalised[k] : kInf;
+  }
+  if (n_critics == 0) {
+    for (std::size_t k = 0; k < n; ++k) totals[k] = alive[k] ? 0.0 : kInf;
+  }
+  return totals;
+}
+
+}  // namespace
+
 DwaPlanner::DwaPlanner(DwaConfig config, std::string name)
     : config_(std::move(config)), name_(std::move(name)) {
   for (const CriticEntry& entry : config_.critics) {
@@ -96,21 +120,7 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
     }
     alive[k] = ok;
   }
-  // Each critic normalised over the surviving candidates, then weighted.
-  result.totals.assign(samples.size(), 0.0);
-  std::vector<double> column(samples.size());
-  for (std::size_t c = 0; c < n_critics; ++c) {
-    for (std::size_t k = 0; k < samples.size(); ++k) column[k] = result.costs[k * n_critics + c];
-    const std::vector<double> normalised =
-        NormaliseCosts(column, alive, config_.critics[c].min_span);
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      result.totals[k] =
-          alive[k] ? result.totals[k] + config_.critics[c].weight * normalised[k] : kInf;
-    }
-  }
-  if (n_critics == 0) {
-    for (std::size_t k = 0; k < samples.size(); ++k) result.totals[k] = alive[k] ? 0.0 : kInf;
-  }
+  result.totals = WeightedTotals(result.costs, alive, config_.critics);
   double best = kInf;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     if (result.totals[k] < best) {

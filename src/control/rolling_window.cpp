@@ -82,8 +82,7 @@ const map::OccupancyGrid& RollingWindow::grid() const {
   return grid_;
 }
 
-void RollingWindow::Update(const ScanView& scan) {
-  NAVBED_CHECK(scan.angles_rad && scan.ranges_m && scan.angles_rad->size() == scan.ranges_m->size());
+void RollingWindow::MoveTileIfNeeded(const ScanView& scan) {
   if (tiled_ && (fine_known_.cell_count() == 0 ||
                  (scan.pose.p_m - tile_centre_m_).cwiseAbs().maxCoeff() > 0.5 * config_.size_m)) {
     // A new tile centred on the robot: returns up to the scan's range, the window and the
@@ -98,15 +97,21 @@ void RollingWindow::Update(const ScanView& scan) {
               static_cast<std::int64_t>(std::floor(local.y())) - side / 2, side, side);
     tile_centre_m_ = scan.pose.p_m;
   }
+}
+
+void RollingWindow::PlaceWindow(const Pose2& pose) {
   const double res = fine_known_.resolution_m();
   const int cells = std::max(1, static_cast<int>(std::ceil(config_.size_m / res - 1e-9)));
   // The window's cells are the fine cells of the known map (so it does not shimmer as the
   // robot moves): (i0 + i, j0 + j) of fine_known_ is (i, j) of the window.
   const Vec2& origin = fine_known_.origin_m();
-  i0_ = static_cast<int>(std::floor((scan.pose.p_m.x() - origin.x()) / res - 0.5 * cells));
-  j0_ = static_cast<int>(std::floor((scan.pose.p_m.y() - origin.y()) / res - 0.5 * cells));
+  i0_ = static_cast<int>(std::floor((pose.p_m.x() - origin.x()) / res - 0.5 * cells));
+  j0_ = static_cast<int>(std::floor((pose.p_m.y() - origin.y()) / res - 0.5 * cells));
   cells_ = cells;
   grid_stale_ = true;
+}
+
+void RollingWindow::UpdateDirections(const ScanView& scan) {
   // Beam directions: the sensor-frame unit vectors are cached while the angles stay the same.
   if (cached_angles_rad_ != *scan.angles_rad) {
     cached_angles_rad_ = *scan.angles_rad;
@@ -118,6 +123,10 @@ void RollingWindow::Update(const ScanView& scan) {
   for (std::size_t b = 0; b < beam_unit_.size(); ++b) {
     directions_[b] = Vec2(cy * beam_unit_[b].x() - sy * beam_unit_[b].y(), sy * beam_unit_[b].x() + cy * beam_unit_[b].y());
   }
+}
+
+std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
+  const int cells = cells_;
   // Hits: a point just beyond each return, inside the obstacle that reflected it.
   unknown_cells_.clear();
   sensed_points_m_.clear();
@@ -156,8 +165,12 @@ void RollingWindow::Update(const ScanView& scan) {
   unknown_cells_.erase(std::unique(unknown_cells_.begin(), unknown_cells_.end()), unknown_cells_.end());
   std::sort(sensed.begin(), sensed.end());
   sensed.erase(std::unique(sensed.begin(), sensed.end()), sensed.end());
-  has_sensed_ = !sensed.empty();
-  if (!has_sensed_) return;
+  return sensed;
+}
+
+void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
+  const double res = fine_known_.resolution_m();
+  const Vec2& origin = fine_known_.origin_m();
   // The sensed cells' field over their bounding box grown by reach (not clipped to the window:
   // a query just outside the window may still be near a hit inside it).
   const int grow = static_cast<int>(std::ceil(config_.reach_m / res));
@@ -173,6 +186,17 @@ void RollingWindow::Update(const ScanView& scan) {
   for (const Cell& c : sensed) sensed_.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
   sensed_field_.Compute(sensed_, map::DistanceFieldOptions{false});
   sensed_lookup_ = LookupOf(sensed_, sensed_field_);
+}
+
+void RollingWindow::Update(const ScanView& scan) {
+  NAVBED_CHECK(scan.angles_rad && scan.ranges_m &&
+               scan.angles_rad->size() == scan.ranges_m->size());
+  MoveTileIfNeeded(scan);
+  PlaceWindow(scan.pose);
+  UpdateDirections(scan);
+  const std::vector<Cell> sensed = MarkReturns(scan);
+  has_sensed_ = !sensed.empty();
+  if (has_sensed_) BuildSensedField(sensed);
 }
 
 }  // namespace navbed::control

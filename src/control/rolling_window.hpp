@@ -135,6 +135,17 @@ class RollingWindow {
     }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);
+  // Update()'s steps, in order.
+  /// A tiled window: a new tile centred on the robot when it has moved half a window.
+  void MoveTileIfNeeded(const ScanView& scan);
+  /// The window's cells around `pose`: i0_, j0_, cells_.
+  void PlaceWindow(const Pose2& pose);
+  /// directions_: each beam's world-frame unit vector.
+  void UpdateDirections(const ScanView& scan);
+  /// unknown_cells_ and the window's fine cells the returns mark (sorted, unique).
+  std::vector<Cell> MarkReturns(const ScanView& scan);
+  /// The sensed cells' field (sensed_, sensed_field_, sensed_lookup_) and sensed_points_m_.
+  void BuildSensedField(const std::vector<Cell>& sensed);
   /// Makes fine_known_ the fine cells [i0, i0 + width) x [j0, j0 + height) of the known map
   /// subdivided by subdivision_ (cells off the map blocked) and computes its field.
   void BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width, std::int64_t height);

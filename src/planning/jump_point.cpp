@@ -130,14 +130,70 @@ class Jumper {
   const JumpPointSearch::BitLines* columns_;
 };
 
+/// The directions to jump in from `at` (Harabor and Grastien's pruning): all eight at the
+/// start, else the natural and forced neighbours of the move from its parent. Returns how
+/// many were written into `directions`.
+int JumpDirections(const Expansion& at, int width, const Jumper& jumper, int (&directions)[8][2]) {
+  int count = 0;
+  auto add = [&](int di, int dj) {
+    directions[count][0] = di;
+    directions[count][1] = dj;
+    ++count;
+  };
+  if (at.parent < 0) {
+    for (int di = -1; di <= 1; ++di) {
+      for (int dj = -1; dj <= 1; ++dj) {
+        if (di != 0 || dj != 0) add(di, dj);
+      }
+    }
+  } else {
+    const int pi = at.parent % width, pj = at.parent / width;
+    const int di = Sign(at.i - pi), dj = Sign(at.j - pj);
+    if (di != 0 && dj != 0) {
+      add(di, 0);
+      add(0, dj);
+      add(di, dj);
+    } else if (di != 0) {
+      add(di, 0);
+      // Forced: a side cell free here whose neighbour behind is blocked can only be reached
+      // through this cell (the diagonal from the parent would cut that corner).
+      for (const int side : {1, -1}) {
+        if (!jumper.Blocked(at.i, at.j + side) && jumper.Blocked(at.i - di, at.j + side)) {
+          add(0, side);
+          add(di, side);
+        }
+      }
+    } else {
+      add(0, dj);
+      for (const int side : {1, -1}) {
+        if (!jumper.Blocked(at.i + side, at.j) && jumper.Blocked(at.i + side, at.j - dj)) {
+          add(side, 0);
+          add(side, dj);
+        }
+      }
+    }
+  }
+  return count;
+}
+
+/// The straight and diagonal runs between consecutive jump points, filled in cell by cell.
+std::vector<Cell> FillRuns(const std::vector<Cell>& jump_points) {
+  std::vector<Cell> full{jump_points.front()};
+  for (std::size_t k = 1; k < jump_points.size(); ++k) {
+    const Cell to = jump_points[k];
+    const int di = Sign(to.i - full.back().i), dj = Sign(to.j - full.back().j);
+    while (full.back() != to) full.push_back(Cell{full.back().i + di, full.back().j + dj});
+  }
+  return full;
+}
+
 }  // namespace
 
-PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanRequest& request) {
-  const auto started = std::chrono::steady_clock::now();
-  // Rebuild the padded copy and the bit lines only when the grid differs from the one they
-  // were built from.
+void JumpPointSearch::RebuildIfChanged(const map::OccupancyGrid& grid) {
   const std::vector<std::uint8_t>& cells = grid.cells();
   const int width = grid.width(), height = grid.height();
+  // The padded copy and the bit lines are rebuilt only when the grid differs from the one
+  // they were built from.
   if (built_width_ != width || built_height_ != height || built_cells_.size() != cells.size() ||
       std::memcmp(built_cells_.data(), cells.data(), cells.size()) != 0) {
     built_cells_ = cells;
@@ -151,49 +207,17 @@ PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanReque
     rows_.Build(height, width, cells.data(), true);
     columns_.Build(width, height, cells.data(), false);
   }
+}
+
+PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanRequest& request) {
+  const auto started = std::chrono::steady_clock::now();
+  RebuildIfChanged(grid);
+  const int width = grid.width();
   const Jumper jumper(grid, padded_.data(), request.goal, bit_scans_ ? &rows_ : nullptr,
                       bit_scans_ ? &columns_ : nullptr);
   auto successors = [&](const Expansion& at, auto& relax) {
     int directions[8][2];
-    int count = 0;
-    auto add = [&](int di, int dj) {
-      directions[count][0] = di;
-      directions[count][1] = dj;
-      ++count;
-    };
-    if (at.parent < 0) {
-      for (int di = -1; di <= 1; ++di) {
-        for (int dj = -1; dj <= 1; ++dj) {
-          if (di != 0 || dj != 0) add(di, dj);
-        }
-      }
-    } else {
-      const int pi = at.parent % width, pj = at.parent / width;
-      const int di = Sign(at.i - pi), dj = Sign(at.j - pj);
-      if (di != 0 && dj != 0) {
-        add(di, 0);
-        add(0, dj);
-        add(di, dj);
-      } else if (di != 0) {
-        add(di, 0);
-        // Forced: a side cell free here whose neighbour behind is blocked can only be reached
-        // through this cell (the diagonal from the parent would cut that corner).
-        for (const int side : {1, -1}) {
-          if (!jumper.Blocked(at.i, at.j + side) && jumper.Blocked(at.i - di, at.j + side)) {
-            add(0, side);
-            add(di, side);
-          }
-        }
-      } else {
-        add(0, dj);
-        for (const int side : {1, -1}) {
-          if (!jumper.Blocked(at.i + side, at.j) && jumper.Blocked(at.i + side, at.j - dj)) {
-            add(side, 0);
-            add(side, dj);
-          }
-        }
-      }
-    }
+    const int count = JumpDirections(at, width, jumper, directions);
     for (int k = 0; k < count; ++k) {
       const int di = directions[k][0], dj = directions[k][1];
       if (di != 0 && dj != 0 && (jumper.Blocked(at.i + di, at.j) || jumper.Blocked(at.i, at.j + dj))) {
@@ -210,16 +234,7 @@ PlanResult JumpPointSearch::Plan(const map::OccupancyGrid& grid, const PlanReque
   // The reported time includes the check (and any rebuild) of the bit lines.
   result.time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
-  // Fill in the straight and diagonal runs between jump points.
-  if (result.cells.size() > 1) {
-    std::vector<Cell> full{result.cells.front()};
-    for (std::size_t k = 1; k < result.cells.size(); ++k) {
-      const Cell to = result.cells[k];
-      const int di = Sign(to.i - full.back().i), dj = Sign(to.j - full.back().j);
-      while (full.back() != to) full.push_back(Cell{full.back().i + di, full.back().j + dj});
-    }
-    result.cells = std::move(full);
-  }
+  if (result.cells.size() > 1) result.cells = FillRuns(result.cells);
   return result;
 }
 

@@ -43,6 +43,8 @@ class JumpPointSearch : public GlobalPlanner {
   };
 
  private:
+  /// The padded copy and the bit lines of `grid`, when it differs from the last one.
+  void RebuildIfChanged(const map::OccupancyGrid& grid);
   bool bit_scans_;
   GridSearch search_;
   BitLines rows_, columns_;

@@ -23,33 +23,9 @@ Rgba ScoreColour(double t) {
   return Rgba{channel(2.0 * t), channel(2.0 * (1.0 - t)) , 0, 110};
 }
 
-}  // namespace
-
-std::size_t Scene::Count(Kind kind) const {
-  std::size_t n = 0;
-  for (const Box& b : boxes) n += b.kind == kind;
-  for (const Disc& d : discs) n += d.kind == kind;
-  for (const Line& l : lines) n += l.kind == kind;
-  for (const Fan& f : fans) n += f.kind == kind;
-  return n;
-}
-
-std::vector<Vec2> StarRim(const Vec2& centre_m, double r) {
-  std::vector<Vec2> rim;
-  for (int k = 0; k <= 10; ++k) {
-    const double angle = kPi / 2 + k * kPi / 5;
-    const double radius = k % 2 == 0 ? r : 0.4 * r;
-    rim.push_back(centre_m + radius * Vec2(std::cos(angle), std::sin(angle)));
-  }
-  return rim;
-}
-
-Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
-  Scene scene;
+/// The map: grid lines, the closed border, static obstacles, the unknown ones, the window.
+void AddMap(const SceneInput& in, const SceneOptions& options, Scene& scene) {
   const double res = in.resolution_m;
-  scene.world_lo_m = in.origin_m;
-  scene.world_hi_m = in.origin_m + res * Vec2(in.width, in.height);
-  scene.robot = in.robot;
   // Grid lines: one per cell edge, inside the map.
   if (options.grid_lines) {
     for (int i = 0; i <= in.width; ++i) {
@@ -88,6 +64,9 @@ Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
     const Vec2 lo = in.window_lo_m, hi = in.window_hi_m;
     scene.lines.push_back({Kind::kWindow, {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y()), lo}, colours::kWindow, 1.5, true});
   }
+}
+
+void AddBeams(const SceneInput& in, const SceneOptions& options, Scene& scene) {
   // Lidar beams and hits.
   if (options.beams) {
     for (std::size_t b = 0; b < in.beam_ranges_m.size() && b < in.beam_angles_rad.size(); ++b) {
@@ -99,6 +78,11 @@ Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
       }
     }
   }
+}
+
+/// The global path, its key points, the local planner's arcs coloured by cost (the chosen one
+/// on top) and the executed path.
+void AddPlan(const SceneInput& in, const SceneOptions& options, Scene& scene) {
   // The global path and its key points.
   if (in.global_path_m.size() > 1) {
     scene.lines.push_back({Kind::kGlobalPath, in.global_path_m, colours::kGlobalPath, 2.0, true});
@@ -125,6 +109,9 @@ Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
                            colours::kChosen, 3.0, false});
   }
   if (in.executed_m.size() > 1) scene.lines.push_back({Kind::kExecuted, in.executed_m, colours::kExecuted, 2.5, false});
+}
+
+void AddBodies(const SceneInput& in, Scene& scene) {
   // Moving bodies with their velocity arrows.
   for (const BodyView& b : in.bodies) {
     if (b.box) {
@@ -140,6 +127,10 @@ Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
       scene.fans.push_back({Kind::kVelocity, tip, {tip + 0.15 * dir, tip - 0.1 * dir + 0.1 * side, tip - 0.1 * dir - 0.1 * side, tip + 0.15 * dir}, colours::kVelocity});
     }
   }
+}
+
+/// Start, goal, and the robot on top: a disc and its heading.
+void AddEndsAndRobot(const SceneInput& in, Scene& scene) {
   // Start and goal.
   {
     const Vec2 s = in.start_m;
@@ -157,6 +148,39 @@ Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
   const Vec2 heading(std::cos(in.robot.yaw_rad), std::sin(in.robot.yaw_rad));
   scene.lines.push_back({Kind::kRobotHeading, {in.robot.p_m, in.robot.p_m + in.robot_radius_m * heading},
                          colours::kRobotHeading, 2.0, false});
+}
+
+}  // namespace
+
+std::size_t Scene::Count(Kind kind) const {
+  std::size_t n = 0;
+  for (const Box& b : boxes) n += b.kind == kind;
+  for (const Disc& d : discs) n += d.kind == kind;
+  for (const Line& l : lines) n += l.kind == kind;
+  for (const Fan& f : fans) n += f.kind == kind;
+  return n;
+}
+
+std::vector<Vec2> StarRim(const Vec2& centre_m, double r) {
+  std::vector<Vec2> rim;
+  for (int k = 0; k <= 10; ++k) {
+    const double angle = kPi / 2 + k * kPi / 5;
+    const double radius = k % 2 == 0 ? r : 0.4 * r;
+    rim.push_back(centre_m + radius * Vec2(std::cos(angle), std::sin(angle)));
+  }
+  return rim;
+}
+
+Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
+  Scene scene;
+  scene.world_lo_m = in.origin_m;
+  scene.world_hi_m = in.origin_m + in.resolution_m * Vec2(in.width, in.height);
+  scene.robot = in.robot;
+  AddMap(in, options, scene);
+  AddBeams(in, options, scene);
+  AddPlan(in, options, scene);
+  AddBodies(in, scene);
+  AddEndsAndRobot(in, scene);
   // The text overlay.
   scene.overlay.push_back("t " + Format("%.1f", in.time_s) + " s   v " + Format("%.2f", in.speed_mps) + " m/s");
   if (!in.outcome.empty()) scene.overlay.push_back(in.outcome);
