@@ -7,6 +7,7 @@
 #include "core/angles.hpp"
 #include "core/check.hpp"
 #include "map/distance_field.hpp"
+#include "map/grid_traversal.hpp"
 #include "planning/planners.hpp"
 
 namespace navbed::control {
@@ -25,33 +26,6 @@ RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* lo
 
 std::string CellText(Cell c) { return "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ")"; }
 
-/// Calls `visit` for each cell of `grid` that the segment from `a` to `b` passes through,
-/// in order, `a`'s first (Amanatides and Woo's traversal); stops early when visit returns false.
-template <typename Visit>
-void TraverseSegment(const map::OccupancyGrid& grid, const Vec2& a, const Vec2& b, Visit&& visit) {
-  const double res = grid.resolution_m();
-  const Vec2 pa = (a - grid.origin_m()) / res, pb = (b - grid.origin_m()) / res;
-  int i = static_cast<int>(std::floor(pa.x())), j = static_cast<int>(std::floor(pa.y()));
-  const int i_end = static_cast<int>(std::floor(pb.x())), j_end = static_cast<int>(std::floor(pb.y()));
-  const Vec2 d = pb - pa;
-  const int step_i = d.x() > 0 ? 1 : -1, step_j = d.y() > 0 ? 1 : -1;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double delta_i = d.x() != 0 ? std::abs(1.0 / d.x()) : kInf;
-  const double delta_j = d.y() != 0 ? std::abs(1.0 / d.y()) : kInf;
-  double next_i = d.x() != 0 ? ((step_i > 0 ? std::floor(pa.x()) + 1 - pa.x() : pa.x() - std::floor(pa.x())) * delta_i) : kInf;
-  double next_j = d.y() != 0 ? ((step_j > 0 ? std::floor(pa.y()) + 1 - pa.y() : pa.y() - std::floor(pa.y())) * delta_j) : kInf;
-  const int max_cells = std::abs(i_end - i) + std::abs(j_end - j) + 1;
-  for (int n = 0; n < max_cells; ++n) {
-    if (!visit(Cell{i, j})) return;
-    if (next_i < next_j) {
-      next_i += delta_i;
-      i += step_i;
-    } else {
-      next_j += delta_j;
-      j += step_j;
-    }
-  }
-}
 
 }  // namespace
 
@@ -170,8 +144,8 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
     const Vec2 end = scan.pose.p_m + range * window_.beam_directions()[b];
     const auto end_cell = known_.CellContaining(end);
     const bool hit = (*scan.ranges_m)[b] < scan.max_range_m;
-    TraverseSegment(known_, scan.pose.p_m, end, [&](Cell c) {
-      if (hit && end_cell && c == *end_cell) return false;  // the cell of the return stays
+    map::TraverseRay(known_, scan.pose.p_m, window_.beam_directions()[b], range, [&](Cell c, double) {
+      if (hit && end_cell && c == *end_cell) return false;           // the cell of the return stays
       if (!known_.InBounds(c) || known_.IsBlocked(c)) return false;  // a known wall ends the beam
       if (planning_map_.IsBlocked(c)) planning_map_.SetBlocked(c, false);
       return true;

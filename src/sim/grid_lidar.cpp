@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/check.hpp"
+#include "map/grid_traversal.hpp"
 
 namespace navbed::sim {
 namespace {
@@ -14,36 +15,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Distance to the first blocked cell along the ray, or infinity past max_range.
 double MarchGrid(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
                  double max_range_m) {
-  const double res = grid.resolution_m();
-  const Vec2 start = (origin_m - grid.origin_m()) / res;  // in cells
-  int i = static_cast<int>(std::floor(start.x()));
-  int j = static_cast<int>(std::floor(start.y()));
-  if (grid.IsBlocked(Cell{i, j})) return 0.0;
-  const int step_i = direction.x() > 0 ? 1 : -1, step_j = direction.y() > 0 ? 1 : -1;
-  // Ray parameter (in cells) at the next vertical and horizontal grid lines, and per cell.
-  const double delta_x = direction.x() != 0.0 ? std::abs(1.0 / direction.x()) : kInf;
-  const double delta_y = direction.y() != 0.0 ? std::abs(1.0 / direction.y()) : kInf;
-  double next_x = direction.x() != 0.0
-                      ? ((step_i > 0 ? i + 1 - start.x() : start.x() - i) * delta_x)
-                      : kInf;
-  double next_y = direction.y() != 0.0
-                      ? ((step_j > 0 ? j + 1 - start.y() : start.y() - j) * delta_y)
-                      : kInf;
-  const double max_t = max_range_m / res;
-  while (true) {
-    double t;
-    if (next_x < next_y) {
-      t = next_x;
-      next_x += delta_x;
-      i += step_i;
-    } else {
-      t = next_y;
-      next_y += delta_y;
-      j += step_j;
-    }
-    if (t > max_t) return kInf;
-    if (grid.IsBlocked(Cell{i, j})) return t * res;
-  }
+  double range = kInf;
+  map::TraverseRay(grid, origin_m, direction, max_range_m, [&](Cell cell, double t_m) {
+    if (!grid.IsBlocked(cell)) return true;
+    range = t_m;
+    return false;
+  });
+  return range;
 }
 
 }  // namespace
