@@ -238,6 +238,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   input.obstacles = obstacles;
   PlanLocally(input, twist);
   if (!last_local_.stoppable) ++non_stoppable_cycles_;
+  for (const auto& [reason, count] : last_local_.rejected) rejections_[reason] += count;
   oscillation_.Record(t_s, pose.p_m, last_local_.command.w_radps);
   return last_local_.command;
 }

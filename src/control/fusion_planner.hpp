@@ -27,6 +27,7 @@
 /// No Bullet and no clock: it takes poses, twists, scans and times, so it can drive a real
 /// robot. Deterministic.
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -142,6 +143,9 @@ class FusionPlanner {
   int non_stoppable_cycles() const { return non_stoppable_cycles_; }
   /// Cycles that moved only because the footprint shrank (see Control()).
   int escapes() const { return escapes_; }
+  /// The local planner's rejected commands over every cycle so far, by reason (the DWA:
+  /// "wheels", "admissible" and each critic's name).
+  const std::map<std::string, long>& rejections() const { return rejections_; }
   /// Length of the followed path left from the robot's closest point on it, m.
   double remaining_m() const { return tracker_.remaining_m(); }
   /// The radii the global planner tries (preferred first), for callers planning alike.
@@ -174,6 +178,7 @@ class FusionPlanner {
   int recoveries_in_a_row_ = 0;
   int non_stoppable_cycles_ = 0;
   int escapes_ = 0;
+  std::map<std::string, long> rejections_;
   bool stuck_ = false;
 };
 

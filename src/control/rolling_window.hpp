@@ -108,9 +108,6 @@ class RollingWindow {
   /// map: the unknown obstacles, sorted and without duplicates. A cell whose only return lies
   /// on its edge or corner (CellBeyond's edge rule) needs a second return to count.
   const std::vector<Cell>& unknown_cells() const { return unknown_cells_; }
-  /// Window cells (fine lattice, world frame centres) hit by the latest scan where the known map
-  /// is free: what the scan added to the known map.
-  const std::vector<Vec2>& sensed_points_m() const { return sensed_points_m_; }
   /// The latest scan's beam directions, world frame, unit length (one per beam).
   const std::vector<Vec2>& beam_directions() const { return directions_; }
 

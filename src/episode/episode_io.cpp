@@ -40,6 +40,8 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
                                {"replans", r.replans},
                                {"recoveries", r.recoveries},
                                {"non_stoppable_cycles", r.non_stoppable_cycles},
+                               {"escapes", r.escapes},
+                               {"local_rejections", r.local_rejections},
                                {"control_overruns", r.control_overruns},
                                {"control_ms_mean", r.control_ms_mean},
                                {"control_ms_p99", r.control_ms_p99},

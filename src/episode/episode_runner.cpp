@@ -310,6 +310,8 @@ void EpisodeLoop::Finish() {
   result_.replans = fusion_.replans();
   result_.recoveries = fusion_.recoveries();
   result_.non_stoppable_cycles = fusion_.non_stoppable_cycles();
+  result_.escapes = fusion_.escapes();
+  result_.local_rejections = fusion_.rejections();
   metrics_->Finish(result_);
 }
 

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,12 @@ struct EpisodeResult {
   int replans = 0;
   int recoveries = 0;
   int non_stoppable_cycles = 0;
+  /// Cycles the robot moved only because the footprint shrank to what it had (the fusion
+  /// planner's escape from inside its margin).
+  int escapes = 0;
+  /// The local planner's rejected commands summed over the episode, by reason (the DWA:
+  /// "wheels", "admissible" and each critic's name; RPP: "collision").
+  std::map<std::string, long> local_rejections;
   /// Wall time of one control cycle: the rolling-window update and fusion step of the scans
   /// since the last cycle plus the DWA, ms.
   double control_ms_mean = 0.0;

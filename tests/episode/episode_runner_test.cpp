@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "episode/episode_io.hpp"
@@ -79,6 +80,37 @@ TEST(RunEpisode, CountsControlCyclesThatOverranTheirPeriod) {
   const EpisodeResult r = RunEpisode(loaded, 1);
   EXPECT_GT(r.control_overruns, 500);
   EXPECT_LE(r.control_overruns, 1001);
+}
+
+}  // namespace
+}  // namespace navbed::episode
+
+namespace navbed::episode {
+namespace {
+
+// The local planner's rejections are tallied under their reasons: for the DWA "wheels",
+// "admissible" and every critic of its list by name, each at most the window's samples a
+// cycle; an RPP run under its own reason only. The total at least counts the clearance
+// critic's vetoes the paper map's walls must cause.
+TEST(RunEpisode, LocalRejectionsAreKeyedByReason) {
+  const std::string file = std::string(NAVBED_SOURCE_DIR) + "/scenarios/paper/static_20x20.yaml";
+  const EpisodeResult dwa = RunEpisode(scenario::LoadScenario(file), 1);
+  std::vector<std::string> expected{"wheels", "admissible"};
+  for (const std::string& name : control::CriticNames()) expected.push_back(name);
+  std::sort(expected.begin(), expected.end());
+  std::vector<std::string> keys;
+  long total = 0;
+  for (const auto& [reason, count] : dwa.local_rejections) {
+    keys.push_back(reason);
+    total += count;
+  }
+  EXPECT_EQ(keys, expected);
+  const long samples = 11 * 21;  // DynamicWindowConfig's default grid
+  EXPECT_LE(total, samples * static_cast<long>(dwa.trace.size()));
+  EXPECT_GT(dwa.local_rejections.at("clearance"), 0);
+  const EpisodeResult rpp =
+      RunEpisode(scenario::LoadScenario(file, {scenario::Override{"planner.local=rpp"}}), 1);
+  for (const auto& [reason, count] : rpp.local_rejections) EXPECT_EQ(reason, "collision") << count;
 }
 
 }  // namespace
