@@ -1,12 +1,11 @@
 // The critic registry: one line per critic (docs/extending.md, "A critic").
 
-#include <algorithm>
-
 #include "control/critic.hpp"
 #include "control/critics/clearance_critic.hpp"
 #include "control/critics/heading_critic.hpp"
 #include "control/critics/path_critic.hpp"
 #include "control/critics/velocity_critic.hpp"
+#include "core/registry.hpp"
 
 namespace navbed::control {
 namespace {
@@ -29,18 +28,9 @@ const std::vector<CriticInfo>& CriticTable() {
   return table;
 }
 
-const CriticInfo* FindCritic(std::string_view name) {
-  for (const CriticInfo& info : CriticTable()) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
-}
+const CriticInfo* FindCritic(std::string_view name) { return FindByName(CriticTable(), name); }
 
-std::vector<std::string> CriticNames() {
-  std::vector<std::string> names;
-  for (const CriticInfo& info : CriticTable()) names.emplace_back(info.name);
-  return names;
-}
+std::vector<std::string> CriticNames() { return NamesOf(CriticTable()); }
 
 std::vector<CriticEntry> PaperCritics() {
   std::vector<CriticEntry> entries;

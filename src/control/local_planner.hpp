@@ -23,18 +23,13 @@
 #include "control/dynamic_window.hpp"
 #include "control/rollout.hpp"
 #include "core/geometry.hpp"
+#include "core/tracked_obstacle.hpp"
 
 namespace navbed::control {
 
 class RollingWindow;
 
-/// A moving obstacle as a tracker (or the ground truth) reports it, world frame.
-struct TrackedObstacle {
-  int id = 0;
-  Vec2 p_m = Vec2::Zero();
-  Vec2 v_mps = Vec2::Zero();
-  double radius_m = 0.0;
-};
+using navbed::TrackedObstacle;
 
 /// What a local planner sees in one cycle.
 struct LocalPlanInput {

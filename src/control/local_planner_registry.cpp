@@ -3,6 +3,7 @@
 #include "control/dwa_planner.hpp"
 #include "control/local_planner.hpp"
 #include "control/rpp_planner.hpp"
+#include "core/registry.hpp"
 
 namespace navbed::control {
 namespace {
@@ -45,18 +46,12 @@ const std::vector<LocalPlannerInfo>& LocalPlannerTable() {
   return table;
 }
 
-std::vector<std::string> LocalPlannerNames() {
-  std::vector<std::string> names;
-  for (const LocalPlannerInfo& info : LocalPlannerTable()) names.emplace_back(info.name);
-  return names;
-}
+std::vector<std::string> LocalPlannerNames() { return NamesOf(LocalPlannerTable()); }
 
 std::unique_ptr<LocalPlanner> MakeLocalPlanner(std::string_view name,
                                                const LocalPlannerSettings& settings) {
-  for (const LocalPlannerInfo& info : LocalPlannerTable()) {
-    if (info.name == name) return info.make(settings);
-  }
-  return nullptr;
+  const LocalPlannerInfo* info = FindByName(LocalPlannerTable(), name);
+  return info ? info->make(settings) : nullptr;
 }
 
 }  // namespace navbed::control

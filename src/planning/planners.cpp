@@ -1,5 +1,6 @@
 #include "planning/planners.hpp"
 
+#include "core/registry.hpp"
 #include "planning/jump_point.hpp"
 #include "planning/theta_star.hpp"
 
@@ -72,17 +73,10 @@ const std::vector<GlobalPlannerInfo>& GlobalPlannerTable() {
 }
 
 const GlobalPlannerInfo* FindGlobalPlanner(std::string_view name) {
-  for (const GlobalPlannerInfo& info : GlobalPlannerTable()) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
+  return FindByName(GlobalPlannerTable(), name);
 }
 
-std::vector<std::string> GlobalPlannerNames() {
-  std::vector<std::string> names;
-  for (const GlobalPlannerInfo& info : GlobalPlannerTable()) names.emplace_back(info.name);
-  return names;
-}
+std::vector<std::string> GlobalPlannerNames() { return NamesOf(GlobalPlannerTable()); }
 
 const std::vector<std::string>& GridPlannerNames() {
   static const std::vector<std::string> names = GlobalPlannerNames();

@@ -7,17 +7,10 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/tracked_obstacle.hpp"
 #include "sim/lidar.hpp"
 
 namespace navbed::sim {
-
-/// A moving body as a tracking sensor reports it (ground truth or estimated), world frame.
-struct TrackedBody {
-  int id = 0;
-  Vec2 position_m = Vec2::Zero();
-  Vec2 velocity_mps = Vec2::Zero();
-  double radius_m = 0.0;
-};
 
 struct SensorReading {
   std::string sensor;  ///< the sensor's name ("lidar", ...)
@@ -26,7 +19,7 @@ struct SensorReading {
   /// lidar.scan_dropout_probability); the world still records it.
   bool delivered = true;
   std::optional<LidarScan> scan;    ///< a lidar's reading
-  std::vector<TrackedBody> tracks;  ///< a tracker's reading (none registered yet)
+  std::vector<TrackedObstacle> tracks;  ///< a tracker's reading (none registered yet)
 };
 
 }  // namespace navbed::sim
