@@ -42,7 +42,7 @@ navbed_test(planning_test
   DEPS navbed_planning
   LABELS planning)
 navbed_test(sim_test
-  SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/unknown_obstacles_test.cpp
+  SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/sensor_test.cpp sim/unknown_obstacles_test.cpp
           sim/wheel_motors_test.cpp sim/world_test.cpp
   DEPS navbed_sim navbed_scenario Threads::Threads
   LABELS sim)
@@ -55,7 +55,8 @@ navbed_test(regression_test
   DEPS navbed_episode Threads::Threads
   LABELS "episode;regression")
 navbed_test(control_test
-  SOURCES control/critics_test.cpp control/dwa_test.cpp control/fusion_planner_test.cpp
+  SOURCES control/critics_test.cpp control/dwa_test.cpp control/fusion_parts_test.cpp
+          control/fusion_planner_test.cpp
           control/local_planners_test.cpp control/rolling_window_test.cpp
   DEPS navbed_control
   LABELS control)

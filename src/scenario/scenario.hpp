@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "control/critic.hpp"
+#include "control/dynamic_window.hpp"
 #include "control/local_planner.hpp"
+#include "core/defaults.hpp"
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
 #include "planning/planners.hpp"
@@ -91,10 +93,12 @@ struct GoalSpec {
 /// assumes; the simulated motors' real limits are a separate setting (issue "Physics world").
 struct RobotConfig {
   double radius_m = 0.2;              ///< footprint radius, (0, 10]
-  double max_speed_mps = 1.0;         ///< forward speed limit, > 0
-  double max_yaw_rate_radps = 2.0;    ///< yaw rate limit, > 0
-  double max_accel_mps2 = 1.0;        ///< linear acceleration limit, > 0
-  double max_yaw_accel_radps2 = 3.0;  ///< angular acceleration limit, > 0
+  double max_speed_mps = control::RobotLimits{}.max_speed_mps;  ///< forward speed limit, > 0
+  double max_yaw_rate_radps = control::RobotLimits{}.max_yaw_rate_radps;  ///< yaw rate limit, > 0
+  double max_accel_mps2 =
+      control::RobotLimits{}.max_accel_mps2;  ///< linear acceleration limit, > 0
+  double max_yaw_accel_radps2 =
+      control::RobotLimits{}.max_yaw_accel_radps2;  ///< angular acceleration limit, > 0
   double wheel_radius_m = 0.05;       ///< > 0
   double wheel_base_m = 0.3;          ///< distance between the wheels, > 0
 
@@ -136,11 +140,13 @@ struct MotorsSpec {
 
 /// A planar lidar on the robot.
 struct LidarConfig {
-  int beams = 360;            ///< beams over the field of view, 1..100000
-  double range_m = 6.0;       ///< maximum range, > 0
-  double rate_hz = 10.0;      ///< scans per second; physics_hz must be a multiple of it
+  int beams = defaults::kLidarBeams;        ///< beams over the field of view, 1..100000
+  double range_m = defaults::kLidarRangeM;  ///< maximum range, > 0
+  double rate_hz =
+      defaults::kLidarRateHz;  ///< scans per second; physics_hz must be a multiple of it
   double noise_std_m = 0.0;   ///< Gaussian range noise, >= 0
-  double fov_rad = 6.283185307179586;  ///< field of view, (0, 2 pi]; the default sees all round
+  double fov_rad =
+      defaults::kLidarFovRad;  ///< field of view, (0, 2 pi]; the default sees all round
   double min_range_m = 0.0;   ///< closer returns read as max range, >= 0
   double dropout_probability = 0.0;  ///< chance a beam returns max range, [0, 1]
   /// Chance a whole scan is lost (the planner gets nothing that period), [0, 1]; drawn from
@@ -317,7 +323,8 @@ struct DynamicObstacleSpec {
 
 /// Rates and limits of the episode loop, all on simulated time.
 struct SimConfig {
-  double physics_hz = 240.0;  ///< fixed physics step rate; a multiple of control_hz and rate_hz
+  double physics_hz =
+      defaults::kPhysicsHz;   ///< fixed physics step rate; a multiple of control_hz and rate_hz
   double control_hz = 10.0;   ///< control cycles per second, > 0
   double time_limit_s = 120.0;  ///< episode ends with timeout after this, > 0
 

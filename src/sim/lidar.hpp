@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "core/defaults.hpp"
 #include "core/geometry.hpp"
 #include "core/rng.hpp"
 #include "map/occupancy_grid.hpp"
@@ -18,11 +19,11 @@
 namespace navbed::sim {
 
 struct LidarConfig {
-  int beams = 360;              ///< rays per scan, >= 1
-  double fov_rad = 6.283185307179586;  ///< field of view, (0, 2 pi]; 2 pi: all around
+  int beams = defaults::kLidarBeams;        ///< rays per scan, >= 1
+  double fov_rad = defaults::kLidarFovRad;  ///< field of view, (0, 2 pi]; 2 pi: all around
   double min_range_m = 0.0;     ///< returns closer than this read as max range, >= 0
-  double max_range_m = 6.0;     ///< > min_range
-  double rate_hz = 10.0;        ///< scans per second, > 0
+  double max_range_m = defaults::kLidarRangeM;  ///< > min_range
+  double rate_hz = defaults::kLidarRateHz;      ///< scans per second, > 0
   double noise_std_m = 0.0;     ///< Gaussian range noise, >= 0
   double dropout_probability = 0.0;  ///< chance a beam returns max range, in [0, 1]
   /// A blinded sector: beams within blind_width_rad / 2 of blind_center_rad (relative to the

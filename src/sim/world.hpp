@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/defaults.hpp"
 #include "core/geometry.hpp"
 #include "core/rng.hpp"
 #include "map/occupancy_grid.hpp"
@@ -28,7 +29,7 @@
 namespace navbed::sim {
 
 struct WorldConfig {
-  double physics_hz = 240.0;        ///< fixed step rate, > 0
+  double physics_hz = defaults::kPhysicsHz;  ///< fixed step rate, > 0
   double obstacle_height_m = 0.5;   ///< height of the static obstacles and border walls, > 0
 };
 

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -59,6 +60,8 @@ struct Case {
   std::string file;
   std::string local;
 };
+
+void PrintTo(const Case& c, std::ostream* out) { *out << c.file << " with " << c.local; }
 
 class EveryScenario : public testing::TestWithParam<Case> {};
 

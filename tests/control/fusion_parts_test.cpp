@@ -1,0 +1,103 @@
+// The small parts the fusion planner composes, each on its own: the path tracker (closest
+// point, key points, guide), the progress checker and the oscillation detector, the recovery
+// motions. Expected values from the geometry of hand-built paths and histories.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "control/path_tracker.hpp"
+#include "control/progress.hpp"
+#include "control/recovery.hpp"
+#include "control/rolling_window.hpp"
+
+namespace navbed::control {
+namespace {
+
+/// A straight path along x from (0, 0) to (length, 0) every 0.1 m, with key points at x = 3
+/// (a bend, say) and at the end.
+PathTracker StraightPath(double length_m) {
+  PathTracker tracker(PathTrackerConfig{0.1, 0.5, 1.5});
+  std::vector<Vec2> points;
+  for (int k = 0; k <= static_cast<int>(std::lround(length_m / 0.1)); ++k) points.emplace_back(0.1 * k, 0.0);
+  tracker.SetPath(points, {planning::KeyPoint{Vec2(3.0, 0.0), 3.0}, planning::KeyPoint{Vec2(length_m, 0.0), length_m}});
+  return tracker;
+}
+
+TEST(PathTracker, ClosestPointRemainingAndGuide) {
+  PathTracker tracker = StraightPath(10.0);
+  std::vector<std::size_t> reached;
+  const auto on_key = [&](std::size_t k) { reached.push_back(k); };
+  tracker.Update(Pose2{Vec2(1.02, 0.3), 0.0}, on_key);
+  EXPECT_EQ(tracker.closest(), 10u);               // x = 1.0 is the nearest sample
+  EXPECT_NEAR(tracker.remaining_m(), 9.0, 1e-12);  // 90 samples of 0.1 m left
+  EXPECT_NEAR(tracker.RemainingFrom(Vec2(1.02, 0.3)), 9.0 + std::hypot(0.02, 0.3), 1e-12);
+  // The key point at x = 3 is 2 m ahead, beyond the 1.5 m lookahead: the guide is the path
+  // point 1.5 m on, at x = 2.5.
+  EXPECT_TRUE(reached.empty());
+  EXPECT_NEAR(tracker.guide_point_m().x(), 2.5, 1e-12);
+  // Within the lookahead of the key point: the guide is the key point itself.
+  tracker.Update(Pose2{Vec2(2.0, 0.0), 0.0}, on_key);
+  EXPECT_NEAR(tracker.guide_point_m().x(), 3.0, 1e-12);
+  // Within key_point_radius_m (0.5 m) of it: reached, and the next key point (the goal,
+  // 7.4 m on) gives a guide 1.5 m ahead again.
+  tracker.Update(Pose2{Vec2(2.6, 0.0), 0.0}, on_key);
+  ASSERT_EQ(reached, std::vector<std::size_t>{0});
+  EXPECT_EQ(tracker.next_key_point(), 1u);
+  EXPECT_NEAR(tracker.guide_point_m().x(), 4.1, 1e-12);
+}
+
+// The path ahead the local planner sees: every second sample from the closest point, over the
+// lookahead plus 20 samples (1.5 m + 2 m, give or take a sample), its last sample included.
+TEST(PathTracker, PathAheadIsEverySecondSampleOfTheSpan) {
+  PathTracker tracker = StraightPath(10.0);
+  tracker.Update(Pose2{Vec2(0.0, 0.0), 0.0}, [](std::size_t) {});
+  const std::vector<Vec2> ahead = tracker.PathAhead();
+  ASSERT_FALSE(ahead.empty());
+  EXPECT_NEAR(ahead.front().x(), 0.0, 1e-12);
+  EXPECT_NEAR(ahead[1].x(), 0.2, 1e-12);
+  EXPECT_GE(ahead.back().x(), 3.4 - 1e-12);
+  EXPECT_LE(ahead.back().x(), 3.6 + 1e-12);
+  for (std::size_t k = 1; k < ahead.size(); ++k) EXPECT_LE(ahead[k].x() - ahead[k - 1].x(), 0.2 + 1e-12);
+}
+
+TEST(ProgressChecker, ProgressIsAStepBelowTheBestSoFar) {
+  ProgressChecker progress(0.1, 6.0);
+  progress.Restart(0.0);
+  EXPECT_FALSE(progress.Update(10.0, 0.0));   // the baseline
+  EXPECT_FALSE(progress.Update(9.95, 1.0));   // less than a step
+  EXPECT_TRUE(progress.Update(9.85, 2.0));    // a step: the clock restarts at 2 s
+  EXPECT_FALSE(progress.Stalled(8.0));        // 6 s since, not more
+  EXPECT_TRUE(progress.Stalled(8.01));
+  progress.Rebaseline();                      // a new path is not progress
+  EXPECT_FALSE(progress.Update(3.0, 8.5));
+  EXPECT_TRUE(progress.Stalled(8.5));         // ... and not a restart of the clock either
+}
+
+TEST(OscillationDetector, FlipsInPlaceOverTheWindow) {
+  OscillationDetector detector(4.0, 8, 0.3);
+  for (int k = 0; k <= 40; ++k) detector.Record(0.1 * k, Vec2(1.0, 1.0), k % 2 ? 0.5 : -0.5);
+  EXPECT_TRUE(detector.Oscillating(4.0, Vec2(1.0, 1.0)));
+  EXPECT_FALSE(detector.Oscillating(4.0, Vec2(1.5, 1.0)));  // it moved away meanwhile
+  detector.Clear();
+  EXPECT_FALSE(detector.Oscillating(4.0, Vec2(1.0, 1.0)));
+}
+
+// Rotating towards the guide: the short way at the configured speed, over when facing it.
+TEST(RecoveryMotion, RotatesTheShortWayUntilFacingTheGuide) {
+  const map::OccupancyGrid known(10, 10, 1.0);
+  RollingWindow window(known);
+  RecoveryMotion recovery(RecoveryConfig{3.0, 0.3, 0.2, 1.0, 0.2});
+  const Pose2 pose{Vec2(5.0, 5.0), 0.0};
+  recovery.Begin(RecoveryMotion::Kind::kRotate, pose, 0.0, window);
+  const std::optional<Twist2> left = recovery.Drive(pose, 0.1, Vec2(5.0, 8.0), window);  // guide at +90 degrees
+  ASSERT_TRUE(left.has_value());
+  EXPECT_EQ(left->v_mps, 0.0);
+  EXPECT_EQ(left->w_radps, 1.0);
+  EXPECT_FALSE(recovery.Drive(Pose2{Vec2(5.0, 5.0), 1.5}, 0.2, Vec2(5.0, 8.0), window).has_value());
+  EXPECT_FALSE(recovery.active());
+}
+
+}  // namespace
+}  // namespace navbed::control
