@@ -52,14 +52,8 @@ int RunBatchCommand(const BatchCliOptions& options) {
   return 0;
 }
 
-int RunReportCommand(const ReportCliOptions& options) {
-  episode::ReportOptions report;
-  report.files = options.files;
-  report.group_by = options.group_by;
-  report.format = options.format;
-  report.pair = options.pair;
-  report.plots_dir = options.plots_dir;
-  std::cout << episode::Report(report);
+int RunReportCommand(const episode::ReportOptions& options) {
+  std::cout << episode::Report(options);
   return 0;
 }
 

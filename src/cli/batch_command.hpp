@@ -3,10 +3,13 @@
 /// [--variant 'k1=v1;k2=v2']... [--shard K/N] [--videos-of failures --video-dir DIR]
 /// --out FILE.jsonl` (episode/batch.hpp) with a progress display on stderr: a
 /// bar on a terminal, a plain line every 10 s otherwise. `navbed report FILE.jsonl...
-/// [--group-by KEY]... [--format md|csv|json] [--pair KEY=A,B] [--plots DIR]` (episode/report.hpp).
+/// [--group-by KEY]... [--format md|csv|json] [--pair KEY=A,B] [--plots DIR]
+/// [--duplicates error|first]` (episode/report.hpp).
 
 #include <string>
 #include <vector>
+
+#include "episode/report.hpp"
 
 namespace navbed::cli {
 
@@ -22,14 +25,6 @@ struct BatchCliOptions {
 
 int RunBatchCommand(const BatchCliOptions& options);
 
-struct ReportCliOptions {
-  std::vector<std::string> files;
-  std::vector<std::string> group_by;
-  std::string format = "md";
-  std::string pair;
-  std::string plots_dir;
-};
-
-int RunReportCommand(const ReportCliOptions& options);
+int RunReportCommand(const episode::ReportOptions& options);
 
 }  // namespace navbed::cli

@@ -136,13 +136,18 @@ int Main(int argc, char** argv) {
   batch_command->add_option("--out", batch.out, "The JSON Lines file (appended; resumable)")->required();
   batch_command->add_option("--videos-of", batch.videos_of, "failures: render every episode that did not arrive");
   batch_command->add_option("--video-dir", batch.video_dir, "Where --videos-of writes its MP4s");
-  navbed::cli::ReportCliOptions report;
+  navbed::episode::ReportOptions report;
   CLI::App* report_command = app.add_subcommand("report", "Statistics of batch results, one row per group");
   report_command->add_option("files", report.files, "JSON Lines files from navbed batch")->required();
   report_command->add_option("--group-by", report.group_by, "A record field (scenario, variant.KEY, ...); repeatable");
   report_command->add_option("--format", report.format, "md, csv or json");
   report_command->add_option("--pair", report.pair, "KEY=A,B: paired comparison of two variants on the same seeds");
   report_command->add_option("--plots", report.plots_dir, "Also write SVG charts into this folder");
+  report_command
+      ->add_option("--duplicates", report.duplicates,
+                   "error (default): refuse records that repeat a job (scenario, variant, seed); "
+                   "first: keep the first of each")
+      ->check(CLI::IsMember({"error", "first"}));
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,9 @@
 #include "episode/batch.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +12,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -162,6 +166,52 @@ void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t see
 
 namespace {
 
+/// The process holding a flock on the file of `fd` (from /proc/locks), or 0 when unknown.
+long LockHolder(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return 0;
+  std::ifstream locks("/proc/locks");
+  for (std::string line; std::getline(locks, line);) {
+    // "1: FLOCK  ADVISORY  WRITE 1234 08:01:5678 0 EOF": pid, then major:minor:inode.
+    std::istringstream fields(line);
+    std::string number, kind, mode, access, device;
+    long pid = 0;
+    if (!(fields >> number >> kind >> mode >> access >> pid >> device) || kind != "FLOCK") continue;
+    unsigned major_id = 0, minor_id = 0;
+    unsigned long inode = 0;
+    if (std::sscanf(device.c_str(), "%x:%x:%lu", &major_id, &minor_id, &inode) == 3 &&
+        inode == st.st_ino && major_id == major(st.st_dev) && minor_id == minor(st.st_dev) &&
+        pid != ::getpid()) {
+      return pid;
+    }
+  }
+  return 0;
+}
+
+/// The output file opened for appending under an exclusive lock held until it is closed:
+/// a second batch on the same file (a resubmitted task whose first run is still alive, say)
+/// would write every job twice. Exit 2 naming the file and the other process.
+int OpenLocked(const std::string& out) {
+  const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) Fail(out, "", std::string("cannot open for appending: ") + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return fd;
+  const int error = errno;
+  const long holder = error == EWOULDBLOCK ? LockHolder(fd) : 0;
+  ::close(fd);
+  if (error != EWOULDBLOCK) Fail(out, "", std::string("cannot lock: ") + std::strerror(error));
+  Fail(out, "",
+       "is being written by another navbed batch (" +
+           (holder > 0 ? "process " + std::to_string(holder) : std::string("another process")) +
+           "); wait for it to finish, or write to another --out");
+  return -1;
+}
+
+/// Closes a descriptor when it goes out of scope (the lock goes with it).
+struct ClosesFd {
+  int fd;
+  ~ClosesFd() { ::close(fd); }
+};
+
 /// The flags' own problems, before anything is loaded (exit 2).
 void CheckBatchOptions(const BatchOptions& options) {
   if (!options.videos_of.empty() && options.videos_of != "failures") Fail("--videos-of", options.videos_of, "must be failures");
@@ -270,11 +320,13 @@ BatchProgress RunBatch(const BatchOptions& options,
   CheckBatchOptions(options);
   const auto variants = Variants(options.vary, options.variants);
   const auto loaded = LoadEveryVariant(options, variants);
+  // Locked before reading what is done: the partial last line a killed run left is cut under
+  // the lock too.
+  const int fd = OpenLocked(options.out);
+  const ClosesFd closes{fd};
   BatchProgress counts;
   const std::vector<BatchJob> todo = PendingJobs(options, counts);
   counts.total = todo.size();
-  const int fd = ::open(options.out.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) Fail(options.out, "", std::string("cannot open for appending: ") + std::strerror(errno));
   std::mutex lock;
   std::vector<std::size_t> failures;  // indices into todo
   std::atomic<std::size_t> next{0};
@@ -318,7 +370,6 @@ BatchProgress RunBatch(const BatchOptions& options,
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  ::close(fd);
   if (!error.empty() && internal_error) throw CheckError(error);  // exit 3: a bug, not the input
   if (!error.empty()) throw InputError(Problem{SourceLocation{"batch", 0, 0}, "", "", error});
   counts.interrupted = stop_requested() && counts.done < counts.total;

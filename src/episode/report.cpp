@@ -52,8 +52,19 @@ std::string Rate(const Interval& i) {
   return Fixed(100 * i.estimate, 1) + " % [" + Fixed(100 * i.lo, 1) + ", " + Fixed(100 * i.hi, 1) + "]";
 }
 
-std::vector<Json> Load(const std::vector<std::string>& files) {
+/// A record's job: its job_key (navbed batch writes one), else scenario file, variant and seed.
+std::string JobKey(const Json& r) {
+  if (r.contains("job_key") && r["job_key"].is_string()) return r["job_key"].get<std::string>();
+  return r.value("scenario_file", r.value("scenario", "")) + "|" +
+         r.value("variant", Json::object()).dump() + "|" + std::to_string(r.value("seed", 0ull));
+}
+
+/// Every record of `files`, in order; repeated jobs refused or dropped by `duplicates`.
+std::vector<Json> Load(const std::vector<std::string>& files, const std::string& duplicates) {
   std::vector<Json> records;
+  std::map<std::string, SourceLocation> first_seen;
+  std::size_t repeats = 0;
+  SourceLocation first_repeat, its_original;
   for (const std::string& file : files) {
     std::istringstream in(ReadFileOrThrow(file));
     int number = 0;
@@ -64,9 +75,26 @@ std::vector<Json> Load(const std::vector<std::string>& files) {
       if (record.is_discarded() || !record.is_object() || !record.contains("outcome")) {
         throw InputError(Problem{SourceLocation{file, number, 1}, "", "", "not a navbed result record"});
       }
+      const auto [seen, fresh] =
+          first_seen.emplace(JobKey(record), SourceLocation{file, number, 1});
+      if (!fresh) {
+        if (repeats++ == 0)
+          first_repeat = SourceLocation{file, number, 1}, its_original = seen->second;
+        continue;
+      }
       records.push_back(std::move(record));
     }
   }
+  if (repeats > 0 && duplicates != "first") {
+    throw InputError(Problem{first_repeat, "", "",
+                             std::to_string(repeats) +
+                                 " record(s) repeat a job (scenario, variant, seed) already read, "
+                                 "this one first (the job's first record: " +
+                                 its_original.ToString() +
+                                 "); --duplicates first keeps the first of each"});
+  }
+  if (repeats > 0)
+    std::fprintf(stderr, "report: dropped %zu record(s) repeating a job already read\n", repeats);
   return records;
 }
 
@@ -423,7 +451,11 @@ std::string Report(const ReportOptions& options) {
     throw InputError(
         Problem{SourceLocation{"--format", 0, 0}, "", options.format, "must be md, csv or json"});
   }
-  const std::vector<Json> records = Load(options.files);
+  if (options.duplicates != "error" && options.duplicates != "first") {
+    throw InputError(Problem{SourceLocation{"--duplicates", 0, 0}, "", options.duplicates,
+                             "must be error or first"});
+  }
+  const std::vector<Json> records = Load(options.files, options.duplicates);
   const std::vector<std::string> keys =
       options.group_by.empty() ? std::vector<std::string>{"scenario", "variant"} : options.group_by;
   std::map<std::vector<std::string>, std::vector<const Json*>> groups;

@@ -26,6 +26,11 @@ struct ReportOptions {
   /// group), time.svg (time to goal per group: box and whiskers over the successes) and
   /// success_by_obstacles.svg (success rate against the number of unknown obstacles).
   std::string plots_dir;
+  /// Records that repeat a job (the same job key: scenario, variant, seed), as two batches on
+  /// one file or overlapping shard files give: "error" refuses them, saying how many and where
+  /// the first repeat is (exit 2); "first" keeps the first of each and says on stderr how many
+  /// it dropped. Counting one episode twice would narrow every interval.
+  std::string duplicates = "error";
 };
 
 /// The report as text. InputError for a file that is missing or not JSON Lines (naming its

@@ -127,6 +127,53 @@ TEST_F(BatchCli, InterruptedThenResumed) {
   EXPECT_LE(before, 12u);
 }
 
+// Two batches on one output file: the second finds it locked, exits 2 naming the file and the
+// first's process, and writes nothing; the first finishes with every job once.
+TEST_F(BatchCli, ASecondWriterOnTheSameFileIsRefused) {
+  const std::string out = Out("locked.jsonl");
+  // 80 jobs of 20 s sim on one worker: seconds of wall time, long enough for the second to
+  // start while the first runs.
+  const std::string args = "batch '" + kScenario +
+                           "' --seeds 1-40 --vary planner.local=dwa,dwa_traditional " +
+                           "--set sim.time_limit_s=20 --jobs 1 --out '" + out + "'";
+  const pid_t first = testing_support::SpawnNavbed(args, "/dev/null");
+  // Wait until the first has written a line: it holds the lock from before its first job.
+  for (int k = 0; k < 600 && Records({out}).empty(); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto second = RunNavbed(args);
+  int status = 0;
+  ::waitpid(first, &status, 0);
+  EXPECT_EQ(second.exit_code, 2) << second.output;
+  EXPECT_EQ(second.output, out + ": is being written by another navbed batch (process " +
+                               std::to_string(first) +
+                               "); wait for it to finish, or write to another --out\n");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(Records({out}).size(), 80u);  // fails on a doubled job
+}
+
+// Overlapping result files (a shard rerun into a second file, concatenated copies): the report
+// refuses the repeated jobs by default, saying how many and where, and with --duplicates first
+// counts each job once, as many episodes as there are jobs.
+TEST_F(BatchCli, ReportRefusesRepeatedJobsUnlessToldToKeepTheFirst) {
+  const std::string all = Out("all.jsonl"), shard = Out("shard1.jsonl");
+  ASSERT_EQ(RunNavbed(kBatch + " --out '" + all + "'").exit_code, 0);
+  ASSERT_EQ(RunNavbed(kBatch + " --shard 1/3 --out '" + shard + "'").exit_code,
+            0);  // jobs 1, 4, 7, 10
+  const auto refused = RunNavbed("report '" + all + "' '" + shard + "'");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_EQ(refused.output.rfind(shard + ":1:1: 4 record(s) repeat a job", 0), 0u)
+      << refused.output;
+  const auto kept =
+      RunNavbed("report '" + all + "' '" + shard + "' --duplicates first --format json");
+  ASSERT_EQ(kept.exit_code, 0) << kept.output;
+  EXPECT_NE(kept.output.find("report: dropped 4 record(s)"), std::string::npos);
+  const Json doc = Json::parse(kept.output.substr(kept.output.find('{')));
+  int episodes = 0;
+  for (const Json& group : doc["groups"]) episodes += group["episodes"].get<int>();
+  EXPECT_EQ(episodes, 12);
+}
+
 // Failures get a video each (here every episode times out: 2 s of sim time), and the
 // report's --plots writes its three charts.
 TEST_F(BatchCli, FailureVideosAndPlots) {
