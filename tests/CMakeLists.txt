@@ -83,3 +83,10 @@ add_test(NAME lint.layers_checker_rejects_violations
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers ${CMAKE_CURRENT_SOURCE_DIR}/lint/bad_layers)
 set_tests_properties(lint.layers_checker_rejects_violations PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(lint.layers lint.layers_checker_rejects_violations PROPERTIES LABELS "unit;lint")
+
+# Slurm (label slurm): the sweep on a throwaway local cluster equals one navbed batch, and a
+# cancelled task resubmitted resumes (tools/slurm/test; installs slurm-wlm and munge when
+# missing; about 30 s; skipped without root or password-less sudo). Alone: it uses the cores.
+add_test(NAME slurm.sweep_on_a_local_cluster COMMAND ${PROJECT_SOURCE_DIR}/tools/slurm/test $<TARGET_FILE:navbed>)
+set_tests_properties(slurm.sweep_on_a_local_cluster PROPERTIES LABELS "slurm" RUN_SERIAL TRUE TIMEOUT 600
+                     SKIP_RETURN_CODE 77)
