@@ -111,6 +111,9 @@ int Main(int argc, char** argv) {
   run_command->add_option("--snapshot", run.snapshot_file, "Write the final frame as PNG");
   CLI::Option* snapshot_at = run_command->add_option("--snapshot-at", run_snapshot_at,
                                                       "Take the snapshot at this sim time instead, s");
+  run_command->add_option(
+      "--replay", run.replay_file,
+      "Also write the episode as one self-contained HTML page with a time slider");
   run_command->add_option("--figure", run.figure_file,
                           "Write the paper's Figure 5: four panels (before, bypassing, after, arrived)");
 

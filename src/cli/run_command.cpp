@@ -1,18 +1,19 @@
 #include "cli/run_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
-#include <algorithm>
 #include <memory>
+#include <sstream>
 
+#include "cli/interrupt.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
 #include "episode/episode_io.hpp"
+#include "episode/replay.hpp"
 #include "render/image_io.hpp"
-#include "cli/interrupt.hpp"
 #include "render/renderer.hpp"
 #include "scenario/scenario_io.hpp"
 
@@ -135,6 +136,7 @@ void CheckRunOptions(const RunOptions& options) {
   CheckWritable(options.video_file, "--video");
   CheckWritable(options.snapshot_file, "--snapshot");
   CheckWritable(options.figure_file, "--figure");
+  CheckWritable(options.replay_file, "--replay");
   ParseSize(options.size, "--size");
   render::ParseViewMode(options.view, "--view");
   if (!(options.speed > 0.0 && options.speed <= 1000.0)) {
@@ -197,7 +199,13 @@ int RunRun(const RunOptions& options) {
   observer.on_end = [&](const render::SceneInput& in) {
     if (!options.snapshot_file.empty() && !options.snapshot_at_s) snapshot = renderer->Draw(render::BuildScene(in), view);
   };
-  const episode::EpisodeResult r = episode::RunEpisode(loaded, seed, rendering ? &observer : nullptr, Interrupted);
+  episode::ReplayRecorder replay;
+  if (!options.replay_file.empty()) {
+    observer.on_control_cycle = [&](const render::SceneInput& in) { replay.OnFrame(in); };
+  }
+  const bool observing = rendering || !options.replay_file.empty();
+  const episode::EpisodeResult r =
+      episode::RunEpisode(loaded, seed, observing ? &observer : nullptr, Interrupted);
   if (r.outcome == "interrupted") {
     video.reset();
     std::fprintf(stderr, "run: interrupted at t = %.1f s of the episode; nothing written; run the same command "
@@ -220,6 +228,7 @@ int RunRun(const RunOptions& options) {
   }
 
   if (!options.json_file.empty()) WriteFileAtomically(options.json_file, episode::EpisodeJson(r) + "\n");
+  if (!options.replay_file.empty()) WriteFileAtomically(options.replay_file, replay.Html(r));
   if (!options.trace_file.empty()) WriteFileAtomically(options.trace_file, episode::TraceCsv(r));
   PrintSummary(r);
   if (figure_skipped) return kExitInterrupted;

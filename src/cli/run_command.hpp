@@ -33,6 +33,7 @@ struct RunOptions {
   std::string snapshot_file;
   std::optional<double> snapshot_at_s;
   std::string figure_file;
+  std::string replay_file;  ///< --replay: the episode as one self-contained HTML page
 };
 
 int RunRun(const RunOptions& options);

@@ -248,6 +248,7 @@ bool EpisodeLoop::ControlCycle() {
   const double clearance = world_->robot_clearance_m();
   metrics_->OnControlCycle(twist, clearance, wall_ms);
   if (observer_) executed_.push_back(pose.p_m);
+  if (observer_ && observer_->on_control_cycle) observer_->on_control_cycle(SceneInputNow(""));
   result_.trace.push_back(TraceRow{world_->time_s(), pose.p_m.x(), pose.p_m.y(), pose.yaw_rad,
                                    twist.v_mps, twist.w_radps, world_->motors().left_radps(),
                                    world_->motors().right_radps(), command.v_mps, command.w_radps,

@@ -97,6 +97,8 @@ struct EpisodeObserver {
   std::vector<double> at_times_s;  ///< sorted
   std::function<void(const render::SceneInput&, bool periodic)> on_frame;
   std::function<void(const render::SceneInput&)> on_end;
+  /// After every control cycle (the replay page's frames).
+  std::function<void(const render::SceneInput&)> on_control_cycle;
 };
 
 /// Runs the episode of `loaded` with `seed`. Deterministic apart from the wall-time fields;
