@@ -90,3 +90,8 @@ set_tests_properties(lint.layers lint.layers_checker_rejects_violations PROPERTI
 add_test(NAME slurm.sweep_on_a_local_cluster COMMAND ${PROJECT_SOURCE_DIR}/tools/slurm/test $<TARGET_FILE:navbed>)
 set_tests_properties(slurm.sweep_on_a_local_cluster PROPERTIES LABELS "slurm" RUN_SERIAL TRUE TIMEOUT 600
                      SKIP_RETURN_CODE 77)
+
+# Browser (label browser): the HTML report and a replay page opened by headless chromium from
+# files, their DOM checked after the scripts ran (tools/browser_test; about 10 s).
+add_test(NAME browser.report_and_replay COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/browser_test $<TARGET_FILE:navbed>)
+set_tests_properties(browser.report_and_replay PROPERTIES LABELS "browser" TIMEOUT 300)

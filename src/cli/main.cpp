@@ -146,6 +146,12 @@ int Main(int argc, char** argv) {
   report_command->add_option("--format", report.format, "md, csv or json");
   report_command->add_option("--pair", report.pair, "KEY=A,B: paired comparison of two variants on the same seeds");
   report_command->add_option("--plots", report.plots_dir, "Also write SVG charts into this folder");
+  report_command->add_option(
+      "--html", report.html_dir,
+      "Also write DIR/index.html: tables, charts, every episode, failure videos");
+  report_command->add_option(
+      "--videos", report.videos_dir,
+      "With --html: the folder of navbed batch --videos-of failures (--video-dir)");
   report_command
       ->add_option("--duplicates", report.duplicates,
                    "error (default): refuse records that repeat a job (scenario, variant, seed); "

@@ -297,20 +297,39 @@ void WriteFailureVideos(const BatchOptions& options, const std::vector<BatchJob>
   std::sort(failures.begin(), failures.end());
   for (std::size_t k : failures) {
     const BatchJob& job = todo[k];
-    std::string name =
-        std::filesystem::path(options.scenarios[job.scenario]).stem().string() + "_" +
-        (variants[job.variant].empty() ? std::string("base") : Join(variants[job.variant], "_")) +
-        "_seed" + std::to_string(job.seed);
-    for (char& ch : name) {
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')
-        ch = '-';
-    }
+    const std::string name =
+        FailureVideoName(options.scenarios[job.scenario], variants[job.variant], job.seed);
     WriteEpisodeVideo(loaded[job.scenario][job.variant], job.seed,
                       options.video_dir + "/" + name + ".mp4");
   }
 }
 
 }  // namespace
+
+std::string FailureVideoName(const std::string& scenario_file,
+                             const std::vector<std::string>& settings, std::uint64_t seed) {
+  std::string name = std::filesystem::path(scenario_file).stem().string() + "_" +
+                     (settings.empty() ? std::string("base") : Join(settings, "_")) + "_seed" +
+                     std::to_string(seed);
+  for (char& ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')
+      ch = '-';
+  }
+  return name;
+}
+
+std::string FailureVideoNameOfJob(const std::string& job_key) {
+  const std::size_t first = job_key.find('|'), last = job_key.rfind('|');
+  if (first == std::string::npos || last == first) return "";
+  std::vector<std::string> settings;
+  std::istringstream in(job_key.substr(first + 1, last - first - 1));
+  for (std::string setting; std::getline(in, setting, ';');) {
+    if (!setting.empty()) settings.push_back(setting);
+  }
+  const std::string seed = job_key.substr(last + 1);
+  if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos) return "";
+  return FailureVideoName(job_key.substr(0, first), settings, std::stoull(seed));
+}
 
 BatchProgress RunBatch(const BatchOptions& options,
                        const std::function<void(const BatchProgress&)>& progress,

@@ -76,4 +76,12 @@ BatchProgress RunBatch(const BatchOptions& options,
                        const std::function<void(const BatchProgress&)>& progress = {},
                        const std::function<bool()>& stop = {});
 
+/// The file name (no folder, no extension) of a failure video (`--videos-of failures`): the
+/// scenario file's stem, the variant's settings and the seed, with anything but letters,
+/// digits, '_', '-' and '.' replaced by '-'.
+std::string FailureVideoName(const std::string& scenario_file,
+                             const std::vector<std::string>& settings, std::uint64_t seed);
+/// The same from a record's job_key ("scenario file|k1=v1;k2=v2|seed"); empty when it is not one.
+std::string FailureVideoNameOfJob(const std::string& job_key);
+
 }  // namespace navbed::episode

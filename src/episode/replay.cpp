@@ -172,6 +172,8 @@ body{font:14px sans-serif;margin:12px;color:#222}
 <script>
 const data = /*NAVBED_DATA*/null;
 window.onerror = function(message) { document.body.dataset.errors += message + ";"; };
+const consoleError = console.error;
+console.error = (...args) => { document.body.dataset.errors += args.join(" ") + ";"; consoleError(...args); };
 (function() {
   const m = data.map, frames = data.frames, cm = 0.01;
   const canvas = document.getElementById("view"), g = canvas.getContext("2d");

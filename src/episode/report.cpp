@@ -1,17 +1,17 @@
 #include "episode/report.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/file_io.hpp"
+#include "episode/batch.hpp"
 #include "episode/statistics.hpp"
 
 namespace navbed::episode {
@@ -386,6 +386,158 @@ std::vector<std::string> TableCells(const Json& v) {
       std::to_string(v["control_overruns"].get<int>())};
 }
 
+/// The paired comparison as one sentence (the Markdown report's last line).
+std::string PairedSentence(const Json& paired) {
+  std::ostringstream out;
+  out << "Paired on scenario and seed, " << paired["key"].get<std::string>() << " = "
+      << paired["a"].get<std::string>() << " (A) against " << paired["b"].get<std::string>()
+      << " (B): " << paired["pairs"].get<int>() << " pairs, both arrived "
+      << paired["both"].get<int>() << ", only A " << paired["only_a"].get<int>() << ", only B "
+      << paired["only_b"].get<int>() << ", neither " << paired["neither"].get<int>()
+      << "; McNemar exact p = " << Fixed(paired["mcnemar_p"].get<double>(), 4)
+      << "; time B - A over pairs both arrived: "
+      << Fixed(paired["time_difference_s"][0].get<double>(), 2) << " s ["
+      << Fixed(paired["time_difference_s"][1].get<double>(), 2) << ", "
+      << Fixed(paired["time_difference_s"][2].get<double>(), 2) << "]";
+  return out.str();
+}
+
+constexpr const char* kHtmlStyle =
+    "body{font:14px sans-serif;margin:16px;color:#222}table{border-collapse:collapse;margin:8px 0}"
+    "td,th{border:1px solid #ccc;padding:3px "
+    "6px;text-align:right}th{background:#f3f3f3;cursor:pointer}"
+    "td:first-child,th:first-child{text-align:left}.charts svg{margin-right:12px}"
+    ".video{display:inline-block;margin:6px;vertical-align:top}.video "
+    "p{font-family:monospace;margin:2px}";
+
+/// The sortable episode table's script: a click on a header sorts by that column (numbers as
+/// numbers); any script error lands in body's data-errors for the browser test.
+constexpr const char* kHtmlScript = R"JS(
+window.onerror = function(message) { document.body.dataset.errors += message + ";"; };
+const consoleError = console.error;
+console.error = (...args) => { document.body.dataset.errors += args.join(" ") + ";"; consoleError(...args); };
+// Each embedded video counts itself once its metadata loaded, or as an error.
+document.body.dataset.videosLoaded = "0"; document.body.dataset.videoErrors = "0";
+for (const video of document.querySelectorAll("video")) {
+  const count = key => () => { document.body.dataset[key] = String(Number(document.body.dataset[key]) + 1); };
+  video.addEventListener("loadedmetadata", count("videosLoaded"));
+  video.addEventListener("error", count("videoErrors"));
+  if (video.readyState >= 1) count("videosLoaded")();
+}
+for (const table of document.querySelectorAll("table.sortable")) {
+  table.querySelectorAll("th").forEach((th, column) => th.onclick = () => {
+    const body = table.tBodies[0], rows = Array.from(body.rows);
+    const up = th.dataset.order !== "up"; th.dataset.order = up ? "up" : "down";
+    const value = r => { const t = r.cells[column].textContent; const n = parseFloat(t); return isNaN(n) ? t : n; };
+    rows.sort((a, b) => { const x = value(a), y = value(b); return (x < y ? -1 : x > y ? 1 : 0) * (up ? 1 : -1); });
+    rows.forEach(r => body.appendChild(r));
+  });
+}
+document.body.dataset.ready = "1";
+)JS";
+
+/// One row per record: the episode table of the HTML report, each linking to its record.
+std::string EpisodeTable(const std::vector<Json>& records) {
+  std::ostringstream out;
+  out << "<table class='sortable' "
+         "id='episodes'><thead><tr><th>job</th><th>scenario</th><th>variant</th><th>seed</th>"
+         "<th>outcome</th><th>time s</th><th>path m</th><th>min clearance "
+         "m</th><th>replans</th><th>recoveries</th>"
+         "<th>record</th></tr></thead><tbody>\n";
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const Json& r = records[k];
+    const auto number = [&](const char* key, int digits) { return Fixed(Number(r, key), digits); };
+    out << "<tr><td>" << k << "</td><td>" << Escape(r.value("scenario", "")) << "</td><td>"
+        << Escape(r.value("variant", Json::object()).dump()) << "</td><td>" << r.value("seed", 0ull)
+        << "</td><td>" << Escape(r.value("outcome", "")) << "</td><td>" << number("time_s", 1)
+        << "</td><td>" << number("path_length_m", 2) << "</td><td>" << number("min_clearance_m", 3)
+        << "</td><td>" << number("replans", 0) << "</td><td>" << number("recoveries", 0)
+        << "</td><td><a href='records/job-" << k << ".json'>json</a></td></tr>\n";
+  }
+  out << "</tbody></table>\n";
+  return out.str();
+}
+
+/// The failure videos of `records` found in `videos_dir`, copied beside the page and embedded
+/// with each episode's key facts.
+std::string FailureVideos(const std::vector<Json>& records, const std::string& videos_dir,
+                          const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::ostringstream out;
+  int embedded = 0;
+  for (const Json& r : records) {
+    if (Success(r) || videos_dir.empty()) continue;
+    const std::string name = FailureVideoNameOfJob(r.value("job_key", ""));
+    const fs::path video = fs::path(videos_dir) / (name + ".mp4");
+    if (name.empty() || !fs::is_regular_file(video)) continue;
+    std::error_code error;
+    fs::copy_file(video, fs::path(dir) / "videos" / (name + ".mp4"),
+                  fs::copy_options::overwrite_existing, error);
+    if (error)
+      throw InputError(
+          Problem{SourceLocation{video.string(), 0, 0}, "", "", "cannot copy: " + error.message()});
+    out << "<div class='video'><video controls preload='metadata' width='480' src='videos/" << name
+        << ".mp4'></video><p>" << Escape(r.value("scenario", "")) << " seed "
+        << r.value("seed", 0ull) << ": " << Escape(r.value("outcome", "")) << " after "
+        << Fixed(Number(r, "time_s"), 1) << " s</p><p>"
+        << Escape(r.value("variant", Json::object()).dump()) << ", " << Number(r, "collisions")
+        << " collisions, " << Number(r, "replans") << " replans, " << Number(r, "recoveries")
+        << " recoveries</p></div>\n";
+    ++embedded;
+  }
+  if (embedded == 0)
+    return "<p>No failure videos" +
+           std::string(videos_dir.empty() ? " (no --videos folder given)" : "") + ".</p>\n";
+  return out.str();
+}
+
+/// DIR/index.html: the groups' table with intervals, the paired comparison, the charts (the
+/// same SVGs as --plots, inline: they need no library, no network and print as they are), every
+/// episode in a sortable table linking to its record (DIR/records/job-N.json), and the failure
+/// videos embedded with their key facts.
+void WriteHtmlReport(const ReportOptions& options, const std::vector<Row>& rows,
+                     const std::vector<std::string>& keys, const Json& paired,
+                     const std::vector<Json>& records) {
+  namespace fs = std::filesystem;
+  const std::string& dir = options.html_dir;
+  std::error_code error;
+  fs::create_directories(fs::path(dir) / "records", error);
+  fs::create_directories(fs::path(dir) / "videos", error);
+  if (!fs::is_directory(fs::path(dir) / "records")) {
+    throw InputError(Problem{SourceLocation{"--html", 0, 0}, "", dir, "cannot make this folder"});
+  }
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    WriteFileAtomically(dir + "/records/job-" + std::to_string(k) + ".json",
+                        records[k].dump(2) + "\n");
+  }
+  std::ostringstream page;
+  page << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>navbed "
+          "report</title><style>"
+       << kHtmlStyle << "</style></head>\n<body data-errors='' data-episodes='" << records.size()
+       << "'>\n"
+       << "<h1>navbed report</h1>\n<p>" << records.size() << " episodes in " << rows.size()
+       << " groups, from";
+  for (const std::string& file : options.files)
+    page << " " << Escape(fs::path(file).filename().string());
+  page << ".</p>\n<h2>Groups</h2>\n<table id='groups'><thead><tr>";
+  for (const std::string& k : keys) page << "<th>" << Escape(k) << "</th>";
+  for (const std::string& h : TableHeaders()) page << "<th>" << Escape(h) << "</th>";
+  page << "</tr></thead><tbody>\n";
+  for (const Row& row : rows) {
+    page << "<tr>";
+    for (const std::string& g : row.group) page << "<td>" << Escape(g) << "</td>";
+    for (const std::string& c : TableCells(row.values)) page << "<td>" << Escape(c) << "</td>";
+    page << "</tr>\n";
+  }
+  page << "</tbody></table>\n";
+  if (!paired.is_null()) page << "<p id='paired'>" << Escape(PairedSentence(paired)) << "</p>\n";
+  page << "<h2>Charts</h2>\n<div class='charts'>" << SuccessChart(rows) << TimeChart(rows)
+       << ObstacleChart(rows) << "</div>\n<h2>Failure videos</h2>\n"
+       << FailureVideos(records, options.videos_dir, dir) << "<h2>Episodes</h2>\n"
+       << EpisodeTable(records) << "<script>" << kHtmlScript << "</script>\n</body></html>\n";
+  WriteFileAtomically(dir + "/index.html", page.str());
+}
+
 std::string FormatJson(const std::vector<Row>& rows, const std::vector<std::string>& keys,
                        const Json& paired) {
   std::ostringstream out;
@@ -432,15 +584,7 @@ std::string FormatMarkdown(const std::vector<Row>& rows, const std::vector<std::
     for (const std::string& c : TableCells(row.values)) out << " " << c << " |";
     out << "\n";
   }
-  if (!paired.is_null()) {
-    out << "\nPaired on scenario and seed, " << paired["key"].get<std::string>() << " = " << paired["a"].get<std::string>()
-        << " (A) against " << paired["b"].get<std::string>() << " (B): " << paired["pairs"].get<int>() << " pairs, both arrived "
-        << paired["both"].get<int>() << ", only A " << paired["only_a"].get<int>() << ", only B " << paired["only_b"].get<int>()
-        << ", neither " << paired["neither"].get<int>() << "; McNemar exact p = " << Fixed(paired["mcnemar_p"].get<double>(), 4)
-        << "; time B - A over pairs both arrived: " << Fixed(paired["time_difference_s"][0].get<double>(), 2) << " s ["
-        << Fixed(paired["time_difference_s"][1].get<double>(), 2) << ", " << Fixed(paired["time_difference_s"][2].get<double>(), 2)
-        << "]\n";
-  }
+  if (!paired.is_null()) out << "\n" << PairedSentence(paired) << "\n";
   return out.str();
 }
 
@@ -469,6 +613,7 @@ std::string Report(const ReportOptions& options) {
   const Json paired =
       options.pair.empty() ? Json(nullptr) : PairedComparison(records, options.pair);
   if (!options.plots_dir.empty()) WritePlots(options.plots_dir, rows);
+  if (!options.html_dir.empty()) WriteHtmlReport(options, rows, keys, paired, records);
   if (options.format == "json") return FormatJson(rows, keys, paired);
   if (options.format == "csv") return FormatCsv(rows, keys);
   return FormatMarkdown(rows, keys, paired);

@@ -31,6 +31,11 @@ struct ReportOptions {
   /// the first repeat is (exit 2); "first" keeps the first of each and says on stderr how many
   /// it dropped. Counting one episode twice would narrow every interval.
   std::string duplicates = "error";
+  /// When set, also writes DIR/index.html, one self-contained page (see WriteHtmlReport), with
+  /// every record in DIR/records/job-N.json and the failure videos found in `videos_dir`
+  /// (navbed batch --video-dir) copied to DIR/videos/.
+  std::string html_dir;
+  std::string videos_dir;
 };
 
 /// The report as text. InputError for a file that is missing or not JSON Lines (naming its
