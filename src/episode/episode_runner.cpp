@@ -346,7 +346,8 @@ render::SceneInput EpisodeLoop::SceneInputNow(const std::string& outcome) const 
   in.speed_mps = snap.robot_twist.v_mps;
   for (std::size_t k = 0; k < snap.moving_bodies.size() && k < s_.dynamic_obstacles.size(); ++k) {
     const sim::MovingBodyState& b = snap.moving_bodies[k];
-    if (b.present) in.bodies.push_back({b.position_m, b.velocity_mps, b.radius_m, b.box});
+    if (b.present)
+      in.bodies.push_back({b.position_m, b.velocity_mps, b.radius_m, b.box, static_cast<int>(k)});
   }
   if (snap.last_scan) {
     in.scan_pose = snap.last_scan->pose;

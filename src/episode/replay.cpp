@@ -103,9 +103,10 @@ void ReplayRecorder::OnFrame(const render::SceneInput& in) {
   f += ",\"bodies\":[";
   for (std::size_t k = 0; k < in.bodies.size(); ++k) {
     const render::BodyView& b = in.bodies[k];
-    f += (k ? ",[" : "[") + std::to_string(Cm(b.position_m.x())) + ',' + std::to_string(Cm(b.position_m.y())) + ',' +
-         std::to_string(Cm(b.radius_m)) + ',' + std::to_string(Cm(b.velocity_mps.x())) + ',' +
-         std::to_string(Cm(b.velocity_mps.y())) + ',' + (b.box ? "1" : "0") + ']';
+    f += (k ? ",[" : "[") + std::to_string(Cm(b.position_m.x())) + ',' +
+         std::to_string(Cm(b.position_m.y())) + ',' + std::to_string(Cm(b.radius_m)) + ',' +
+         std::to_string(Cm(b.velocity_mps.x())) + ',' + std::to_string(Cm(b.velocity_mps.y())) +
+         ',' + (b.box ? "1" : "0") + ',' + std::to_string(b.id) + ']';
   }
   f += "],\"sensed\":\"";
   for (bool s : in.unknown_sensed) f += s ? '1' : '0';
@@ -234,6 +235,12 @@ console.error = (...args) => { document.body.dataset.errors += args.join(" ") + 
     line(f.arc, "#00a000", 3);
     g.fillStyle = "#d62728";
     for (let k = 0; k < f.hits.length; k += 2) g.fillRect(X(f.hits[k] * cm) - 1.5, Y(f.hits[k + 1] * cm) - 1.5, 3, 3);
+    // Each moving body's track over the last 10 s, then the body and its velocity.
+    const tracks = {};
+    for (let k = Math.max(0, n - 100); k <= n; ++k) {
+      for (const b of frames[k].bodies) (tracks[b[6]] = tracks[b[6]] || []).push(b[0], b[1]);
+    }
+    for (const id in tracks) line(tracks[id], "rgba(39,83,122,0.35)", 1.5, [2, 3]);
     for (const b of f.bodies) {
       disc(b[0] * cm, b[1] * cm, b[2] * cm, "rgba(70,130,180,0.6)", "#27537a");
       line([b[0], b[1], b[0] + b[3], b[1] + b[4]], "#27537a", 2);

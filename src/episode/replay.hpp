@@ -3,8 +3,8 @@
 /// beside it): the map, the executed path, and a time slider with play/pause that shows, at
 /// each control cycle, the robot and its footprint, the lidar returns, the rolling window, the
 /// global path and key points, the local planner's chosen arc and its candidate arcs coloured
-/// by cost (every fifth cycle, to keep the size down), the moving obstacles with their
-/// velocities, and the event log as marks on the timeline that jump there.
+/// by cost (every fifth cycle, to keep the size down), the moving obstacles with their tracks
+/// (the last 10 s) and velocities, and the event log as marks on the timeline that jump there.
 ///
 /// The recorder is an EpisodeObserver's frame callback at the control period: the run is the
 /// same with or without it. Data are stored in centimetres as integers; a 120 s episode at

@@ -118,6 +118,7 @@ struct BodyView {
   Vec2 velocity_mps;
   double radius_m = 0.3;  ///< radius, or half the side of a box
   bool box = false;
+  int id = 0;  ///< the body's index among the world's moving bodies (stable over time)
 };
 
 /// One DWA candidate as the planner scored it.
