@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 
 #include "cli/batch_command.hpp"
 #include "cli/plan_command.hpp"
@@ -35,150 +36,196 @@ std::string VersionText() {
          std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) + ")";
 }
 
-int Main(int argc, char** argv) {
-  CLI::App app{"navbed: a testbed for mobile-robot navigation in changing environments.\n"
-               "Exit codes: 0 success, 1 outcome failed --require-arrival, 2 bad input, "
-               "3 internal error."};
-  app.set_version_flag("--version", VersionText());
-  app.require_subcommand(1);
+/// The planner table's names, and with "all" (navbed plan).
+std::vector<std::string> PlannerChoices(bool with_all) {
+  std::vector<std::string> names = navbed::planning::GlobalPlannerNames();
+  if (with_all) names.push_back("all");
+  return names;
+}
 
-  navbed::cli::ValidateOptions validate;
-  CLI::App* validate_command =
-      app.add_subcommand("validate", "Check scenario, map and .scen files; print OK or every problem");
-  validate_command->add_option("files", validate.files, "Scenario .yaml, ROS map .yaml, .map or .scen")
+// Each Add*Command declares one subcommand's options; parsing it runs the subcommand, whose exit
+// code lands in *exit_code.
+
+void AddValidateCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::cli::ValidateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "validate", "Check scenario, map and .scen files; print OK or every problem");
+  command->add_option("files", options->files, "Scenario .yaml, ROS map .yaml, .map or .scen")
       ->required();
-  validate_command->add_option("--set", validate.overrides,
-                               "Override a scenario key, e.g. --set robot.radius_m=0.3");
+  command->add_option("--set", options->overrides,
+                      "Override a scenario key, e.g. --set robot.radius_m=0.3");
+  command->callback([options, exit_code] { *exit_code = navbed::cli::RunValidate(*options); });
+}
 
-  navbed::cli::ScenOptions scen;
-  CLI::App* scen_command =
+void AddScenCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::cli::ScenOptions>();
+  CLI::App* command =
       app.add_subcommand("scen", "Run every line of a Moving AI .scen file through a planner");
-  scen_command->add_option("file", scen.scen_file, "Moving AI scenario file (.scen)")->required();
-  scen_command->add_option("--map", scen.map_file,
-                           "The .map (default: the path the lines name, else FILE without .scen)");
-  const std::vector<std::string> planners = navbed::planning::GlobalPlannerNames();
-  std::vector<std::string> planners_or_all = planners;
-  planners_or_all.push_back("all");
-  scen_command->add_option("--planner", scen.planner, JoinNames(planners))
+  command->add_option("file", options->scen_file, "Moving AI scenario file (.scen)")->required();
+  command->add_option("--map", options->map_file,
+                      "The .map (default: the path the lines name, else FILE without .scen)");
+  const std::vector<std::string> planners = PlannerChoices(false);
+  command->add_option("--planner", options->planner, JoinNames(planners))
       ->check(CLI::IsMember(planners))
       ->capture_default_str();
-  scen_command->add_option("--format", scen.format, "jsonl (one object per line) or summary")
+  command->add_option("--format", options->format, "jsonl (one object per line) or summary")
       ->check(CLI::IsMember({"jsonl", "summary"}))
       ->capture_default_str();
-  scen_command->add_flag("--smooth", scen.smooth, "Also smooth each path (adds smoothed_length)");
-  scen_command->add_option("--clearance", scen.clearance_m,
-                           "Smoothing safety distance in cells (Moving AI cells are 1 m)")
+  command->add_flag("--smooth", options->smooth, "Also smooth each path (adds smoothed_length)");
+  command
+      ->add_option("--clearance", options->clearance_m,
+                   "Smoothing safety distance in cells (Moving AI cells are 1 m)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  command->callback([options, exit_code] { *exit_code = navbed::cli::RunScen(*options); });
+}
 
-  navbed::cli::PlanOptions plan;
-  CLI::App* plan_command = app.add_subcommand(
+void AddPlanCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::cli::PlanOptions>();
+  const std::vector<std::string> planners_or_all = PlannerChoices(true);
+  CLI::App* command = app.add_subcommand(
       "plan", "Plan on a scenario's known map (or a map with --from/--to) and compare planners");
-  plan_command->add_option("file", plan.file, "Scenario .yaml, or a .map / ROS .yaml map")
+  command->add_option("file", options->file, "Scenario .yaml, or a .map / ROS .yaml map")
       ->required();
-  plan_command->add_option("--from", plan.from, "Start cell X,Y in the map file's indexing");
-  plan_command->add_option("--to", plan.to, "Goal cell X,Y in the map file's indexing");
-  plan_command->add_option("--planner", plan.planner, JoinNames(planners_or_all))
+  command->add_option("--from", options->from, "Start cell X,Y in the map file's indexing");
+  command->add_option("--to", options->to, "Goal cell X,Y in the map file's indexing");
+  command->add_option("--planner", options->planner, JoinNames(planners_or_all))
       ->check(CLI::IsMember(planners_or_all))
       ->capture_default_str();
-  plan_command->add_option("--format", plan.format, "table (the paper's Table 1) or json")
+  command->add_option("--format", options->format, "table (the paper's Table 1) or json")
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
-  plan_command->add_option("--set", plan.overrides, "Override a scenario key");
-  plan_command->add_option("--connectivity", plan.connectivity,
-                           "8 (default, Moving AI rules) or 4 (dijkstra, bfs, astar only)")
+  command->add_option("--set", options->overrides, "Override a scenario key");
+  command
+      ->add_option("--connectivity", options->connectivity,
+                   "8 (default, Moving AI rules) or 4 (dijkstra, bfs, astar only)")
       ->check(CLI::IsMember({4, 8}));
-  plan_command->add_option("--svg", plan.svg, "Write a figure like the paper's Figure 4 (SVG)");
-  plan_command->add_option("--clearance", plan.clearance_m,
-                           "Smoothing safety distance, m (default: robot radius + 0.1, or 0 on a map)")
+  command->add_option("--svg", options->svg, "Write a figure like the paper's Figure 4 (SVG)");
+  command
+      ->add_option("--clearance", options->clearance_m,
+                   "Smoothing safety distance, m (default: robot radius + 0.1, or 0 on a map)")
       ->check(CLI::NonNegativeNumber);
+  command->callback([options, exit_code] { *exit_code = navbed::cli::RunPlan(*options); });
+}
 
-  navbed::cli::RunOptions run;
-  std::uint64_t run_seed = 0;
-  double run_snapshot_at = 0.0;
-  CLI::App* run_command = app.add_subcommand("run", "Run one episode headless");
-  run_command->add_option("scenario", run.scenario, "Scenario .yaml")->required();
-  CLI::Option* seed_option = run_command->add_option("--seed", run_seed, "Episode seed (default: the scenario's)");
-  run_command->add_option("--json", run.json_file, "Write the result as JSON");
-  run_command->add_option("--trace", run.trace_file, "Write one CSV row per control cycle");
-  run_command->add_option("--set", run.overrides, "Override a scenario key");
-  run_command->add_flag("--require-arrival", run.require_arrival, "Exit 1 unless the robot arrived");
-  run_command->add_option("--video", run.video_file, "Write an H.264 MP4 of the episode (needs ffmpeg)");
-  run_command->add_option("--view", run.view, "top (orthographic, the paper's style) or chase");
-  run_command->add_option("--size", run.size, "Frame size WxH, even numbers (default 1280x720)");
-  run_command->add_option("--fps", run.fps, "Video frames per second (default 30)");
-  run_command->add_option("--speed", run.speed, "Seconds of sim time per second of video (default 1)");
-  run_command->add_option("--snapshot", run.snapshot_file, "Write the final frame as PNG");
-  CLI::Option* snapshot_at = run_command->add_option("--snapshot-at", run_snapshot_at,
-                                                      "Take the snapshot at this sim time instead, s");
-  run_command->add_option(
-      "--replay", run.replay_file,
-      "Also write the episode as one self-contained HTML page with a time slider");
-  run_command->add_option("--figure", run.figure_file,
-                          "Write the paper's Figure 5: four panels (before, bypassing, after, arrived)");
+void AddRunCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::cli::RunOptions>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  auto snapshot_at_s = std::make_shared<double>(0.0);
+  CLI::App* command = app.add_subcommand("run", "Run one episode headless");
+  command->add_option("scenario", options->scenario, "Scenario .yaml")->required();
+  CLI::Option* seed_option =
+      command->add_option("--seed", *seed, "Episode seed (default: the scenario's)");
+  command->add_option("--json", options->json_file, "Write the result as JSON");
+  command->add_option("--trace", options->trace_file, "Write one CSV row per control cycle");
+  command->add_option("--set", options->overrides, "Override a scenario key");
+  command->add_flag("--require-arrival", options->require_arrival,
+                    "Exit 1 unless the robot arrived");
+  command->add_option("--video", options->video_file,
+                      "Write an H.264 MP4 of the episode (needs ffmpeg)");
+  command->add_option("--view", options->view, "top (orthographic, the paper's style) or chase");
+  command->add_option("--size", options->size, "Frame size WxH, even numbers (default 1280x720)");
+  command->add_option("--fps", options->fps, "Video frames per second (default 30)");
+  command->add_option("--speed", options->speed,
+                      "Seconds of sim time per second of video (default 1)");
+  command->add_option("--snapshot", options->snapshot_file, "Write the final frame as PNG");
+  CLI::Option* snapshot_at = command->add_option("--snapshot-at", *snapshot_at_s,
+                                                 "Take the snapshot at this sim time instead, s");
+  command->add_option("--replay", options->replay_file,
+                      "Also write the episode as one self-contained HTML page with a time slider");
+  command->add_option(
+      "--figure", options->figure_file,
+      "Write the paper's Figure 5: four panels (before, bypassing, after, arrived)");
+  command->callback([options, seed, snapshot_at_s, seed_option, snapshot_at, exit_code] {
+    if (seed_option->count() > 0) options->seed = *seed;
+    if (snapshot_at->count() > 0) options->snapshot_at_s = *snapshot_at_s;
+    *exit_code = navbed::cli::RunRun(*options);
+  });
+}
 
-  navbed::cli::RenderOptions render;
-  std::uint64_t render_seed = 0;
-  CLI::App* render_command = app.add_subcommand("render", "Draw a scenario's initial state with its global plan");
-  render_command->add_option("scenario", render.scenario, "Scenario .yaml")->required();
-  render_command->add_option("--png", render.png_file, "The PNG to write")->required();
-  CLI::Option* render_seed_option = render_command->add_option("--seed", render_seed, "Episode seed");
-  render_command->add_option("--view", render.view, "top or chase");
-  render_command->add_option("--size", render.size, "Image size WxH (default 1280x720)");
-  render_command->add_option("--set", render.overrides, "Override a scenario key");
+void AddRenderCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::cli::RenderOptions>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  CLI::App* command =
+      app.add_subcommand("render", "Draw a scenario's initial state with its global plan");
+  command->add_option("scenario", options->scenario, "Scenario .yaml")->required();
+  command->add_option("--png", options->png_file, "The PNG to write")->required();
+  CLI::Option* seed_option = command->add_option("--seed", *seed, "Episode seed");
+  command->add_option("--view", options->view, "top or chase");
+  command->add_option("--size", options->size, "Image size WxH (default 1280x720)");
+  command->add_option("--set", options->overrides, "Override a scenario key");
+  command->callback([options, seed, seed_option, exit_code] {
+    if (seed_option->count() > 0) options->seed = *seed;
+    *exit_code = navbed::cli::RunRender(*options);
+  });
+}
 
-  navbed::cli::BatchCliOptions batch;
-  CLI::App* batch_command = app.add_subcommand("batch", "Run scenarios x seeds x variants on a worker pool into JSON Lines");
-  batch_command->add_option("scenarios", batch.scenarios, "Scenario .yaml files")->required();
-  batch_command->add_option("--seeds", batch.seeds, "Seed range A-B (default 1-10)");
-  batch_command->add_option("--jobs", batch.jobs, "Worker threads (default: the number of cores)");
-  batch_command->add_option("--vary", batch.vary, "key=v1,v2,...: run every value (cross product over --vary)");
-  batch_command->add_option("--variant", batch.variants, "'k1=v1;k2=v2': a named combination of settings; repeatable");
-  batch_command->add_option("--set", batch.overrides, "Override a scenario key in every job");
-  batch_command->add_option("--shard", batch.shard, "K/N: run every N-th job starting at K");
-  batch_command->add_option("--out", batch.out, "The JSON Lines file (appended; resumable)")->required();
-  batch_command->add_option("--videos-of", batch.videos_of, "failures: render every episode that did not arrive");
-  batch_command->add_option("--video-dir", batch.video_dir, "Where --videos-of writes its MP4s");
-  navbed::episode::ReportOptions report;
-  CLI::App* report_command = app.add_subcommand("report", "Statistics of batch results, one row per group");
-  report_command->add_option("files", report.files, "JSON Lines files from navbed batch")->required();
-  report_command->add_option("--group-by", report.group_by, "A record field (scenario, variant.KEY, ...); repeatable");
-  report_command->add_option("--format", report.format, "md, csv or json");
-  report_command->add_option("--pair", report.pair, "KEY=A,B: paired comparison of two variants on the same seeds");
-  report_command->add_option("--plots", report.plots_dir, "Also write SVG charts into this folder");
-  report_command->add_option(
-      "--html", report.html_dir,
-      "Also write DIR/index.html: tables, charts, every episode, failure videos");
-  report_command->add_option(
-      "--videos", report.videos_dir,
-      "With --html: the folder of navbed batch --videos-of failures (--video-dir)");
-  report_command
-      ->add_option("--duplicates", report.duplicates,
+void AddBatchCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::cli::BatchCliOptions>();
+  CLI::App* command = app.add_subcommand(
+      "batch", "Run scenarios x seeds x variants on a worker pool into JSON Lines");
+  command->add_option("scenarios", options->scenarios, "Scenario .yaml files")->required();
+  command->add_option("--seeds", options->seeds, "Seed range A-B (default 1-10)");
+  command->add_option("--jobs", options->jobs, "Worker threads (default: the number of cores)");
+  command->add_option("--vary", options->vary,
+                      "key=v1,v2,...: run every value (cross product over --vary)");
+  command->add_option("--variant", options->variants,
+                      "'k1=v1;k2=v2': a named combination of settings; repeatable");
+  command->add_option("--set", options->overrides, "Override a scenario key in every job");
+  command->add_option("--shard", options->shard, "K/N: run every N-th job starting at K");
+  command->add_option("--out", options->out, "The JSON Lines file (appended; resumable)")
+      ->required();
+  command->add_option("--videos-of", options->videos_of,
+                      "failures: render every episode that did not arrive");
+  command->add_option("--video-dir", options->video_dir, "Where --videos-of writes its MP4s");
+  command->callback([options, exit_code] { *exit_code = navbed::cli::RunBatchCommand(*options); });
+}
+
+void AddReportCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<navbed::episode::ReportOptions>();
+  CLI::App* command =
+      app.add_subcommand("report", "Statistics of batch results, one row per group");
+  command->add_option("files", options->files, "JSON Lines files from navbed batch")->required();
+  command->add_option("--group-by", options->group_by,
+                      "A record field (scenario, variant.KEY, ...); repeatable");
+  command->add_option("--format", options->format, "md, csv or json");
+  command->add_option("--pair", options->pair,
+                      "KEY=A,B: paired comparison of two variants on the same seeds");
+  command->add_option("--plots", options->plots_dir, "Also write SVG charts into this folder");
+  command->add_option("--html", options->html_dir,
+                      "Also write DIR/index.html: tables, charts, every episode, failure videos");
+  command->add_option("--videos", options->videos_dir,
+                      "With --html: the folder of navbed batch --videos-of failures (--video-dir)");
+  command
+      ->add_option("--duplicates", options->duplicates,
                    "error (default): refuse records that repeat a job (scenario, variant, seed); "
                    "first: keep the first of each")
       ->check(CLI::IsMember({"error", "first"}));
+  command->callback([options, exit_code] { *exit_code = navbed::cli::RunReportCommand(*options); });
+}
 
+int Main(int argc, char** argv) {
+  CLI::App app{
+      "navbed: a testbed for mobile-robot navigation in changing environments.\n"
+      "Exit codes: 0 success, 1 outcome failed --require-arrival, 2 bad input, "
+      "3 internal error."};
+  app.set_version_flag("--version", VersionText());
+  app.require_subcommand(1);
+  int exit_code = kExitUsage;
+  AddValidateCommand(app, &exit_code);
+  AddScenCommand(app, &exit_code);
+  AddPlanCommand(app, &exit_code);
+  AddRunCommand(app, &exit_code);
+  AddRenderCommand(app, &exit_code);
+  AddBatchCommand(app, &exit_code);
+  AddReportCommand(app, &exit_code);
   try {
-    app.parse(argc, argv);
+    app.parse(argc, argv);  // runs the parsed subcommand's callback
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);
     return code == 0 ? 0 : kExitUsage;
   }
-  if (validate_command->parsed()) return navbed::cli::RunValidate(validate);
-  if (scen_command->parsed()) return navbed::cli::RunScen(scen);
-  if (plan_command->parsed()) return navbed::cli::RunPlan(plan);
-  if (run_command->parsed()) {
-    if (seed_option->count() > 0) run.seed = run_seed;
-    if (snapshot_at->count() > 0) run.snapshot_at_s = run_snapshot_at;
-    return navbed::cli::RunRun(run);
-  }
-  if (batch_command->parsed()) return navbed::cli::RunBatchCommand(batch);
-  if (report_command->parsed()) return navbed::cli::RunReportCommand(report);
-  if (render_command->parsed()) {
-    if (render_seed_option->count() > 0) render.seed = render_seed;
-    return navbed::cli::RunRender(render);
-  }
-  return kExitUsage;
+  return exit_code;
 }
 
 }  // namespace
