@@ -20,7 +20,8 @@ constexpr double kEscapeSlackM = 0.005;
 RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* local,
                               double footprint_m) {
   NAVBED_CHECK(local != nullptr);
-  window.reach_m = std::max(window.reach_m, local->clearance_reach_m() + footprint_m + 0.05);
+  window.reach_m =
+      std::max(window.reach_m, WindowReachFor(local->clearance_reach_m(), footprint_m));
   return window;
 }
 

@@ -94,6 +94,12 @@ struct FusionConfig {
   double back_off_speed_mps = 0.2;           ///< ... at this speed
 };
 
+/// The rolling window's reach a local planner needs: the clearance it reads exactly
+/// (LocalPlanner::clearance_reach_m) beyond its footprint's radius, and 5 cm more.
+inline double WindowReachFor(double clearance_reach_m, double footprint_m) {
+  return clearance_reach_m + footprint_m + 0.05;
+}
+
 /// One logged decision. Kinds: "plan", "no_path", "replan", "key_point", "recovery", "stuck"
 /// (the episode adds its own: "collision", "arrived", ...).
 struct Event {

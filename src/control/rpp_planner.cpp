@@ -5,6 +5,7 @@
 
 #include "control/rolling_window.hpp"
 #include "core/check.hpp"
+#include "core/text.hpp"
 
 namespace navbed::control {
 
@@ -107,7 +108,7 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
   if (touches && command.v_mps != 0.0) {
     plan.braking = true;
     plan.brake_reason = "the arc to the carrot touches an obstacle within " +
-                        std::to_string(config_.collision_time_s).substr(0, 4) + " s";
+                        FormatNumber(config_.collision_time_s) + " s";
     plan.command = BrakingCommand(input.twist, limits, dt);
     plan.stoppable = CanStop(input.pose, input.twist, plan.command, footprint,
                              settings_.robot_radius_m, limits, clearance);

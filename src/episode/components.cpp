@@ -57,7 +57,8 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
       std::max(0.0, config.smoothing.safety_distance_m - local.rollout.radius_m);
   // Nothing reads clearances beyond the critic's horizon from the footprint: the window's cap
   // (and so the size of the sensed cells' field) need not reach farther.
-  config.window.reach_m = local.clearance_horizon_m + local.rollout.radius_m + 0.05;
+  config.window.reach_m =
+      control::WindowReachFor(local.clearance_horizon_m, local.rollout.radius_m);
   config.plan_budget = planning::PlanBudget{s.planner.max_expansions, s.planner.max_plan_time_s};
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;

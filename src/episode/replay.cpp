@@ -83,73 +83,6 @@ std::string StaticJson(const render::SceneInput& in) {
   return out + "]}";
 }
 
-extern const char kReplayPage[];
-
-}  // namespace
-
-void ReplayRecorder::OnFrame(const render::SceneInput& in) {
-  if (static_json_.empty()) static_json_ = StaticJson(in);
-  std::string f = "{\"t\":" + std::to_string(std::lround(in.time_s * 100.0)) + ",\"r\":[" +
-                  std::to_string(Cm(in.robot.p_m.x())) + ',' + std::to_string(Cm(in.robot.p_m.y())) + ',' +
-                  std::to_string(std::lround(in.robot.yaw_rad * 1000.0)) + "],\"v\":" +
-                  std::to_string(Cm(in.speed_mps)) + ",\"hits\":";
-  AppendPoints(f, Hits(in, 120));
-  f += ",\"win\":";
-  AppendPoints(f, {in.window_lo_m, in.window_hi_m});
-  f += ",\"arc\":";
-  const bool chosen = in.chosen >= 0 && in.chosen < static_cast<int>(in.candidates.size());
-  AppendPoints(f, chosen ? in.candidates[static_cast<std::size_t>(in.chosen)].points_m : std::vector<Vec2>{});
-  if (frames_.size() % 5 == 0) f += ",\"cand\":" + Candidates(in);
-  f += ",\"bodies\":[";
-  for (std::size_t k = 0; k < in.bodies.size(); ++k) {
-    const render::BodyView& b = in.bodies[k];
-    f += (k ? ",[" : "[") + std::to_string(Cm(b.position_m.x())) + ',' +
-         std::to_string(Cm(b.position_m.y())) + ',' + std::to_string(Cm(b.radius_m)) + ',' +
-         std::to_string(Cm(b.velocity_mps.x())) + ',' + std::to_string(Cm(b.velocity_mps.y())) +
-         ',' + (b.box ? "1" : "0") + ',' + std::to_string(b.id) + ']';
-  }
-  f += "],\"sensed\":\"";
-  for (bool s : in.unknown_sensed) f += s ? '1' : '0';
-  f += "\",\"path\":" + std::to_string(Intern(in.global_path_m, last_path_, paths_)) +
-       ",\"keys\":" + std::to_string(Intern(in.key_points_m, last_keys_, keys_)) + '}';
-  frames_.push_back(std::move(f));
-}
-
-std::string ReplayRecorder::Html(const EpisodeResult& result) const {
-  nlohmann::json events = nlohmann::json::array();
-  for (const EpisodeEvent& e : result.events) {
-    events.push_back({{"t", e.t_s}, {"kind", e.kind}, {"detail", e.detail}});
-  }
-  const nlohmann::json info = {{"scenario", result.scenario}, {"seed", result.seed},
-                               {"outcome", ToString(result.outcome)}, {"time_s", result.time_s},
-                               {"run_hash", std::to_string(result.run_hash)}};
-  std::string data = "{\"map\":" + (static_json_.empty() ? std::string("null") : static_json_) +
-                     ",\"info\":" + info.dump() + ",\"events\":" + events.dump() + ",\"paths\":[";
-  for (std::size_t k = 0; k < paths_.size(); ++k) data += (k ? "," : "") + paths_[k];
-  data += "],\"keys\":[";
-  for (std::size_t k = 0; k < keys_.size(); ++k) data += (k ? "," : "") + keys_[k];
-  data += "],\"frames\":[";
-  for (std::size_t k = 0; k < frames_.size(); ++k) data += (k ? ",\n" : "\n") + frames_[k];
-  data += "]}";
-  // "</" cannot appear inside the script element: JSON strings (event details) escape it.
-  std::string safe;
-  safe.reserve(data.size());
-  for (std::size_t k = 0; k < data.size(); ++k) {
-    if (data[k] == '<' && k + 1 < data.size() && data[k + 1] == '/') {
-      safe += "<\\/";
-      ++k;
-    } else {
-      safe += data[k];
-    }
-  }
-  std::string page = kReplayPage;
-  const std::string marker = "/*NAVBED_DATA*/null";
-  page.replace(page.find(marker), marker.size(), safe);
-  return page;
-}
-
-namespace {
-
 const char kReplayPage[] = R"HTML(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>navbed replay</title>
 <style>
@@ -289,5 +222,70 @@ console.error = (...args) => { document.body.dataset.errors += args.join(" ") + 
 )HTML";
 
 }  // namespace
+
+void ReplayRecorder::OnFrame(const render::SceneInput& in) {
+  if (static_json_.empty()) static_json_ = StaticJson(in);
+  std::string f = "{\"t\":" + std::to_string(std::lround(in.time_s * 100.0)) + ",\"r\":[" +
+                  std::to_string(Cm(in.robot.p_m.x())) + ',' +
+                  std::to_string(Cm(in.robot.p_m.y())) + ',' +
+                  std::to_string(std::lround(in.robot.yaw_rad * 1000.0)) +
+                  "],\"v\":" + std::to_string(Cm(in.speed_mps)) + ",\"hits\":";
+  AppendPoints(f, Hits(in, 120));
+  f += ",\"win\":";
+  AppendPoints(f, {in.window_lo_m, in.window_hi_m});
+  f += ",\"arc\":";
+  const bool chosen = in.chosen >= 0 && in.chosen < static_cast<int>(in.candidates.size());
+  AppendPoints(f, chosen ? in.candidates[static_cast<std::size_t>(in.chosen)].points_m
+                         : std::vector<Vec2>{});
+  if (frames_.size() % 5 == 0) f += ",\"cand\":" + Candidates(in);
+  f += ",\"bodies\":[";
+  for (std::size_t k = 0; k < in.bodies.size(); ++k) {
+    const render::BodyView& b = in.bodies[k];
+    f += (k ? ",[" : "[") + std::to_string(Cm(b.position_m.x())) + ',' +
+         std::to_string(Cm(b.position_m.y())) + ',' + std::to_string(Cm(b.radius_m)) + ',' +
+         std::to_string(Cm(b.velocity_mps.x())) + ',' + std::to_string(Cm(b.velocity_mps.y())) +
+         ',' + (b.box ? "1" : "0") + ',' + std::to_string(b.id) + ']';
+  }
+  f += "],\"sensed\":\"";
+  for (bool s : in.unknown_sensed) f += s ? '1' : '0';
+  f += "\",\"path\":" + std::to_string(Intern(in.global_path_m, last_path_, paths_)) +
+       ",\"keys\":" + std::to_string(Intern(in.key_points_m, last_keys_, keys_)) + '}';
+  frames_.push_back(std::move(f));
+}
+
+std::string ReplayRecorder::Html(const EpisodeResult& result) const {
+  nlohmann::json events = nlohmann::json::array();
+  for (const EpisodeEvent& e : result.events) {
+    events.push_back({{"t", e.t_s}, {"kind", e.kind}, {"detail", e.detail}});
+  }
+  const nlohmann::json info = {{"scenario", result.scenario},
+                               {"seed", result.seed},
+                               {"outcome", ToString(result.outcome)},
+                               {"time_s", result.time_s},
+                               {"run_hash", std::to_string(result.run_hash)}};
+  std::string data = "{\"map\":" + (static_json_.empty() ? std::string("null") : static_json_) +
+                     ",\"info\":" + info.dump() + ",\"events\":" + events.dump() + ",\"paths\":[";
+  for (std::size_t k = 0; k < paths_.size(); ++k) data += (k ? "," : "") + paths_[k];
+  data += "],\"keys\":[";
+  for (std::size_t k = 0; k < keys_.size(); ++k) data += (k ? "," : "") + keys_[k];
+  data += "],\"frames\":[";
+  for (std::size_t k = 0; k < frames_.size(); ++k) data += (k ? ",\n" : "\n") + frames_[k];
+  data += "]}";
+  // "</" cannot appear inside the script element: JSON strings (event details) escape it.
+  std::string safe;
+  safe.reserve(data.size());
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    if (data[k] == '<' && k + 1 < data.size() && data[k + 1] == '/') {
+      safe += "<\\/";
+      ++k;
+    } else {
+      safe += data[k];
+    }
+  }
+  std::string page = kReplayPage;
+  const std::string marker = "/*NAVBED_DATA*/null";
+  page.replace(page.find(marker), marker.size(), safe);
+  return page;
+}
 
 }  // namespace navbed::episode
