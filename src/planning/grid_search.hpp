@@ -108,8 +108,22 @@ class GridSearch {
   void Prepare(const map::OccupancyGrid& grid);
   // The open list is a binary min-heap with decrease-key: each open node is in it once, and
   // its Node::slot follows it, so there are no stale duplicates to pop.
+  /// The open list's priority keys: f = g_weight g + w h (w the policy's weight, or the
+  /// improved A*'s adaptive 1 + r / R), quantised, ties to the smaller h.
+  struct KeyMaker {
+    SearchPolicy policy;
+    Cell goal;
+    double total_distance;  ///< start to goal, straight, cells
+    OpenEntry operator()(double g, int i, int j, std::uint32_t index) const;
+  };
+
   void SiftUp(std::size_t slot);
   void SiftDown(std::size_t slot);
+  void Push(const OpenEntry& entry);
+  /// Removes and returns the open node of least key.
+  std::uint32_t PopMin();
+  /// The cells from the start to `index`, following the parents.
+  std::vector<Cell> PathTo(const map::OccupancyGrid& grid, std::uint32_t index) const;
   void Place(std::size_t slot, const OpenEntry& entry) {
     open_[slot] = entry;
     nodes_[entry.index].slot = static_cast<std::uint32_t>(slot);
@@ -123,9 +137,7 @@ class GridSearch {
 
 template <typename Successors, typename Settle>
 PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& request,
-                           const SearchPolicy& policy_in, Successors&& successors,
-                           Settle settle) {
-  const SearchPolicy policy = policy_in;  // a local copy the optimiser can keep in registers
+                           const SearchPolicy& policy, Successors&& successors, Settle settle) {
   const auto started = std::chrono::steady_clock::now();
   PlanResult result;
   auto finish = [&](PlanStatus status) {
@@ -140,32 +152,8 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
   if (grid.IsBlocked(goal)) return finish(PlanStatus::kGoalBlocked);
   Prepare(grid);
 
-  auto heuristic = [&](int i, int j) {
-    const int di = goal.i - i, dj = goal.j - j;
-    switch (policy.heuristic) {
-      case Heuristic::kOctile: return OctileDistance(di, dj);
-      case Heuristic::kManhattan: return static_cast<double>(std::abs(di) + std::abs(dj));
-      case Heuristic::kEuclidean: break;
-    }
-    return std::sqrt(static_cast<double>(di) * di + static_cast<double>(dj) * dj);
-  };
-  const double total_distance = std::hypot(goal.i - start.i, goal.j - start.j);
-  auto make_entry = [&](double g, int i, int j, std::uint32_t index) {
-    const double h = heuristic(i, j);
-    double weight = policy.h_weight;
-    if (policy.adaptive_h_weight && total_distance > 0.0) {
-      weight = 1.0 + std::hypot(goal.i - i, goal.j - j) / total_distance;
-    }
-    const double priority = policy.g_weight * g + weight * h;
-    // Both are >= 0, so adding one half and truncating rounds to nearest without a libm call.
-    return OpenEntry{static_cast<std::uint64_t>(priority * 4294967296.0 + 0.5),
-                     static_cast<std::uint32_t>(h * 256.0 + 0.5), index};
-  };
-  auto push = [&](const OpenEntry& entry) {
-    open_.push_back(entry);
-    Place(open_.size() - 1, entry);
-    SiftUp(open_.size() - 1);
-  };
+  // A local copy of the policy in the key maker, which the optimiser can keep in registers.
+  const KeyMaker make_entry{policy, goal, std::hypot(goal.i - start.i, goal.j - start.j)};
   auto relax = [&](std::size_t next, int ni, int nj, double next_g, std::int32_t parent) {
     Node& node = nodes_[next];
     if (node.closed == generation_) return;
@@ -179,25 +167,18 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
       Place(node.slot, entry);
       SiftUp(node.slot);
     } else {
-      push(entry);
+      Push(entry);
     }
   };
 
   const auto width = static_cast<std::uint32_t>(grid.width());
   const auto start_index = static_cast<std::uint32_t>(grid.Index(start));
   nodes_[start_index] = Node{0.0, -1, generation_, 0, 0};
-  push(make_entry(0.0, start.i, start.j, start_index));
+  Push(make_entry(0.0, start.i, start.j, start_index));
   const std::int64_t max_expansions = request.budget.max_expansions;
   const double max_time_s = request.budget.max_time_s;
   while (!open_.empty()) {
-    const std::uint32_t index = open_.front().index;
-    if (open_.size() > 1) {
-      Place(0, open_.back());
-      open_.pop_back();
-      SiftDown(0);
-    } else {
-      open_.pop_back();
-    }
+    const std::uint32_t index = PopMin();
     Node& node = nodes_[index];
     node.closed = generation_;
     ++result.expanded;
@@ -207,11 +188,7 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
     node.g = expansion.g;
     node.parent = expansion.parent;
     if (expansion.i == goal.i && expansion.j == goal.j) {
-      for (std::int32_t at = static_cast<std::int32_t>(index); at >= 0;
-           at = nodes_[static_cast<std::size_t>(at)].parent) {
-        result.cells.push_back(grid.CellAt(static_cast<std::size_t>(at)));
-      }
-      std::reverse(result.cells.begin(), result.cells.end());
+      result.cells = PathTo(grid, index);
       result.length_cells = node.g;
       return finish(PlanStatus::kSuccess);
     }
@@ -226,6 +203,61 @@ PlanResult GridSearch::Run(const map::OccupancyGrid& grid, const PlanRequest& re
     successors(expansion, relax);
   }
   return finish(PlanStatus::kNoPath);
+}
+
+inline GridSearch::OpenEntry GridSearch::KeyMaker::operator()(double g, int i, int j,
+                                                              std::uint32_t index) const {
+  const int di = goal.i - i, dj = goal.j - j;
+  double h;
+  switch (policy.heuristic) {
+    case Heuristic::kOctile:
+      h = OctileDistance(di, dj);
+      break;
+    case Heuristic::kManhattan:
+      h = static_cast<double>(std::abs(di) + std::abs(dj));
+      break;
+    case Heuristic::kEuclidean:
+    default:
+      h = std::sqrt(static_cast<double>(di) * di + static_cast<double>(dj) * dj);
+      break;
+  }
+  double weight = policy.h_weight;
+  if (policy.adaptive_h_weight && total_distance > 0.0) {
+    weight = 1.0 + std::hypot(goal.i - i, goal.j - j) / total_distance;
+  }
+  const double priority = policy.g_weight * g + weight * h;
+  // Both are >= 0, so adding one half and truncating rounds to nearest without a libm call.
+  return OpenEntry{static_cast<std::uint64_t>(priority * 4294967296.0 + 0.5),
+                   static_cast<std::uint32_t>(h * 256.0 + 0.5), index};
+}
+
+inline void GridSearch::Push(const OpenEntry& entry) {
+  open_.push_back(entry);
+  Place(open_.size() - 1, entry);
+  SiftUp(open_.size() - 1);
+}
+
+inline std::uint32_t GridSearch::PopMin() {
+  const std::uint32_t index = open_.front().index;
+  if (open_.size() > 1) {
+    Place(0, open_.back());
+    open_.pop_back();
+    SiftDown(0);
+  } else {
+    open_.pop_back();
+  }
+  return index;
+}
+
+inline std::vector<Cell> GridSearch::PathTo(const map::OccupancyGrid& grid,
+                                            std::uint32_t index) const {
+  std::vector<Cell> cells;
+  for (std::int32_t at = static_cast<std::int32_t>(index); at >= 0;
+       at = nodes_[static_cast<std::size_t>(at)].parent) {
+    cells.push_back(grid.CellAt(static_cast<std::size_t>(at)));
+  }
+  std::reverse(cells.begin(), cells.end());
+  return cells;
 }
 
 inline void GridSearch::SiftUp(std::size_t slot) {
