@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "core/rng.hpp"
 #include "core/text.hpp"
@@ -71,37 +72,43 @@ class NanInjector {
   bool pending_;
 };
 
+}  // namespace
+
 /// One episode's parts and clocks: the world, the planner, the sensors, the metrics.
-class EpisodeLoop {
+class Episode::Impl {
  public:
-  EpisodeLoop(const scenario::LoadedScenario& loaded, std::uint64_t seed,
-              const EpisodeObserver* observer, const std::function<bool()>& stop,
-              EpisodeResult& result);
+  Impl(const scenario::LoadedScenario& loaded, std::uint64_t seed, EpisodeOptions options);
   /// False when there is no path from the start (the result says so).
   bool Start();
-  void Run();
+  /// The planner's command for this cycle (asked once per cycle at most).
+  Twist2 PlannerCommand();
+  /// One control period; false when the run ends.
+  bool Advance(const std::optional<Twist2>& command);
   void Finish();
 
- private:
   /// Places the paper's unknown obstacles (on the first path of the improved planner) and
   /// measures the shortest path on the true map.
   void PlaceUnknownObstacles();
   /// Each sensor due at `step` read and handed to the planner; false when the run ends.
   bool Sense(std::int64_t step);
-  /// One control cycle; false when the run ends.
-  bool ControlCycle();
+  /// One control cycle with `command`; false when the run ends.
+  bool ControlCycle(Twist2 command);
   /// One physics step and its checks; false when the run ends.
   bool PhysicsStep();
   void Invalid(const std::string& what);
   void FramesDue();
   render::SceneInput SceneInputNow(const std::string& outcome) const;
 
+  const Clock::time_point wall_started_ = Clock::now();
+  /// A random map's draw for this seed (every other map is the file's).
+  std::optional<scenario::LoadedScenario> drawn_;
   const scenario::LoadedScenario& loaded_;
   const scenario::Scenario& s_;
   std::uint64_t seed_;
+  EpisodeOptions options_;
   const EpisodeObserver* observer_;
-  const std::function<bool()>& stop_;
-  EpisodeResult& result_;
+  const bool drawing_;  ///< keep what a scene draws (an observer, or options.drawable)
+  EpisodeResult result_;
   const Pose2 start_;
   const Vec2 goal_m_;
   const control::FusionConfig config_;
@@ -110,6 +117,11 @@ class EpisodeLoop {
   std::vector<std::unique_ptr<sim::Sensor>> sensors_;
   std::vector<int> steps_per_reading_;
   int steps_per_control_ = 1;
+  std::int64_t step_ = 0, max_steps_ = 0;
+  bool running_ = false, finished_ = false;
+  /// This cycle's planner command, once asked, and its wall time.
+  std::optional<Twist2> planned_;
+  std::optional<sim::LidarScan> last_scan_;  ///< the last scan delivered to the planner
   std::optional<MetricsAccumulator> metrics_;
   NanInjector nan_;
   double sense_ms_ = 0.0;  ///< the sensors' planner updates, counted into the next control cycle
@@ -120,25 +132,45 @@ class EpisodeLoop {
   std::size_t next_at_ = 0;
 };
 
-EpisodeLoop::EpisodeLoop(const scenario::LoadedScenario& loaded, std::uint64_t seed,
-                         const EpisodeObserver* observer, const std::function<bool()>& stop,
-                         EpisodeResult& result)
-    : loaded_(loaded),
-      s_(loaded.scenario),
+namespace {
+
+std::optional<scenario::LoadedScenario> DrawMap(const scenario::LoadedScenario& file,
+                                                std::uint64_t seed) {
+  if (file.scenario.map.random.width <= 0 || seed == file.scenario.seed) return std::nullopt;
+  std::optional<scenario::LoadedScenario> drawn = file;
+  drawn->grid = scenario::KnownMapForSeed(file, seed);
+  return drawn;
+}
+
+control::FusionPlanner MakeFusion(const scenario::LoadedScenario& loaded,
+                                  const control::FusionConfig& config,
+                                  const EpisodeOptions& options) {
+  const Vec2 goal_m(loaded.scenario.goal.x_m, loaded.scenario.goal.y_m);
+  if (!options.local_planner) return control::FusionPlanner(loaded.grid, goal_m, config);
+  return control::FusionPlanner(loaded.grid, goal_m, config, options.local_planner(config.local));
+}
+
+}  // namespace
+
+Episode::Impl::Impl(const scenario::LoadedScenario& file, std::uint64_t seed,
+                    EpisodeOptions options)
+    : drawn_(DrawMap(file, seed)),
+      loaded_(drawn_ ? *drawn_ : file),
+      s_(loaded_.scenario),
       seed_(seed),
-      observer_(observer),
-      stop_(stop),
-      result_(result),
+      options_(std::move(options)),
+      observer_(options_.observer),
+      drawing_(observer_ != nullptr || options_.drawable),
       start_{Vec2(s_.start.x_m, s_.start.y_m), s_.start.yaw_rad},
       goal_m_(s_.goal.x_m, s_.goal.y_m),
       config_(FusionConfigFor(s_)),
-      fusion_(loaded.grid, goal_m_, config_),
+      fusion_(MakeFusion(loaded_, config_, options_)),
       nan_(s_.debug) {
   result_.scenario = s_.name;
   result_.seed = seed;
 }
 
-bool EpisodeLoop::Start() {
+bool Episode::Impl::Start() {
   if (!fusion_.Start(start_, 0.0)) {
     result_.outcome = Outcome::kNoPath;
     if (!fusion_.events().empty()) result_.outcome_detail = fusion_.events().back().detail;
@@ -156,10 +188,13 @@ bool EpisodeLoop::Start() {
   metrics_.emplace(world_->robot_pose(), world_->robot_clearance_m(), s_.sim.physics_hz,
                    s_.sim.control_hz);
   ever_sensed_.assign(result_.unknown_cells.size(), false);
+  max_steps_ = static_cast<std::int64_t>(std::ceil(s_.sim.time_limit_s * s_.sim.physics_hz));
+  result_.outcome = Outcome::kTimeout;
+  running_ = max_steps_ > 0 && Sense(0);
   return true;
 }
 
-void EpisodeLoop::PlaceUnknownObstacles() {
+void Episode::Impl::PlaceUnknownObstacles() {
   const map::OccupancyGrid& known = loaded_.grid;
   map::OccupancyGrid truth = known;
   for (const Cell& c : s_.unknown_obstacles.cells) truth.SetBlocked(c, true);
@@ -188,12 +223,12 @@ void EpisodeLoop::PlaceUnknownObstacles() {
                                           *known.CellContaining(goal_m_), s_.robot.radius_m);
 }
 
-void EpisodeLoop::Invalid(const std::string& what) {
+void Episode::Impl::Invalid(const std::string& what) {
   result_.outcome = Outcome::kSimInvalid;
   result_.outcome_detail = what + " at t = " + FormatNumber(world_->time_s()) + " s";
 }
 
-bool EpisodeLoop::Sense(std::int64_t step) {
+bool Episode::Impl::Sense(std::int64_t step) {
   for (std::size_t k = 0; k < sensors_.size(); ++k) {
     if (step % steps_per_reading_[k] != 0) continue;
     sim::SensorReading reading = sensors_[k]->Read(*world_);
@@ -214,7 +249,8 @@ bool EpisodeLoop::Sense(std::int64_t step) {
           world_->time_s());
     }
     sense_ms_ += MillisecondsSince(started);
-    if (!observer_) continue;
+    if (reading.delivered) last_scan_ = std::move(scan);
+    if (!drawing_) continue;
     for (const Cell& c : fusion_.window().unknown_cells()) {
       for (std::size_t u = 0; u < result_.unknown_cells.size(); ++u) {
         if (result_.unknown_cells[u] == c) ever_sensed_[u] = true;
@@ -224,15 +260,23 @@ bool EpisodeLoop::Sense(std::int64_t step) {
   return true;
 }
 
-bool EpisodeLoop::ControlCycle() {
-  if (stop_ && stop_()) {
+Twist2 Episode::Impl::PlannerCommand() {
+  if (!planned_) {
+    const auto started = Clock::now();
+    planned_ = fusion_.Control(world_->robot_pose(), world_->robot_twist(), world_->time_s());
+    sense_ms_ += MillisecondsSince(started);
+  }
+  return *planned_;
+}
+
+bool Episode::Impl::ControlCycle(Twist2 command) {
+  if (options_.stop && options_.stop()) {
     result_.outcome = Outcome::kInterrupted;
     return false;
   }
   const auto started = Clock::now();
   const Pose2 pose = world_->robot_pose();
   const Twist2 twist = world_->robot_twist();
-  Twist2 command = fusion_.Control(pose, twist, world_->time_s());
   if (nan_.Due("command", world_->time_s()))
     command.v_mps = std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(command.v_mps) || !std::isfinite(command.w_radps)) {
@@ -247,20 +291,23 @@ bool EpisodeLoop::ControlCycle() {
   sense_ms_ = 0.0;
   const double clearance = world_->robot_clearance_m();
   metrics_->OnControlCycle(twist, clearance, wall_ms);
-  if (observer_) executed_.push_back(pose.p_m);
+  if (drawing_) executed_.push_back(pose.p_m);
   if (observer_ && observer_->on_control_cycle) observer_->on_control_cycle(SceneInputNow(""));
   result_.trace.push_back(TraceRow{world_->time_s(), pose.p_m.x(), pose.p_m.y(), pose.yaw_rad,
                                    twist.v_mps, twist.w_radps, world_->motors().left_radps(),
                                    world_->motors().right_radps(), command.v_mps, command.w_radps,
                                    clearance});
-  if (fusion_.stuck()) {
+  // Stuck is the planner's verdict: only when it was asked this cycle.
+  const bool asked = planned_.has_value();
+  planned_.reset();
+  if (asked && fusion_.stuck()) {
     result_.outcome = Outcome::kStuck;
     return false;
   }
   return true;
 }
 
-bool EpisodeLoop::PhysicsStep() {
+bool Episode::Impl::PhysicsStep() {
   world_->Step();
   if (nan_.Due("state", world_->time_s())) {
     world_->SetRobotPose(Pose2{Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0});
@@ -285,19 +332,26 @@ bool EpisodeLoop::PhysicsStep() {
   return true;
 }
 
-void EpisodeLoop::Run() {
-  const std::int64_t max_steps =
-      static_cast<std::int64_t>(std::ceil(s_.sim.time_limit_s * s_.sim.physics_hz));
-  result_.outcome = Outcome::kTimeout;
-  for (std::int64_t step = 0; step < max_steps; ++step) {
-    if (!Sense(step)) return;
-    if (step % steps_per_control_ == 0 && !ControlCycle()) return;
-    if (step == 0) FramesDue();  // t = 0: after the first scan and control cycle
-    if (!PhysicsStep()) return;
+bool Episode::Impl::Advance(const std::optional<Twist2>& command) {
+  if (!running_) return false;
+  running_ = false;
+  // step_ is a control step whose sensors have been read.
+  if (!ControlCycle(command ? *command : PlannerCommand())) return false;
+  if (step_ == 0) FramesDue();  // t = 0: after the first scan and control cycle
+  if (!PhysicsStep()) return false;
+  for (++step_; step_ < max_steps_; ++step_) {
+    if (!Sense(step_)) return false;
+    if (step_ % steps_per_control_ == 0) return running_ = true;
+    if (!PhysicsStep()) return false;
   }
+  return false;  // the time limit: outcome timeout
 }
 
-void EpisodeLoop::Finish() {
+void Episode::Impl::Finish() {
+  if (finished_) return;
+  finished_ = true;
+  running_ = false;
+  if (!world_) return;  // no path: Start said so
   result_.events = fusion_.events();
   // A state that is not finite is not drawn.
   if (observer_ && observer_->on_end && result_.outcome != Outcome::kSimInvalid &&
@@ -316,7 +370,7 @@ void EpisodeLoop::Finish() {
   metrics_->Finish(result_);
 }
 
-void EpisodeLoop::FramesDue() {
+void Episode::Impl::FramesDue() {
   if (!observer_ || !observer_->on_frame) return;
   const double now = world_->time_s() + 1e-9;
   while (observer_->frame_period_s > 0.0 && next_frame_s_ <= now) {
@@ -329,7 +383,7 @@ void EpisodeLoop::FramesDue() {
   }
 }
 
-render::SceneInput EpisodeLoop::SceneInputNow(const std::string& outcome) const {
+render::SceneInput Episode::Impl::SceneInputNow(const std::string& outcome) const {
   const map::OccupancyGrid& known = loaded_.grid;
   const sim::WorldSnapshot snap = world_->Snapshot();
   render::SceneInput in;
@@ -380,25 +434,60 @@ render::SceneInput EpisodeLoop::SceneInputNow(const std::string& outcome) const 
   return in;
 }
 
-}  // namespace
+Episode::Episode(const scenario::LoadedScenario& loaded, std::uint64_t seed, EpisodeOptions options)
+    : impl_(std::make_unique<Impl>(loaded, seed, std::move(options))) {
+  if (!impl_->Start()) impl_->Finish();
+}
 
-EpisodeResult RunEpisode(const scenario::LoadedScenario& scenario_file, std::uint64_t seed,
-                         const EpisodeObserver* observer, const std::function<bool()>& stop) {
-  const auto wall_started = Clock::now();
-  // A random map is drawn for this seed; every other map is the file's.
-  std::optional<scenario::LoadedScenario> drawn;
-  if (scenario_file.scenario.map.random.width > 0 && seed != scenario_file.scenario.seed) {
-    drawn = scenario_file;
-    drawn->grid = scenario::KnownMapForSeed(scenario_file, seed);
+Episode::~Episode() = default;
+
+bool Episode::running() const { return impl_->running_; }
+double Episode::time_s() const { return impl_->world_ ? impl_->world_->time_s() : 0.0; }
+Pose2 Episode::robot_pose() const {
+  return impl_->world_ ? impl_->world_->robot_pose() : impl_->start_;
+}
+Twist2 Episode::robot_twist() const {
+  return impl_->world_ ? impl_->world_->robot_twist() : Twist2{};
+}
+const Vec2& Episode::goal_m() const { return impl_->goal_m_; }
+const sim::LidarScan* Episode::last_scan() const {
+  return impl_->last_scan_ ? &*impl_->last_scan_ : nullptr;
+}
+const control::FusionPlanner& Episode::planner() const { return impl_->fusion_; }
+const scenario::LoadedScenario& Episode::scenario() const { return impl_->loaded_; }
+Twist2 Episode::PlannerCommand() { return running() ? impl_->PlannerCommand() : Twist2{}; }
+bool Episode::Advance(const std::optional<Twist2>& command) { return impl_->Advance(command); }
+render::SceneInput Episode::SceneNow() const {
+  return impl_->world_ ? impl_->SceneInputNow(running() ? "" : ToString(impl_->result_.outcome))
+                       : render::SceneInput{};
+}
+
+const EpisodeResult& Episode::Finish() {
+  if (!impl_->finished_) {
+    impl_->Finish();
+    EpisodeResult& r = impl_->result_;
+    r.wall_s = std::chrono::duration<double>(Clock::now() - impl_->wall_started_).count();
+    r.real_time_factor = r.wall_s > 0 ? r.time_s / r.wall_s : 0.0;
   }
-  EpisodeResult result;
-  EpisodeLoop loop(drawn ? *drawn : scenario_file, seed, observer, stop, result);
-  if (!loop.Start()) return result;
-  loop.Run();
-  loop.Finish();
-  result.wall_s = std::chrono::duration<double>(Clock::now() - wall_started).count();
-  result.real_time_factor = result.wall_s > 0 ? result.time_s / result.wall_s : 0.0;
-  return result;
+  return impl_->result_;
+}
+
+EpisodeResult Episode::TakeResult() {
+  Finish();
+  return std::move(impl_->result_);
+}
+
+EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                         const EpisodeObserver* observer, const std::function<bool()>& stop) {
+  return RunEpisode(loaded, seed, EpisodeOptions{observer, stop, {}});
+}
+
+EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                         EpisodeOptions options) {
+  Episode episode(loaded, seed, std::move(options));
+  while (episode.Advance()) {
+  }
+  return episode.TakeResult();
 }
 
 }  // namespace navbed::episode

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,9 +103,75 @@ struct EpisodeObserver {
   std::function<void(const render::SceneInput&)> on_control_cycle;
 };
 
-/// Runs the episode of `loaded` with `seed`. Deterministic apart from the wall-time fields;
-/// an observer changes nothing in the run. `stop` (optional), asked every control cycle, ends
-/// the run early with outcome `interrupted` (a Ctrl-C: such a result is no measurement).
+/// What a caller may add to an episode besides its scenario and seed.
+struct EpisodeOptions {
+  /// Frames for a renderer (changes nothing in the run).
+  const EpisodeObserver* observer = nullptr;
+  /// Asked every control cycle: true ends the run with outcome `interrupted` (a Ctrl-C: such
+  /// a result is no measurement).
+  std::function<bool()> stop;
+  /// The local planner to use instead of the scenario's planner.local (a user's own, e.g. a
+  /// Python object's), built once from the settings the scenario gives.
+  std::function<std::unique_ptr<control::LocalPlanner>(const control::LocalPlannerSettings&)>
+      local_planner;
+  /// Keep what Episode::SceneNow draws (the path driven, the unknown cells sensed) without an
+  /// observer.
+  bool drawable = false;
+};
+
+/// One episode, a control period at a time: the loop RunEpisode runs to its end, opened for a
+/// caller that chooses the commands itself (the Python environment, navbed.Env). Between two
+/// Advance calls the episode stands at a control cycle: the sensors due have been read and
+/// handed to the planner, and the next command is due. Driving it with the planner's own
+/// commands (Advance() or Advance(PlannerCommand())) is the run RunEpisode makes, bit for bit.
+class Episode {
+ public:
+  /// Builds the world and makes the first plan; when there is no path the episode has ended
+  /// already (running() false, outcome no_path).
+  Episode(const scenario::LoadedScenario& loaded, std::uint64_t seed, EpisodeOptions options = {});
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  /// False once the episode has ended (arrived, collision, timeout, ...).
+  bool running() const;
+  /// The fusion planner's command for this cycle, asking it once per cycle (later calls in the
+  /// same cycle repeat the answer). Only when the planner was asked in a cycle can that cycle
+  /// end the episode as `stuck`. A zero twist once the episode has ended.
+  Twist2 PlannerCommand();
+  /// One control period driven by `command` (none: the planner's), passed to the wheels as
+  /// it is (limits are the caller's business; the motors' ramps and limits still apply).
+  /// False when the episode ended during it.
+  bool Advance(const std::optional<Twist2>& command = std::nullopt);
+
+  double time_s() const;
+  Pose2 robot_pose() const;
+  Twist2 robot_twist() const;
+  const Vec2& goal_m() const;
+  /// The last scan delivered to the planner (nullptr before the first).
+  const sim::LidarScan* last_scan() const;
+  const control::FusionPlanner& planner() const;
+  /// The scenario this episode runs (for a random map, with this seed's draw).
+  const scenario::LoadedScenario& scenario() const;
+  /// What a renderer draws now (with options.drawable or an observer, also the path driven).
+  render::SceneInput SceneNow() const;
+
+  /// Ends the episode (if it is still running, as it stands: outcome `timeout`, with the time
+  /// so far) and returns its result; the same result on later calls.
+  const EpisodeResult& Finish();
+  /// Finish(), moving the result out (the episode keeps an empty one).
+  EpisodeResult TakeResult();
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Runs the episode of `loaded` with `seed` to its end. Deterministic apart from the wall-time
+/// fields; an observer changes nothing in the run.
+EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                         EpisodeOptions options);
+/// The same with an observer and a stop request (see EpisodeOptions).
 EpisodeResult RunEpisode(const scenario::LoadedScenario& loaded, std::uint64_t seed,
                          const EpisodeObserver* observer = nullptr,
                          const std::function<bool()>& stop = {});
