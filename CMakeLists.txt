@@ -15,6 +15,7 @@ option(NAVBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(NAVBED_BUILD_TESTS "Build the test suite" ON)
 option(NAVBED_BUILD_BENCH "Build the benchmarks in tools/bench" ON)
 option(NAVBED_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; preset fuzz)" OFF)
+option(NAVBED_PYTHON "Build the Python module (import navbed) when pybind11 is found" ON)
 
 # --- Dependencies: Debian 12 packages only (see README "Dependencies"). ---------------------
 find_package(PkgConfig REQUIRED)
@@ -30,6 +31,27 @@ find_package(yaml-cpp CONFIG REQUIRED)  # 0.7: the target is plain 'yaml-cpp'
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+
+# The Python module: pybind11 and Debian's /usr/bin/python3 (the PATH's first python3 may be
+# another one, without numpy); -DPython_EXECUTABLE=... chooses another. Every library is then
+# built position-independent, to link into the module.
+if(NAVBED_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    message(STATUS "navbed: Python module for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+  else()
+    message(STATUS "navbed: no Python module (pybind11-dev or the Python headers missing)")
+    set(NAVBED_PYTHON OFF)
+  endif()
+endif()
 
 # --- Warnings and sanitizers for navbed's own targets. --------------------------------------
 add_library(navbed_options INTERFACE)
@@ -68,6 +90,9 @@ function(navbed_module name)
 endfunction()
 
 add_subdirectory(src)
+if(NAVBED_PYTHON)
+  add_subdirectory(python)
+endif()
 if(NAVBED_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

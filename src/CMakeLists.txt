@@ -39,7 +39,7 @@ navbed_module(render
 navbed_module(episode
   SOURCES episode/batch.cpp episode/components.cpp episode/episode_io.cpp episode/episode_runner.cpp
           episode/metrics.cpp episode/replay.cpp episode/report.cpp
-          episode/statistics.cpp episode/world_builder.cpp
+          episode/statistics.cpp episode/step_env.cpp episode/world_builder.cpp
   DEPS navbed_scenario navbed_sim navbed_control navbed_render nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(navbed cli/main.cpp cli/batch_command.cpp cli/interrupt.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp

@@ -95,3 +95,12 @@ set_tests_properties(slurm.sweep_on_a_local_cluster PROPERTIES LABELS "slurm" RU
 # files, their DOM checked after the scripts ran (tools/browser_test; about 10 s).
 add_test(NAME browser.report_and_replay COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/browser_test $<TARGET_FILE:navbed>)
 set_tests_properties(browser.report_and_replay PROPERTIES LABELS "browser" TIMEOUT 300)
+
+# The Python package (python/navbed) with pytest from Debian, against the CLI; and its examples
+# on a short budget, their outputs checked (tests/python/test_examples.py).
+if(NAVBED_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NAVBED_BINARY=$<TARGET_FILE:navbed>;MPLBACKEND=Agg")
+endif()

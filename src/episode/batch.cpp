@@ -152,7 +152,8 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {k, n};
 }
 
-void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t seed, const std::string& path) {
+EpisodeResult WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                                const std::string& path, EpisodeOptions options) {
   render::VideoWriter video(path, 1280, 720, 30.0);
   render::Renderer renderer(1280, 720);
   EpisodeObserver observer;
@@ -160,8 +161,10 @@ void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t see
   observer.on_frame = [&](const render::SceneInput& in, bool) {
     video.Write(renderer.Draw(render::BuildScene(in), render::ViewMode::kTop));
   };
-  RunEpisode(loaded, seed, &observer);
+  options.observer = &observer;
+  EpisodeResult result = RunEpisode(loaded, seed, std::move(options));
   video.Finish();
+  return result;
 }
 
 namespace {

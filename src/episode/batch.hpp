@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "episode/episode_runner.hpp"
 #include "scenario/scenario.hpp"
 
 namespace navbed::episode {
@@ -37,8 +38,10 @@ struct BatchOptions {
   std::string video_dir;
 };
 
-/// Renders one episode to an MP4 (top view, 1280x720, 30 fps, real time).
-void WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t seed, const std::string& path);
+/// Runs one episode rendered to an MP4 (top view, 1280x720, 30 fps, real time) and returns
+/// its result; `options` as RunEpisode's (its observer is the video's).
+EpisodeResult WriteEpisodeVideo(const scenario::LoadedScenario& loaded, std::uint64_t seed,
+                                const std::string& path, EpisodeOptions options = {});
 
 struct BatchJob {
   std::size_t number = 0;

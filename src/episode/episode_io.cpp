@@ -54,15 +54,21 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
   return json.dump(indent);
 }
 
+std::array<double, kTraceColumns.size()> TraceValues(const TraceRow& row) {
+  return {row.t_s,   row.x_m,     row.y_m,     row.yaw_rad,          row.v_mps,
+          row.w_radps, row.wheel_left_radps, row.wheel_right_radps, row.cmd_v_mps,
+          row.cmd_w_radps, row.clearance_m};
+}
+
 std::string TraceCsv(const EpisodeResult& r) {
   std::ostringstream csv;
-  csv << "t_s,x_m,y_m,yaw_rad,v_mps,w_radps,wheel_left_radps,wheel_right_radps,cmd_v_mps,"
-         "cmd_w_radps,clearance_m\n";
+  for (std::size_t k = 0; k < kTraceColumns.size(); ++k) csv << (k ? "," : "") << kTraceColumns[k];
+  csv << '\n';
   csv.precision(9);
   for (const TraceRow& row : r.trace) {
-    csv << row.t_s << ',' << row.x_m << ',' << row.y_m << ',' << row.yaw_rad << ',' << row.v_mps << ','
-        << row.w_radps << ',' << row.wheel_left_radps << ',' << row.wheel_right_radps << ','
-        << row.cmd_v_mps << ',' << row.cmd_w_radps << ',' << row.clearance_m << '\n';
+    const auto values = TraceValues(row);
+    for (std::size_t k = 0; k < values.size(); ++k) csv << (k ? "," : "") << values[k];
+    csv << '\n';
   }
   return csv.str();
 }

@@ -1,0 +1,259 @@
+"""navbed.Env and navbed.VectorEnv: Gymnasium-style environments over navbed episodes.
+
+One step is one control period of the scenario (1 / sim.control_hz of sim time: the
+physics, the sensors and the rolling window in between run as in ``navbed run``).
+
+Observation: a dict of numpy arrays chosen by ``observation`` (default scan, goal, twist):
+  scan    float32 (beams,)  the last lidar scan's ranges, m (range_m where nothing was hit)
+  goal    float32 (2,)      the goal in the robot frame (x ahead, y to the left), m
+  twist   float32 (2,)      the robot's (v m/s, w rad/s)
+  window  uint8 (N, N)      the rolling window around the robot, north up, 255 blocked
+Action: ``"twist"`` (v, w) or ``"wheels"`` (left, right wheel speed, rad/s), clipped into
+``action_space`` (the robot's limits; backwards as fast as forwards) and then through the
+motors' own ramps and limits. A NaN or inf raises :class:`navbed.InputError`.
+terminated: arrival or a collision (also stuck, when the expert was asked, and a void run);
+truncated: the scenario's time limit. ``info``: outcome (None while running), time_s,
+distance_to_goal_m, progress_m (the step's decrease of the distance to the goal), seed, and
+when the episode ends ``result`` (the fields of ``navbed run --json``).
+
+Reward: ``reward(obs, action, info) -> float``; the default is :func:`default_reward`.
+Seeds: ``reset(seed=s)`` runs seed s; ``reset()`` runs the seed given at construction (or
+the scenario's) the first time, then the previous seed + ``seed_step``.
+"""
+
+import json
+import os
+from typing import Any, Callable, Dict, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core, spaces
+
+OBSERVATION_KEYS = ("scan", "goal", "twist", "window")
+DEFAULT_OBSERVATION = ("scan", "goal", "twist")
+
+#: The default reward's terms.
+ARRIVAL_REWARD = 10.0
+COLLISION_PENALTY = -10.0
+STEP_PENALTY = -0.01
+
+
+def default_reward(obs: Dict[str, np.ndarray], action: np.ndarray, info: Dict[str, Any]) -> float:
+    """progress_m (metres gained towards the goal this step) - 0.01 per step, + 10 on
+    arrival, - 10 on a collision."""
+    r = info["progress_m"] + STEP_PENALTY
+    if info["outcome"] == "arrived":
+        r += ARRIVAL_REWARD
+    elif info["outcome"] == "collision":
+        r += COLLISION_PENALTY
+    return float(r)
+
+
+def _scenario(scenario):
+    from . import load_scenario  # late: the package imports this module
+    return scenario if isinstance(scenario, _core.Scenario) else load_scenario(scenario)
+
+
+def _check_keys(observation: Sequence[str]) -> Tuple[str, ...]:
+    keys = tuple(observation)
+    for key in keys:
+        if key not in OBSERVATION_KEYS:
+            raise ValueError(f"observation key '{key}': must be one of {', '.join(OBSERVATION_KEYS)}")
+    return keys
+
+
+def _observation_spaces(beams: int, range_m: float, cells: int, keys) -> Dict[str, Any]:
+    big = np.finfo(np.float32).max
+    all_spaces = {
+        "scan": spaces.box(0.0, range_m, (beams,), np.float32),
+        "goal": spaces.box(-big, big, (2,), np.float32),
+        "twist": spaces.box(-big, big, (2,), np.float32),
+        "window": spaces.box(0, 255, (cells, cells), np.uint8),
+    }
+    return {key: all_spaces[key] for key in keys}
+
+
+class Env:
+    """One navbed episode as a Gymnasium-style environment (see the module's docstring).
+
+    scenario: a path or a :class:`navbed.Scenario`; seed: the first reset's seed (default the
+    scenario's); observation: the keys to observe; action: "twist" or "wheels"; reward: a
+    callable replacing :func:`default_reward`; window_cells: the window image's side;
+    render_size: (width, height) of render()'s image."""
+
+    metadata = {"render_modes": ["rgb_array"]}
+
+    def __init__(self, scenario, seed: Optional[int] = None,
+                 observation: Sequence[str] = DEFAULT_OBSERVATION, action: str = "twist",
+                 reward: Optional[Callable] = None, window_cells: int = 64,
+                 render_size: Tuple[int, int] = (640, 480), seed_step: int = 1):
+        self.scenario = _scenario(scenario)
+        self._keys = _check_keys(observation)
+        cells = window_cells if "window" in self._keys else 0
+        self._action_kind, self._cells = action, cells
+        self._core = _core.StepEnv(self.scenario, action, cells)
+        self._reward = reward or default_reward
+        self._next_seed = self.scenario.seed if seed is None else int(seed)
+        self._seed_step = int(seed_step)
+        self._render_size = render_size
+        self._distance = 0.0
+        self._started = False
+        self.render_mode = "rgb_array"
+        self.metadata = dict(self.metadata, render_fps=self.scenario.control_hz)
+        self.observation_space = spaces.dict_space(
+            _observation_spaces(self._core.beams, self._core.range_m, cells, self._keys))
+        self.action_space = spaces.box(np.array(self._core.action_low, np.float32),
+                                       np.array(self._core.action_high, np.float32), (2,), np.float32)
+
+    def _obs(self, arrays) -> Dict[str, np.ndarray]:
+        scan, goal, twist, window = arrays
+        values = {"scan": scan, "goal": goal, "twist": twist, "window": window}
+        return {key: values[key] for key in self._keys}
+
+    def _info(self, distance: float, progress: float) -> Dict[str, Any]:
+        outcome = None if self._core.running else self._core.outcome
+        info = {"outcome": outcome, "time_s": self._core.time_s, "distance_to_goal_m": distance,
+                "progress_m": progress, "seed": self._core.seed}
+        if outcome is not None:
+            info["result"] = json.loads(self._core.result_json())
+        return info
+
+    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
+        """A new episode; returns (observation, info). options is accepted and ignored."""
+        if seed is not None:
+            self._next_seed = int(seed)
+        self._core.reset(self._next_seed)
+        self._next_seed += self._seed_step
+        self._started = True
+        arrays, self._distance = self._core.observe()
+        return self._obs(arrays), self._info(self._distance, 0.0)
+
+    def step(self, action):
+        """One control period; returns (observation, reward, terminated, truncated, info)."""
+        if not self._started:
+            raise ValueError("call reset() before step()")
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (2,):
+            raise ValueError(f"action must have 2 elements, not {a.size}")
+        arrays, distance, terminated, truncated = self._core.step(float(a[0]), float(a[1]))
+        info = self._info(distance, self._distance - distance)
+        self._distance = distance
+        obs = self._obs(arrays)
+        return obs, self._reward(obs, a, info), terminated, truncated, info
+
+    def expert_action(self) -> np.ndarray:
+        """The fusion planner's action for the current state (what ``navbed run`` would
+        command); asking it also lets the planner end the episode as ``stuck``."""
+        return np.array(self._core.expert_action(), dtype=np.float64)
+
+    def render(self) -> np.ndarray:
+        """The top view now (OSMesa, as the videos): uint8 (height, width, 3)."""
+        if not self._started:
+            raise ValueError("call reset() before render()")
+        width, height = self._render_size
+        return self._core.render(int(width), int(height))
+
+    def close(self):
+        """Frees the world (the environment can be reset again)."""
+        self._core = _core.StepEnv(self.scenario, self._action_kind, self._cells)
+        self._started = False
+
+    @property
+    def unwrapped(self):
+        return self
+
+
+class VectorEnv:
+    """n navbed episodes stepped together in C++ threads (Gymnasium's vector API, autoreset
+    in the same step as before Gymnasium 1.0): ``step(actions)`` with actions (n, 2) returns
+    batched observations (each key with a leading n), rewards, terminated, truncated and
+    infos; an env whose episode ended is reset at once, its last observation and info in
+    ``infos["final_observation"]`` / ``infos["final_info"]`` (object arrays, None where no
+    episode ended) with the mask ``infos["_final_observation"]``.
+
+    seeds: env k's first seed (default scenario seed + k); each env's next episode takes its
+    previous seed + n, so the n envs together run every seed once."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario, n: int, seeds: Optional[Sequence[int]] = None,
+                 threads: Optional[int] = None, observation: Sequence[str] = DEFAULT_OBSERVATION,
+                 action: str = "twist", reward: Optional[Callable] = None, window_cells: int = 64):
+        if n < 1:
+            raise ValueError("n must be >= 1")
+        self.scenario = _scenario(scenario)
+        self.num_envs = int(n)
+        self._keys = _check_keys(observation)
+        cells = window_cells if "window" in self._keys else 0
+        threads = (os.cpu_count() or 1) if threads is None else int(threads)
+        self._core = _core.VectorStepEnv(self.scenario, action, cells, self.num_envs, threads)
+        self._reward = reward or default_reward
+        base = self.scenario.seed
+        self._seeds = list(seeds) if seeds is not None else [base + k for k in range(n)]
+        if len(self._seeds) != n:
+            raise ValueError(f"seeds must have {n} entries")
+        single = _core.StepEnv(self.scenario, action, 0)
+        self.single_observation_space = spaces.dict_space(
+            _observation_spaces(single.beams, single.range_m, cells, self._keys))
+        self.single_action_space = spaces.box(np.array(single.action_low, np.float32),
+                                              np.array(single.action_high, np.float32), (2,), np.float32)
+        self.action_space = spaces.box(np.tile(single.action_low, (n, 1)).astype(np.float32),
+                                       np.tile(single.action_high, (n, 1)).astype(np.float32),
+                                       (n, 2), np.float32)
+        self._distance = np.zeros(n)
+        self._current = list(self._seeds)
+
+    def _obs(self, arrays) -> Dict[str, np.ndarray]:
+        scan, goal, twist, window = arrays
+        values = {"scan": scan, "goal": goal, "twist": twist, "window": window}
+        return {key: values[key] for key in self._keys}
+
+    def reset(self, seed: Union[None, int, Sequence[int]] = None, options: Optional[dict] = None):
+        """Resets every env (seed: an int s gives env k seed s + k; a list gives each its
+        own); returns (observations, infos)."""
+        if seed is not None:
+            self._seeds = [seed + k for k in range(self.num_envs)] if isinstance(seed, int) else list(seed)
+        self._current = list(self._seeds)
+        arrays, self._distance = self._core.reset(self._current)
+        self._distance = self._distance.copy()
+        return self._obs(arrays), {"seed": np.array(self._current)}
+
+    def step(self, actions):
+        """Steps every env; returns (observations, rewards, terminated, truncated, infos)."""
+        a = np.asarray(actions, dtype=np.float64)
+        n = self.num_envs
+        next_seeds = [s + n for s in self._current]
+        (arrays, distance, terminated, truncated, final_arrays, final_distance,
+         results) = self._core.step(a, next_seeds)
+        obs = self._obs(arrays)
+        final_obs = self._obs(final_arrays)
+        rewards = np.zeros(n)
+        final_observation = np.full(n, None, dtype=object)
+        final_info = np.full(n, None, dtype=object)
+        mask = np.zeros(n, dtype=bool)
+        for k in range(n):
+            ended = results[k] is not None
+            d_now = final_distance[k] if ended else distance[k]
+            info = {"outcome": None, "progress_m": self._distance[k] - d_now,
+                    "distance_to_goal_m": d_now, "seed": self._current[k]}
+            if ended:
+                result = json.loads(results[k])
+                info.update(outcome=result["outcome"], result=result, time_s=result["time_s"])
+                final_observation[k] = {key: value[k] for key, value in final_obs.items()}
+                final_info[k] = info
+                mask[k] = True
+                self._current[k] = next_seeds[k]
+                rewards[k] = self._reward(final_observation[k], a[k], info)
+            else:
+                rewards[k] = self._reward({key: value[k] for key, value in obs.items()}, a[k], info)
+        self._distance = distance.copy()
+        infos = {"final_observation": final_observation, "final_info": final_info,
+                 "_final_observation": mask, "_final_info": mask, "seed": np.array(self._current)}
+        return obs, rewards, terminated, truncated, infos
+
+    def expert_actions(self) -> np.ndarray:
+        """Every env's expert action, (n, 2)."""
+        return self._core.expert_actions()
+
+    def close(self):
+        pass

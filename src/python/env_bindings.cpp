@@ -1,0 +1,225 @@
+/// navbed.Env's and navbed.VectorEnv's compiled halves: episode::StepEnv and VectorStepEnv
+/// with numpy arrays in and out (fresh arrays each step: a caller may keep them), the GIL
+/// released while the worlds step, and the top-view rendering as an RGB image.
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "episode/episode_io.hpp"
+#include "episode/step_env.hpp"
+#include "python/common.hpp"
+#include "render/renderer.hpp"
+
+namespace navbed::python {
+namespace {
+
+using Loaded = std::shared_ptr<const scenario::LoadedScenario>;
+using episode::StepEnv;
+using episode::VectorStepEnv;
+
+episode::StepEnvConfig ConfigOf(const std::string& action, int window_cells) {
+  episode::StepEnvConfig config;
+  if (action == "twist") {
+    config.action = episode::ActionKind::kTwist;
+  } else if (action == "wheels") {
+    config.action = episode::ActionKind::kWheels;
+  } else {
+    throw py::value_error("action must be 'twist' or 'wheels', not '" + action + "'");
+  }
+  if (window_cells < 0) throw py::value_error("window_cells must be >= 0");
+  config.window_cells = window_cells;
+  return config;
+}
+
+/// One observation's arrays, rows of n (n = 0: no leading dimension).
+struct Arrays {
+  py::array_t<float> scan, goal, twist;
+  py::object window = py::none();
+  py::array_t<double> distance;
+
+  Arrays(int n, int beams, int cells)
+      : scan(n ? std::vector<py::ssize_t>{n, beams} : std::vector<py::ssize_t>{beams}),
+        goal(n ? std::vector<py::ssize_t>{n, 2} : std::vector<py::ssize_t>{2}),
+        twist(n ? std::vector<py::ssize_t>{n, 2} : std::vector<py::ssize_t>{2}),
+        distance(std::max(n, 1)) {
+    if (cells > 0) {
+      window = py::array_t<std::uint8_t>(n ? std::vector<py::ssize_t>{n, cells, cells}
+                                           : std::vector<py::ssize_t>{cells, cells});
+    }
+  }
+  std::uint8_t* window_data() {
+    return window.is_none() ? nullptr : window.cast<py::array_t<std::uint8_t>>().mutable_data();
+  }
+  py::tuple Tuple() const { return py::make_tuple(scan, goal, twist, window); }
+};
+
+Arrays ObserveOne(const StepEnv& env) {
+  Arrays a(0, env.beams(), env.config().window_cells);
+  env.Observe(a.scan.mutable_data(), a.goal.mutable_data(), a.twist.mutable_data(),
+              a.window_data());
+  a.distance.mutable_at(0) = env.distance_to_goal_m();
+  return a;
+}
+
+/// A StepEnv with a lazily made renderer.
+struct PyEnv {
+  PyEnv(Loaded loaded, const std::string& action, int window_cells)
+      : env(std::move(loaded), ConfigOf(action, window_cells)) {}
+  StepEnv env;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+void RequireRunning(const StepEnv& env) {
+  if (!env.running()) throw py::value_error("the episode has ended: call reset() first");
+}
+
+py::array_t<std::uint8_t> Render(PyEnv& e, int width, int height) {
+  if (!e.renderer || e.renderer->width() != width || e.renderer->height() != height) {
+    e.renderer = Guarded("InputError", [&] { return std::make_unique<render::Renderer>(width, height); });
+  }
+  const std::vector<std::uint8_t>& rgba =
+      e.renderer->Draw(render::BuildScene(e.env.episode().SceneNow()), render::ViewMode::kTop);
+  py::array_t<std::uint8_t> rgb({height, width, 3});
+  std::uint8_t* out = rgb.mutable_data();
+  for (std::size_t p = 0; p < static_cast<std::size_t>(width) * height; ++p) {
+    for (int c = 0; c < 3; ++c) out[3 * p + c] = rgba[4 * p + c];
+  }
+  return rgb;
+}
+
+void BindStepEnv(py::module_& m) {
+  py::class_<PyEnv>(m, "StepEnv", "One episode stepped a control period at a time.")
+      .def(py::init<Loaded, const std::string&, int>(), py::arg("scenario"), py::arg("action"),
+           py::arg("window_cells"))
+      .def("reset", [](PyEnv& e, std::uint64_t seed) {
+             py::gil_scoped_release release;
+             e.env.Reset(seed);
+           })
+      .def("step",
+           [](PyEnv& e, double a0, double a1) {
+             RequireRunning(e.env);
+             const episode::StepStatus s = Guarded("InputError", [&] {
+               py::gil_scoped_release release;
+               return e.env.Step(a0, a1);
+             });
+             Arrays a = ObserveOne(e.env);
+             return py::make_tuple(a.Tuple(), a.distance.at(0), s.terminated, s.truncated);
+           },
+           "Steps; returns ((scan, goal, twist, window), distance to goal, terminated, truncated).")
+      .def("observe", [](const PyEnv& e) {
+             Arrays a = ObserveOne(e.env);
+             return py::make_tuple(a.Tuple(), a.distance.at(0));
+           })
+      .def("expert_action", [](PyEnv& e) {
+             RequireRunning(e.env);
+             const auto a = e.env.ExpertAction();
+             return py::make_tuple(a[0], a[1]);
+           })
+      .def("result_json", [](PyEnv& e) { return episode::EpisodeJson(e.env.episode().Finish(), -1); })
+      .def("render", &Render, py::arg("width"), py::arg("height"))
+      .def_property_readonly("running", [](const PyEnv& e) { return e.env.running(); })
+      .def_property_readonly("time_s", [](const PyEnv& e) { return e.env.episode().time_s(); })
+      .def_property_readonly("outcome", [](PyEnv& e) {
+             return e.env.running() ? std::string() : std::string(ToString(e.env.episode().Finish().outcome));
+           })
+      .def_property_readonly("seed", [](const PyEnv& e) { return e.env.seed(); })
+      .def_property_readonly("action_low", [](const PyEnv& e) { return e.env.action_low(); })
+      .def_property_readonly("action_high", [](const PyEnv& e) { return e.env.action_high(); })
+      .def_property_readonly("beams", [](const PyEnv& e) { return e.env.beams(); })
+      .def_property_readonly("range_m", [](const PyEnv& e) { return e.env.max_range_m(); });
+}
+
+struct PyVectorEnv {
+  PyVectorEnv(Loaded loaded, const std::string& action, int window_cells, int n, int threads)
+      : env(std::move(loaded), ConfigOf(action, window_cells), n, threads),
+        beams(env.env(0).beams()),
+        cells(window_cells) {}
+  VectorStepEnv env;
+  int beams, cells;
+};
+
+VectorStepEnv::Output OutputOf(Arrays& now, Arrays* final_obs) {
+  VectorStepEnv::Output out;
+  out.scan = now.scan.mutable_data();
+  out.goal = now.goal.mutable_data();
+  out.twist = now.twist.mutable_data();
+  out.window = now.window_data();
+  out.distance_m = now.distance.mutable_data();
+  if (final_obs) {
+    out.final_scan = final_obs->scan.mutable_data();
+    out.final_goal = final_obs->goal.mutable_data();
+    out.final_twist = final_obs->twist.mutable_data();
+    out.final_window = final_obs->window_data();
+    out.final_distance_m = final_obs->distance.mutable_data();
+  }
+  return out;
+}
+
+void BindVectorEnv(py::module_& m) {
+  py::class_<PyVectorEnv>(m, "VectorStepEnv", "n StepEnvs stepped together in C++ threads.")
+      .def(py::init<Loaded, const std::string&, int, int, int>(), py::arg("scenario"),
+           py::arg("action"), py::arg("window_cells"), py::arg("n"), py::arg("threads"))
+      .def("reset",
+           [](PyVectorEnv& v, const std::vector<std::uint64_t>& seeds) {
+             if (static_cast<int>(seeds.size()) != v.env.size())
+               throw py::value_error("reset needs one seed per env");
+             Arrays now(v.env.size(), v.beams, v.cells);
+             const VectorStepEnv::Output out = OutputOf(now, nullptr);
+             {
+               py::gil_scoped_release release;
+               v.env.Reset(seeds);
+               v.env.Observe(out);
+             }
+             return py::make_tuple(now.Tuple(), now.distance);
+           })
+      .def("step",
+           [](PyVectorEnv& v, const py::array_t<double, py::array::c_style | py::array::forcecast>& actions,
+              const std::vector<std::uint64_t>& next_seeds) {
+             const int n = v.env.size();
+             if (actions.ndim() != 2 || actions.shape(0) != n || actions.shape(1) != 2)
+               throw py::value_error("actions must have shape (" + std::to_string(n) + ", 2)");
+             if (static_cast<int>(next_seeds.size()) != n)
+               throw py::value_error("step needs one next seed per env");
+             Arrays now(n, v.beams, v.cells), final_obs(n, v.beams, v.cells);
+             const VectorStepEnv::Output out = OutputOf(now, &final_obs);
+             std::vector<episode::StepStatus> status;
+             Guarded("InputError", [&] {
+               py::gil_scoped_release release;
+               v.env.Step(actions.data(), next_seeds, status, out);
+             });
+             py::array_t<bool> terminated(n), truncated(n);
+             py::list results;
+             for (int k = 0; k < n; ++k) {
+               terminated.mutable_at(k) = status[k].terminated;
+               truncated.mutable_at(k) = status[k].truncated;
+               const episode::EpisodeResult* r = v.env.last_result(k);
+               results.append(r ? py::object(py::str(episode::EpisodeJson(*r, -1))) : py::object(py::none()));
+             }
+             return py::make_tuple(now.Tuple(), now.distance, terminated, truncated, final_obs.Tuple(),
+                                   final_obs.distance, results);
+           })
+      .def("expert_actions", [](PyVectorEnv& v) {
+             py::array_t<double> a({v.env.size(), 2});
+             for (int k = 0; k < v.env.size(); ++k) {
+               const auto e = v.env.env(k).ExpertAction();
+               a.mutable_at(k, 0) = e[0];
+               a.mutable_at(k, 1) = e[1];
+             }
+             return a;
+           })
+      .def_property_readonly("size", [](const PyVectorEnv& v) { return v.env.size(); });
+}
+
+}  // namespace
+
+void BindEnv(py::module_& m) {
+  BindStepEnv(m);
+  BindVectorEnv(m);
+}
+
+}  // namespace navbed::python

@@ -1,0 +1,131 @@
+"""navbed.Env and navbed.VectorEnv: the CLI's runs when driven by the expert, vector equal
+to single, spaces, errors, memory."""
+
+import resource
+
+import numpy as np
+import pytest
+
+import navbed
+from conftest import PAPER, REPO, cli_run
+
+DYNAMIC = REPO / "scenarios/dynamic/crossing_paths.yaml"
+
+
+@pytest.mark.parametrize("scenario,seed", [(PAPER, 1), (PAPER, 2), (DYNAMIC, 3)])
+def test_expert_actions_reproduce_the_cli_run_hash(cli, tmp_path, scenario, seed):
+    expected = cli_run(cli, scenario, seed, tmp_path)
+    env = navbed.Env(scenario)
+    env.reset(seed=seed)
+    steps = 0
+    while True:
+        _, _, terminated, truncated, info = env.step(env.expert_action())
+        steps += 1
+        if terminated or truncated:
+            break
+    assert info["result"]["run_hash"] == expected["run_hash"]
+    assert info["outcome"] == expected["outcome"]
+    assert truncated == (expected["outcome"] == "timeout")
+    # One step per control cycle: the trace has a row per cycle.
+    assert steps == len(navbed.run(scenario, seed=seed, trace=True)["trace"]["t_s"])
+
+
+def random_actions(space_low, space_high, count, seed, n=None):
+    rng = np.random.default_rng(seed)
+    shape = (count, 2) if n is None else (count, n, 2)
+    return rng.uniform(space_low, space_high, size=shape)
+
+
+def test_vector_env_equals_single_envs_across_autoresets():
+    n, steps = 2, 400
+    vec = navbed.VectorEnv(PAPER, n, seeds=[5, 6], threads=2)
+    singles = [navbed.Env(PAPER, seed=5 + k, seed_step=n) for k in range(n)]
+    low, high = vec.single_action_space.low, vec.single_action_space.high
+    actions = random_actions(low, high, steps, 42, n)
+    obs, _ = vec.reset()
+    single_obs = [e.reset()[0] for e in singles]
+    resets = 0
+    for t in range(steps):
+        obs, rewards, terminated, truncated, infos = vec.step(actions[t])
+        for k, env in enumerate(singles):
+            o, r, te, tr, info = env.step(actions[t, k])
+            assert (te, tr) == (terminated[k], truncated[k])
+            assert r == pytest.approx(rewards[k], abs=1e-12)
+            if te or tr:
+                resets += 1
+                assert infos["_final_observation"][k]
+                np.testing.assert_array_equal(infos["final_observation"][k]["scan"], o["scan"])
+                assert infos["final_info"][k]["result"]["run_hash"] == info["result"]["run_hash"]
+                o, _ = env.reset()
+            for key in o:
+                np.testing.assert_array_equal(obs[key][k], o[key])
+    assert resets >= 2  # random actions collide: the autoreset was exercised
+
+
+def test_spaces_contain_their_samples_and_the_observations():
+    env = navbed.Env(PAPER, observation=("scan", "goal", "twist", "window"), window_cells=32)
+    for space in (env.observation_space, env.action_space):
+        space.seed(3)
+        for _ in range(20):
+            assert space.contains(space.sample())
+    obs, _ = env.reset(seed=1)
+    assert env.observation_space.contains(obs)
+    assert obs["window"].shape == (32, 32) and obs["window"].dtype == np.uint8
+    assert 0 < (obs["window"] == 255).mean() < 1
+    assert env.action_space.shape == (2,)
+    assert not env.action_space.contains(np.array([10.0, 0.0], np.float32))
+    wheels = navbed.Env(PAPER, action="wheels")
+    assert wheels.action_space.high[0] == pytest.approx(1.0 / 0.05)
+
+
+def test_actions_are_clipped_to_the_robots_limits():
+    env = navbed.Env(PAPER, seed=1)
+    env.reset()
+    for _ in range(30):
+        obs, *_ = env.step((100.0, 0.0))
+    assert obs["twist"][0] == pytest.approx(1.0, abs=1e-3)  # robot.max_speed_mps
+
+
+def test_nan_actions_raise():
+    env = navbed.Env(PAPER, seed=1)
+    env.reset()
+    with pytest.raises(navbed.InputError, match="must be finite"):
+        env.step((float("nan"), 0.0))
+    with pytest.raises(ValueError):
+        env.step((0.0, float("inf")))
+    vec = navbed.VectorEnv(PAPER, 2, threads=2)
+    vec.reset()
+    with pytest.raises(navbed.InputError, match="row 1"):
+        vec.step(np.array([[0.1, 0.0], [np.nan, 0.0]]))
+    with pytest.raises(ValueError):
+        navbed.Env(PAPER, observation=("scan", "nonesuch"))
+
+
+def test_render_is_an_rgb_image_of_the_scene():
+    env = navbed.Env(PAPER, seed=1, render_size=(320, 240))
+    env.reset()
+    frame = env.render()
+    assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8
+    assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 3
+
+
+def rss_kib():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * resource.getpagesize() // 1024
+
+
+def test_no_memory_growth_over_100000_steps():
+    env = navbed.Env(PAPER, seed=1)
+    actions = random_actions(env.action_space.low, env.action_space.high, 1000, 7)
+
+    def run(steps):
+        env.reset()
+        for t in range(steps):
+            _, _, terminated, truncated, _ = env.step(actions[t % 1000])
+            if terminated or truncated:
+                env.reset()
+
+    run(10_000)
+    before = rss_kib()
+    run(100_000)
+    assert rss_kib() - before < 4096  # KiB: no per-step or per-episode leak
