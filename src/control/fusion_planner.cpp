@@ -135,27 +135,53 @@ bool FusionPlanner::Start(const Pose2& pose, double t_s) {
   return true;
 }
 
-void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
-  window_.Update(scan);
-  if (config_.global_planner == "none") return;
-  // Clear every cell a beam passes through before its return (or to its maximum range), then
-  // mark the returns: what the lidar sees now wins over what it saw before.
+bool FusionPlanner::BeamMayMeetSensed(const Vec2& origin, const Vec2& direction,
+                                      double range_m) const {
+  // A cell the beam's traversal visits meets the segment, so it meets the cell's circumscribed
+  // circle (grown a little against rounding).
+  const double r = known_.resolution_m() * (0.5 * std::sqrt(2.0) + 1e-9) + 1e-12;
+  for (const Cell& c : sensed_blocked_) {
+    const Vec2 offset = known_.CellCenter(c) - origin;
+    const double along = offset.dot(direction);
+    if (along < -r || along - r > range_m) continue;
+    if (offset.squaredNorm() - along * along <= r * r * (1.0 + 1e-9) + 1e-12) return true;
+  }
+  return false;
+}
+
+void FusionPlanner::ClearBeams(const ScanView& scan) {
+  // Only sensed cells are blocked on the planning map and free on the known one: with none,
+  // or none near a beam, that beam clears nothing (checked per beam while they are few).
+  if (sensed_blocked_.empty()) return;
+  const bool cull = sensed_blocked_.size() <= kCullSensedCells;
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
     const double range = std::min((*scan.ranges_m)[b], scan.max_range_m);
-    const Vec2 end = scan.pose.p_m + range * window_.beam_directions()[b];
+    const Vec2& direction = window_.beam_directions()[b];
+    if (cull && !BeamMayMeetSensed(scan.pose.p_m, direction, range)) continue;
+    const Vec2 end = scan.pose.p_m + range * direction;
     const auto end_cell = known_.CellContaining(end);
     const bool hit = (*scan.ranges_m)[b] < scan.max_range_m;
-    map::TraverseRay(known_, scan.pose.p_m, window_.beam_directions()[b], range, [&](Cell c, double) {
+    map::TraverseRay(known_, scan.pose.p_m, direction, range, [&](Cell c, double) {
       if (hit && end_cell && c == *end_cell) return false;           // the cell of the return stays
       if (!known_.InBounds(c) || known_.IsBlocked(c)) return false;  // a known wall ends the beam
-      if (planning_map_.IsBlocked(c)) planning_map_.SetBlocked(c, false);
+      if (planning_map_.IsBlocked(c)) {
+        planning_map_.SetBlocked(c, false);
+        sensed_blocked_.erase(std::find(sensed_blocked_.begin(), sensed_blocked_.end(), c));
+      }
       return true;
     });
   }
+}
+
+void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
+  window_.Update(scan);
+  if (config_.global_planner == "none") return;
+  ClearBeams(scan);
   std::vector<Cell> fresh;
   for (const Cell& c : window_.unknown_cells()) {
     if (planning_map_.IsBlocked(c)) continue;
     planning_map_.SetBlocked(c, true);
+    sensed_blocked_.push_back(c);
     fresh.push_back(c);
   }
   // Replan when a newly sensed cell lies on the path ahead.
@@ -198,6 +224,7 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
     // Forget what was sensed before this scan (a body that moved away, say), then replan.
     planning_map_ = known_;
     for (const Cell& c : window_.unknown_cells()) planning_map_.SetBlocked(c, true);
+    sensed_blocked_ = window_.unknown_cells();
     const bool planned = config_.global_planner != "none" && Plan(pose);
     if (planned) ++replans_;
     Log(t_s, "recovery", reason + ": cleared the sensed cells and " + (planned ? "replanned" : "kept the path"));

@@ -158,6 +158,11 @@ class FusionPlanner {
   std::vector<double> inflation_radii_m() const;
 
  private:
+  /// Clears every cell a beam passes through before its return (or to its maximum range):
+  /// what the lidar sees now wins over what it saw before. Then OnScan marks the returns.
+  void ClearBeams(const ScanView& scan);
+  /// Whether the beam's segment may pass a cell of sensed_blocked_ (false: it cannot).
+  bool BeamMayMeetSensed(const Vec2& origin, const Vec2& direction, double range_m) const;
   /// Plans from `pose` on planning_map_; on success replaces the path. Returns success.
   bool Plan(const Pose2& pose);
   void Log(double t_s, std::string kind, std::string detail);
@@ -171,6 +176,11 @@ class FusionPlanner {
   std::unique_ptr<LocalPlanner> local_;
   RollingWindow window_;
   map::OccupancyGrid planning_map_;
+  /// The cells blocked on planning_map_ and free on known_: the sensed ones (no duplicates).
+  std::vector<Cell> sensed_blocked_;
+  /// Up to this many sensed cells, each beam is first checked against them (BeamMayMeetSensed)
+  /// before its cells are traversed.
+  static constexpr std::size_t kCullSensedCells = 32;
   PathTracker tracker_;
   ProgressChecker progress_;
   OscillationDetector oscillation_;

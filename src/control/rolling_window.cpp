@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <vector>
 
 #include "core/check.hpp"
 
@@ -23,23 +26,64 @@ RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfi
   if (!tiled_) BuildFine(0, 0, w, h);  // else at the first Update()
 }
 
-void RollingWindow::BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width, std::int64_t height) {
-  const int n = subdivision_;
-  const double res = known_.resolution_m() / n;
-  fine_known_ = map::OccupancyGrid(static_cast<int>(width), static_cast<int>(height), res,
-                                   known_.origin_m() + res * Vec2(double(i0), double(j0)));
-  const auto coarse = [n](std::int64_t fine) {  // floor division, for tiles past the border
-    return static_cast<int>(fine >= 0 ? fine / n : -((-fine + n - 1) / n));
+std::shared_ptr<const RollingWindow::FineMap> RollingWindow::MakeFineMap(
+    const map::OccupancyGrid& known, int n, std::int64_t i0, std::int64_t j0, std::int64_t width,
+    std::int64_t height, bool outside_blocked) {
+  const double res = known.resolution_m() / n;
+  auto fine = std::make_shared<FineMap>();
+  fine->grid = map::OccupancyGrid(static_cast<int>(width), static_cast<int>(height), res,
+                                  known.origin_m() + res * Vec2(double(i0), double(j0)));
+  const auto coarse = [n](std::int64_t f) {  // floor division, for tiles past the border
+    return static_cast<int>(f >= 0 ? f / n : -((-f + n - 1) / n));
   };
-  for (int j = 0; j < fine_known_.height(); ++j) {
-    for (int i = 0; i < fine_known_.width(); ++i) {
-      if (known_.IsBlocked(Cell{coarse(i0 + i), coarse(j0 + j)})) fine_known_.SetBlocked(Cell{i, j}, true);
+  for (int j = 0; j < fine->grid.height(); ++j) {
+    for (int i = 0; i < fine->grid.width(); ++i) {
+      if (known.IsBlocked(Cell{coarse(i0 + i), coarse(j0 + j)}))
+        fine->grid.SetBlocked(Cell{i, j}, true);
     }
   }
+  fine->field = map::DistanceField(fine->grid, map::DistanceFieldOptions{outside_blocked});
+  return fine;
+}
+
+std::shared_ptr<const RollingWindow::FineMap> RollingWindow::SharedFineMap(
+    const map::OccupancyGrid& known, int subdivision) {
+  // The few maps seen last, newest first, up to kSharedBytes of fine maps (always the newest).
+  struct Entry {
+    map::OccupancyGrid known;
+    int subdivision;
+    std::shared_ptr<const FineMap> fine;
+  };
+  constexpr std::size_t kSharedBytes = std::size_t{256} << 20;
+  static std::mutex mutex;
+  static std::vector<Entry> entries;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : entries) {
+      if (e.subdivision == subdivision && e.known == known) return e.fine;
+    }
+  }
+  // Computed outside the lock: two threads may both compute one map; the results are equal.
+  auto fine = MakeFineMap(known, subdivision, 0, 0, std::int64_t{known.width()} * subdivision,
+                          std::int64_t{known.height()} * subdivision, true);
+  std::lock_guard<std::mutex> lock(mutex);
+  entries.insert(entries.begin(), Entry{known, subdivision, fine});
+  std::size_t bytes = 0, keep = 0;
+  for (; keep < entries.size(); ++keep) {
+    bytes += entries[keep].fine->grid.cell_count() * (sizeof(double) + 1);
+    if (keep > 0 && bytes > kSharedBytes) break;
+  }
+  entries.resize(keep);
+  return fine;
+}
+
+void RollingWindow::BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width,
+                              std::int64_t height) {
   // The whole map's outside is blocked; a tile's outside is more of the map (its cells past
   // the map's border are blocked cells of the tile itself).
-  fine_field_ = map::DistanceField(fine_known_, map::DistanceFieldOptions{!tiled_});
-  fine_lookup_ = LookupOf(fine_known_, fine_field_);
+  fine_ = tiled_ ? MakeFineMap(known_, subdivision_, i0, j0, width, height, false)
+                 : SharedFineMap(known_, subdivision_);
+  fine_lookup_ = LookupOf(fine_->grid, fine_->field);
 }
 
 RollingWindow::Lookup RollingWindow::LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field) {
@@ -71,11 +115,12 @@ const map::OccupancyGrid& RollingWindow::grid() const {
   if (!grid_stale_) return grid_;
   grid_stale_ = false;
   if (cells_ == 0) return grid_;
-  const double res = fine_known_.resolution_m();
-  grid_ = map::OccupancyGrid(cells_, cells_, res, fine_known_.origin_m() + res * Vec2(double(i0_), double(j0_)));
+  const double res = fine_->grid.resolution_m();
+  grid_ = map::OccupancyGrid(cells_, cells_, res,
+                             fine_->grid.origin_m() + res * Vec2(double(i0_), double(j0_)));
   for (int j = 0; j < cells_; ++j) {
     for (int i = 0; i < cells_; ++i) {
-      if (fine_known_.IsBlocked(Cell{i0_ + i, j0_ + j})) grid_.SetBlocked(Cell{i, j}, true);
+      if (fine_->grid.IsBlocked(Cell{i0_ + i, j0_ + j})) grid_.SetBlocked(Cell{i, j}, true);
     }
   }
   for (const Vec2& p : sensed_points_m_) grid_.SetBlocked(*grid_.CellContaining(p), true);
@@ -83,8 +128,8 @@ const map::OccupancyGrid& RollingWindow::grid() const {
 }
 
 void RollingWindow::MoveTileIfNeeded(const ScanView& scan) {
-  if (tiled_ && (fine_known_.cell_count() == 0 ||
-                 (scan.pose.p_m - tile_centre_m_).cwiseAbs().maxCoeff() > 0.5 * config_.size_m)) {
+  if (tiled_ &&
+      (!fine_ || (scan.pose.p_m - tile_centre_m_).cwiseAbs().maxCoeff() > 0.5 * config_.size_m)) {
     // A new tile centred on the robot: returns up to the scan's range, the window and the
     // reach of its clearances all stay inside it until the robot has moved half a window.
     const double fine_res = known_.resolution_m() / subdivision_;
@@ -100,11 +145,11 @@ void RollingWindow::MoveTileIfNeeded(const ScanView& scan) {
 }
 
 void RollingWindow::PlaceWindow(const Pose2& pose) {
-  const double res = fine_known_.resolution_m();
+  const double res = fine_->grid.resolution_m();
   const int cells = std::max(1, static_cast<int>(std::ceil(config_.size_m / res - 1e-9)));
   // The window's cells are the fine cells of the known map (so it does not shimmer as the
-  // robot moves): (i0 + i, j0 + j) of fine_known_ is (i, j) of the window.
-  const Vec2& origin = fine_known_.origin_m();
+  // robot moves): (i0 + i, j0 + j) of fine_->grid is (i, j) of the window.
+  const Vec2& origin = fine_->grid.origin_m();
   i0_ = static_cast<int>(std::floor((pose.p_m.x() - origin.x()) / res - 0.5 * cells));
   j0_ = static_cast<int>(std::floor((pose.p_m.y() - origin.y()) / res - 0.5 * cells));
   cells_ = cells;
@@ -143,8 +188,8 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
     // Explained by the known map: the return lies on (or within the tolerance of) a known
     // obstacle. A beam grazing a wall at a shallow angle returns just off its face.
     if (fine_lookup_.At(end, 0.0) <= config_.known_tolerance_m) continue;
-    const auto fine = CellBeyond(fine_known_, end, directions_[b]);
-    if (!fine || fine_known_.IsBlocked(*fine)) continue;
+    const auto fine = CellBeyond(fine_->grid, end, directions_[b]);
+    if (!fine || fine_->grid.IsBlocked(*fine)) continue;
     bool on_edge = false;
     // The known map's cell (for replanning) is looked up behind the return; the window's own
     // cells (for the DWA's clearance) stay where the return is, the cautious side.
@@ -169,8 +214,8 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
 }
 
 void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
-  const double res = fine_known_.resolution_m();
-  const Vec2& origin = fine_known_.origin_m();
+  const double res = fine_->grid.resolution_m();
+  const Vec2& origin = fine_->grid.origin_m();
   // The sensed cells' field over their bounding box grown by reach (not clipped to the window:
   // a query just outside the window may still be near a hit inside it).
   const int grow = static_cast<int>(std::ceil(config_.reach_m / res));
@@ -178,7 +223,7 @@ void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
   for (const Cell& c : sensed) {
     lo_i = std::min(lo_i, c.i), hi_i = std::max(hi_i, c.i);
     lo_j = std::min(lo_j, c.j), hi_j = std::max(hi_j, c.j);
-    sensed_points_m_.push_back(fine_known_.CellCenter(c));
+    sensed_points_m_.push_back(fine_->grid.CellCenter(c));
   }
   lo_i -= grow, lo_j -= grow, hi_i += grow, hi_j += grow;
   sensed_ = map::OccupancyGrid(hi_i - lo_i + 1, hi_j - lo_j + 1, res,

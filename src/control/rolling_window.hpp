@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -143,8 +144,8 @@ class RollingWindow {
   std::vector<Cell> MarkReturns(const ScanView& scan);
   /// The sensed cells' field (sensed_, sensed_field_, sensed_lookup_) and sensed_points_m_.
   void BuildSensedField(const std::vector<Cell>& sensed);
-  /// Makes fine_known_ the fine cells [i0, i0 + width) x [j0, j0 + height) of the known map
-  /// subdivided by subdivision_ (cells off the map blocked) and computes its field.
+  /// Makes fine_ the fine cells [i0, i0 + width) x [j0, j0 + height) of the known map
+  /// subdivided by subdivision_ (cells off the map blocked) with its field.
   void BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width, std::int64_t height);
 
   RollingWindowConfig config_;
@@ -152,10 +153,23 @@ class RollingWindow {
   int subdivision_ = 1;            ///< window cells per known cell along each axis
   bool tiled_ = false;
   Vec2 tile_centre_m_ = Vec2::Zero();
-  map::OccupancyGrid fine_known_;  ///< the known map (or a tile of it) at the window's cells
-  map::DistanceField fine_field_;  ///< its field, outside blocked
+  /// The known map (or a tile of it) at the window's cells, with its field (outside blocked).
+  /// A whole map's is shared read-only by every window of the same known map and subdivision
+  /// (SharedFineMap: windows of one map across episodes and threads); a tile is its own.
+  struct FineMap {
+    map::OccupancyGrid grid;
+    map::DistanceField field;
+  };
+  /// The known map's fine map: computed, or the one a window of the same map made before.
+  static std::shared_ptr<const FineMap> SharedFineMap(const map::OccupancyGrid& known,
+                                                      int subdivision);
+  static std::shared_ptr<const FineMap> MakeFineMap(const map::OccupancyGrid& known,
+                                                    int subdivision, std::int64_t i0,
+                                                    std::int64_t j0, std::int64_t width,
+                                                    std::int64_t height, bool outside_blocked);
+  std::shared_ptr<const FineMap> fine_;
   Lookup fine_lookup_;
-  int i0_ = 0, j0_ = 0, cells_ = 0;  ///< the window: cells [i0, i0 + cells) of fine_known_
+  int i0_ = 0, j0_ = 0, cells_ = 0;  ///< the window: cells [i0, i0 + cells) of fine_->grid
   mutable map::OccupancyGrid grid_;  ///< the fused window, built by grid()
   mutable bool grid_stale_ = true;
   map::OccupancyGrid sensed_;      ///< the sensed-only cells over their grown bounding box

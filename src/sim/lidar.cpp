@@ -21,12 +21,16 @@ std::vector<double> BeamAngles(const LidarConfig& config) {
 
 void ApplySensorModel(const LidarConfig& config, const std::vector<double>& angles_rad,
                       std::vector<double>& ranges_m, Rng& rng) {
+  // A perfect lidar draws nothing: the draws could change no range (noise times 0, dropout
+  // with probability 0), and the stream is this lidar's own, so skipping them changes nothing
+  // else either. The blind sector below needs no draw.
+  const bool perfect = config.noise_std_m == 0.0 && config.dropout_probability == 0.0;
   for (std::size_t b = 0; b < ranges_m.size(); ++b) {
     double& range = ranges_m[b];
     // Draw in a fixed order per beam whatever the settings, so turning one fault on does
     // not shift the random numbers another fault sees.
-    const double noise = rng.Normal(0.0, 1.0);
-    const bool dropped = rng.Uniform01() < config.dropout_probability;
+    const double noise = perfect ? 0.0 : rng.Normal(0.0, 1.0);
+    const bool dropped = perfect ? false : rng.Uniform01() < config.dropout_probability;
     if (config.blind_width_rad > 0.0 &&
         std::abs(WrapToPi(angles_rad[b] - config.blind_center_rad)) <= 0.5 * config.blind_width_rad) {
       range = config.max_range_m;

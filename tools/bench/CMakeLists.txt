@@ -19,3 +19,7 @@ target_compile_definitions(episode_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SO
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE navbed_episode navbed_render navbed_options)
 target_compile_definitions(render_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(step_env_bench step_env_bench.cpp)
+target_link_libraries(step_env_bench PRIVATE navbed_episode navbed_options)
+target_compile_definitions(step_env_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

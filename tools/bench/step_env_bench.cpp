@@ -1,0 +1,125 @@
+// The reinforcement-learning environment's speed in C++ (issue "Python"), one run:
+//  - StepEnv: steps per second on one core with two policies: the expert's actions of each
+//    seed recorded first and replayed open loop (the robot drives to the goal, resets
+//    included), and uniform random actions (the robot soon collides: resets are frequent);
+//  - its parts: the reset alone, and a step with the wheels held (no motion);
+//  - VectorStepEnv with n = 2 on 1 and on 2 threads.
+// tools/bench/python_env adds the Python layer's cost beside these.
+//
+//   build/release/tools/bench/step_env_bench [SCENARIO [STEPS]]   (default: the paper's
+//   fusion scenario, 40000 steps)
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "episode/step_env.hpp"
+#include "scenario/scenario_io.hpp"
+
+using namespace navbed;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+using Actions = std::vector<std::array<double, 2>>;
+
+/// The expert's actions along seed's episode.
+Actions RecordExpert(episode::StepEnv& env, std::uint64_t seed) {
+  Actions actions;
+  env.Reset(seed);
+  while (env.running()) {
+    actions.push_back(env.ExpertAction());
+    env.Step(actions.back()[0], actions.back()[1]);
+  }
+  return actions;
+}
+
+/// Steps per second over `steps` steps, policy(k, step) giving the action.
+template <typename Policy>
+double StepsPerSecond(episode::StepEnv& env, long steps, std::uint64_t first_seed, Policy policy) {
+  std::uint64_t seed = first_seed;
+  env.Reset(seed);
+  long in_episode = 0;
+  const auto started = Clock::now();
+  for (long k = 0; k < steps; ++k) {
+    const auto a = policy(seed, in_episode++);
+    if (const auto s = env.Step(a[0], a[1]); s.terminated || s.truncated) {
+      env.Reset(++seed);
+      in_episode = 0;
+    }
+  }
+  return steps / Seconds(started);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : NAVBED_SOURCE_DIR "/scenarios/paper/fusion_unknown_obstacles.yaml";
+  const long steps = argc > 2 ? std::atol(argv[2]) : 40000;
+  auto loaded = std::make_shared<const scenario::LoadedScenario>(scenario::LoadScenario(path));
+  episode::StepEnv env(loaded, {});
+  std::vector<Actions> expert;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) expert.push_back(RecordExpert(env, seed));
+
+  const double replay = StepsPerSecond(env, steps, 1, [&](std::uint64_t seed, long k) {
+    const Actions& a = expert[(seed - 1) % expert.size()];
+    return a[std::min<std::size_t>(k, a.size() - 1)];
+  });
+  Rng rng(7);
+  const auto lo = env.action_low(), hi = env.action_high();
+  const double random = StepsPerSecond(env, steps, 1, [&](std::uint64_t, long) {
+    return std::array<double, 2>{lo[0] + (hi[0] - lo[0]) * rng.Uniform01(),
+                                 lo[1] + (hi[1] - lo[1]) * rng.Uniform01()};
+  });
+  const double held = StepsPerSecond(env, steps / 4, 1, [](std::uint64_t, long) {
+    return std::array<double, 2>{0.0, 0.0};
+  });
+  const auto reset_started = Clock::now();
+  for (int k = 0; k < 50; ++k) env.Reset(100 + k);
+  const double reset_ms = Seconds(reset_started) / 50 * 1e3;
+
+  std::printf("| StepEnv, one core | steps/s |\n|---|---|\n");
+  std::printf("| expert actions replayed (arrives; resets included) | %.0f |\n", replay);
+  std::printf("| uniform random actions (collides; resets included) | %.0f |\n", random);
+  std::printf("| wheels held (no motion, no reset) | %.0f |\n", held);
+  std::printf("| reset alone | %.2f ms |\n\n", reset_ms);
+
+  std::printf("| VectorStepEnv n=2, expert replay | steps/s (both envs) |\n|---|---|\n");
+  for (int threads : {1, 2}) {
+    episode::VectorStepEnv vec(loaded, {}, 2, threads);
+    std::vector<std::uint64_t> seeds{1, 2}, next{3, 4};
+    vec.Reset(seeds);
+    std::vector<long> k(2, 0);
+    std::vector<episode::StepStatus> status;
+    const int beams = vec.env(0).beams();
+    std::vector<float> scan(2 * beams), goal(4), twist(4), fscan(2 * beams), fgoal(4), ftwist(4);
+    std::vector<double> dist(2), fdist(2);
+    episode::VectorStepEnv::Output out{scan.data(), goal.data(), twist.data(), nullptr, dist.data(),
+                                       fscan.data(), fgoal.data(), ftwist.data(), nullptr, fdist.data()};
+    const long vector_steps = steps / 2;
+    const auto started = Clock::now();
+    for (long t = 0; t < vector_steps; ++t) {
+      double actions[4];
+      for (int e = 0; e < 2; ++e) {
+        const Actions& a = expert[(seeds[e] - 1) % expert.size()];
+        const auto& x = a[std::min<std::size_t>(k[e]++, a.size() - 1)];
+        actions[2 * e] = x[0];
+        actions[2 * e + 1] = x[1];
+      }
+      vec.Step(actions, next, status, out);
+      for (int e = 0; e < 2; ++e) {
+        if (status[e].terminated || status[e].truncated) {
+          seeds[e] = next[e];
+          next[e] += 2;
+          k[e] = 0;
+        }
+      }
+    }
+    std::printf("| %d thread%s | %.0f |\n", threads, threads > 1 ? "s" : "", 2.0 * vector_steps / Seconds(started));
+  }
+  return 0;
+}
