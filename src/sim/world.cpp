@@ -249,16 +249,27 @@ struct World::Impl {
     robot_body->setLinearVelocity(commanded_velocity);
     robot_body->setAngularVelocity(btVector3(0, 0, twist.w_radps));
     world.stepSimulation(static_cast<btScalar>(dt_s), 0, static_cast<btScalar>(dt_s));
+    TransformChanged();
     MonitorContacts(now);
     UpdateClearance();
   }
 
+  /// The robot's yaw from its Bullet transform, computed once per transform (Bullet's
+  /// quaternion-to-Euler is a float atan2 and asin; every query between two steps reads it).
   double Yaw() const {
-    const btTransform& t = robot_body->getWorldTransform();
-    btScalar roll, pitch, yaw;
-    t.getRotation().getEulerZYX(yaw, pitch, roll);
-    return yaw;
+    if (!yaw_valid) {
+      const btTransform& t = robot_body->getWorldTransform();
+      btScalar roll, pitch, yaw;
+      t.getRotation().getEulerZYX(yaw, pitch, roll);
+      cached_yaw = yaw;
+      yaw_valid = true;
+    }
+    return cached_yaw;
   }
+  /// After anything that moves the robot's body.
+  void TransformChanged() { yaw_valid = false; }
+  mutable double cached_yaw = 0.0;
+  mutable bool yaw_valid = false;
 
   void MonitorContacts(double now) {
     std::set<const btCollisionObject*> touching_now;
@@ -362,6 +373,7 @@ void World::SetRobotPose(const Pose2& pose) {
                                 transform.getOrigin().z()));
   transform.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(pose.yaw_rad)));
   impl_->robot_body->setWorldTransform(transform);
+  impl_->TransformChanged();
 }
 Twist2 World::robot_twist() const {
   const btVector3 v = impl_->robot_body->getLinearVelocity();

@@ -1,7 +1,8 @@
 // The reinforcement-learning environment's speed in C++ (issue "Python"), one run:
 //  - StepEnv: steps per second on one core with two policies: the expert's actions of each
-//    seed recorded first and replayed open loop (the robot drives to the goal, resets
-//    included), and uniform random actions (the robot soon collides: resets are frequent);
+//    seed (1..160, cycled) recorded first and replayed open loop (the robot drives to the
+//    goal as in `navbed run`, resets included), and uniform random actions (the robot soon
+//    collides: resets are frequent);
 //  - its parts: the reset alone, and a step with the wheels held (no motion);
 //  - VectorStepEnv with n = 2 on 1 and on 2 threads.
 // tools/bench/python_env adds the Python layer's cost beside these.
@@ -26,6 +27,7 @@ namespace {
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
 using Actions = std::vector<std::array<double, 2>>;
+constexpr std::uint64_t kRecordedSeeds = 160;
 
 /// The expert's actions along seed's episode.
 Actions RecordExpert(episode::StepEnv& env, std::uint64_t seed) {
@@ -48,7 +50,8 @@ double StepsPerSecond(episode::StepEnv& env, long steps, std::uint64_t first_see
   for (long k = 0; k < steps; ++k) {
     const auto a = policy(seed, in_episode++);
     if (const auto s = env.Step(a[0], a[1]); s.terminated || s.truncated) {
-      env.Reset(++seed);
+      seed = seed % kRecordedSeeds + 1;
+      env.Reset(seed);
       in_episode = 0;
     }
   }
@@ -62,8 +65,11 @@ int main(int argc, char** argv) {
   const long steps = argc > 2 ? std::atol(argv[2]) : 40000;
   auto loaded = std::make_shared<const scenario::LoadedScenario>(scenario::LoadScenario(path));
   episode::StepEnv env(loaded, {});
+  // Every seed the runs below reach gets its own expert actions (a seed's unknown obstacles
+  // differ: another seed's actions would soon collide).
   std::vector<Actions> expert;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) expert.push_back(RecordExpert(env, seed));
+  for (std::uint64_t seed = 1; seed <= kRecordedSeeds; ++seed)
+    expert.push_back(RecordExpert(env, seed));
 
   const double replay = StepsPerSecond(env, steps, 1, [&](std::uint64_t seed, long k) {
     const Actions& a = expert[(seed - 1) % expert.size()];
@@ -114,7 +120,7 @@ int main(int argc, char** argv) {
       for (int e = 0; e < 2; ++e) {
         if (status[e].terminated || status[e].truncated) {
           seeds[e] = next[e];
-          next[e] += 2;
+          next[e] = next[e] + 2 > kRecordedSeeds ? next[e] + 2 - kRecordedSeeds : next[e] + 2;
           k[e] = 0;
         }
       }
