@@ -98,6 +98,8 @@ class Motion {
   Vec2 velocity_mps() const {
     return std::visit([](const auto& m) { return m.velocity_mps(); }, model_);
   }
+  /// A StillMotion: the body never moves.
+  bool still() const { return std::holds_alternative<StillMotion>(model_); }
 
  private:
   std::variant<WaypointMotion, LinearMotion, RandomWalkMotion, StillMotion> model_;

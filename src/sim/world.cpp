@@ -196,8 +196,13 @@ struct World::Impl {
     btRigidBody::btRigidBodyConstructionInfo info(0.0, m->motion_state.get(), m->shape.get());
     info.m_friction = 0.0;
     m->body = std::make_unique<btRigidBody>(info);
-    m->body->setCollisionFlags(m->body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-    m->body->setActivationState(DISABLE_DEACTIVATION);
+    // A body that never moves is a static object to Bullet (no kinematic state to save, no
+    // bounding box to update each step); the others are kinematic, driven by their motion.
+    if (!spec.motion.still()) {
+      m->body->setCollisionFlags(m->body->getCollisionFlags() |
+                                 btCollisionObject::CF_KINEMATIC_OBJECT);
+      m->body->setActivationState(DISABLE_DEACTIVATION);
+    }
     if (m->present) world.addRigidBody(m->body.get());
     moving.push_back(std::move(m));
     UpdateClearance();
@@ -225,6 +230,7 @@ struct World::Impl {
         m->present = true;
         world.addRigidBody(m->body.get());
       }
+      if (m->spec.motion.still()) continue;
       // Kinematic bodies: Bullet reads the motion state.
       m->spec.motion.Advance(dt_s, MotionContext{&grid, m->spec.radius_m});
       m->motion_state->setWorldTransform(MovingTransform(*m));
