@@ -49,6 +49,13 @@ def default_reward(obs: Dict[str, np.ndarray], action: np.ndarray, info: Dict[st
     return float(r)
 
 
+def default_rewards(progress_m: np.ndarray, outcomes: np.ndarray) -> np.ndarray:
+    """:func:`default_reward` over arrays (VectorEnv): progress_m per env, outcomes (None
+    while running)."""
+    return (progress_m + STEP_PENALTY + ARRIVAL_REWARD * (outcomes == "arrived")
+            + COLLISION_PENALTY * (outcomes == "collision"))
+
+
 def _scenario(scenario):
     from . import load_scenario  # late: the package imports this module
     return scenario if isinstance(scenario, _core.Scenario) else load_scenario(scenario)
@@ -97,6 +104,7 @@ class Env:
         self._seed_step = int(seed_step)
         self._render_size = render_size
         self._distance = 0.0
+        self._seed = self._next_seed
         self._started = False
         self.render_mode = "rgb_array"
         self.metadata = dict(self.metadata, render_fps=self.scenario.control_hz)
@@ -123,6 +131,7 @@ class Env:
         if seed is not None:
             self._next_seed = int(seed)
         self._core.reset(self._next_seed)
+        self._seed = self._next_seed
         self._next_seed += self._seed_step
         self._started = True
         arrays, self._distance = self._core.observe()
@@ -132,13 +141,19 @@ class Env:
         """One control period; returns (observation, reward, terminated, truncated, info)."""
         if not self._started:
             raise ValueError("call reset() before step()")
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != (2,):
+        a = np.asarray(action, dtype=np.float64)
+        if a.size != 2:
             raise ValueError(f"action must have 2 elements, not {a.size}")
-        arrays, distance, terminated, truncated = self._core.step(float(a[0]), float(a[1]))
-        info = self._info(distance, self._distance - distance)
+        a0, a1 = a.flat
+        scan, goal, twist, window, distance, terminated, truncated, time_s = self._core.step(a0, a1)
+        info = {"outcome": None, "time_s": time_s, "distance_to_goal_m": distance,
+                "progress_m": self._distance - distance, "seed": self._seed}
+        if terminated or truncated:
+            info["outcome"] = self._core.outcome
+            info["result"] = json.loads(self._core.result_json())
         self._distance = distance
-        obs = self._obs(arrays)
+        values = {"scan": scan, "goal": goal, "twist": twist, "window": window}
+        obs = {key: values[key] for key in self._keys}
         return obs, self._reward(obs, a, info), terminated, truncated, info
 
     def expert_action(self) -> np.ndarray:
@@ -226,29 +241,36 @@ class VectorEnv:
         (arrays, distance, terminated, truncated, final_arrays, final_distance,
          results) = self._core.step(a, next_seeds)
         obs = self._obs(arrays)
-        final_obs = self._obs(final_arrays)
-        rewards = np.zeros(n)
+        ended = terminated | truncated
+        d_now = np.where(ended, final_distance, distance)
+        progress = self._distance - d_now
+        self._distance = distance
+        outcome = np.full(n, None, dtype=object)
         final_observation = np.full(n, None, dtype=object)
         final_info = np.full(n, None, dtype=object)
-        mask = np.zeros(n, dtype=bool)
-        for k in range(n):
-            ended = results[k] is not None
-            d_now = final_distance[k] if ended else distance[k]
-            info = {"outcome": None, "progress_m": self._distance[k] - d_now,
-                    "distance_to_goal_m": d_now, "seed": self._current[k]}
-            if ended:
+        seeds = np.array(self._current)
+        if ended.any():
+            final_obs = self._obs(final_arrays)
+            for k in np.flatnonzero(ended):
                 result = json.loads(results[k])
-                info.update(outcome=result["outcome"], result=result, time_s=result["time_s"])
+                outcome[k] = result["outcome"]
                 final_observation[k] = {key: value[k] for key, value in final_obs.items()}
-                final_info[k] = info
-                mask[k] = True
+                final_info[k] = {"outcome": outcome[k], "progress_m": progress[k],
+                                 "distance_to_goal_m": d_now[k], "seed": self._current[k],
+                                 "time_s": result["time_s"], "result": result}
                 self._current[k] = next_seeds[k]
-                rewards[k] = self._reward(final_observation[k], a[k], info)
-            else:
-                rewards[k] = self._reward({key: value[k] for key, value in obs.items()}, a[k], info)
-        self._distance = distance.copy()
+        if self._reward is default_reward:  # vectorised, the same figures
+            rewards = default_rewards(progress, outcome)
+        else:
+            rewards = np.zeros(n)
+            for k in range(n):
+                info = final_info[k] or {"outcome": None, "progress_m": progress[k],
+                                         "distance_to_goal_m": d_now[k], "seed": seeds[k]}
+                o = final_observation[k] or {key: value[k] for key, value in obs.items()}
+                rewards[k] = self._reward(o, a[k], info)
         infos = {"final_observation": final_observation, "final_info": final_info,
-                 "_final_observation": mask, "_final_info": mask, "seed": np.array(self._current)}
+                 "_final_observation": ended, "_final_info": ended, "outcome": outcome,
+                 "progress_m": progress, "distance_to_goal_m": d_now, "seed": seeds}
         return obs, rewards, terminated, truncated, infos
 
     def expert_actions(self) -> np.ndarray:

@@ -229,8 +229,13 @@ void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
   sensed_ = map::OccupancyGrid(hi_i - lo_i + 1, hi_j - lo_j + 1, res,
                                origin + res * Vec2(double(lo_i), double(lo_j)));
   for (const Cell& c : sensed) sensed_.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
+  sensed_field_stale_ = true;  // computed by the first Clearance() that needs it
+}
+
+void RollingWindow::RefreshSensedField() const {
   sensed_field_.Compute(sensed_, map::DistanceFieldOptions{false});
   sensed_lookup_ = LookupOf(sensed_, sensed_field_);
+  sensed_field_stale_ = false;
 }
 
 void RollingWindow::Update(const ScanView& scan) {

@@ -100,9 +100,15 @@ class RollingWindow {
   /// min(distance from p to the nearest obstacle, reach_m), m: the known map everywhere (its
   /// outside is blocked, so 0 there), the latest scan's hits inside the window. Exact at the
   /// window's cell centres, a lower bound elsewhere (the offset from the centre is subtracted).
+  /// The sensed cells' field is computed by the first call after an Update() (a window whose
+  /// clearance nobody asks for, as in a Python environment without the expert, never pays
+  /// for it); so a window is not to be read from two threads at once.
   double Clearance(const Vec2& p_m) const {  // inline: the DWA's innermost call
     double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0));
-    if (has_sensed_) d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m));
+    if (has_sensed_) {
+      if (sensed_field_stale_) RefreshSensedField();
+      d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m));
+    }
     return d;
   }
   /// Cells of the known map (its own indexing) hit by the latest scan while free on the known
@@ -142,7 +148,7 @@ class RollingWindow {
   void UpdateDirections(const ScanView& scan);
   /// unknown_cells_ and the window's fine cells the returns mark (sorted, unique).
   std::vector<Cell> MarkReturns(const ScanView& scan);
-  /// The sensed cells' field (sensed_, sensed_field_, sensed_lookup_) and sensed_points_m_.
+  /// The sensed cells' grid (sensed_, its field made lazily) and sensed_points_m_.
   void BuildSensedField(const std::vector<Cell>& sensed);
   /// Makes fine_ the fine cells [i0, i0 + width) x [j0, j0 + height) of the known map
   /// subdivided by subdivision_ (cells off the map blocked) with its field.
@@ -173,8 +179,11 @@ class RollingWindow {
   mutable map::OccupancyGrid grid_;  ///< the fused window, built by grid()
   mutable bool grid_stale_ = true;
   map::OccupancyGrid sensed_;      ///< the sensed-only cells over their grown bounding box
-  map::DistanceField sensed_field_;
-  Lookup sensed_lookup_;
+  /// Its field and lookup, made when first needed after an Update().
+  void RefreshSensedField() const;
+  mutable map::DistanceField sensed_field_;
+  mutable Lookup sensed_lookup_;
+  mutable bool sensed_field_stale_ = false;
   bool has_sensed_ = false;
   std::vector<double> cached_angles_rad_;  ///< the beam angles directions_ was made for ...
   std::vector<Vec2> beam_unit_;            ///< ... and their unit vectors, sensor frame

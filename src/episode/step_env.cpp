@@ -120,12 +120,14 @@ void ObserveEpisode(const Episode& episode, int window_cells, float* scan, float
 }
 
 /// Runs job(k) for k in [0, n) on `threads` threads: the caller's and threads - 1 workers,
-/// thread t taking k = t, t + threads, ... Workers spin a little before they sleep, so that
-/// a loop of short steps does not pay a wake-up every step.
+/// each taking the next job not yet taken (steps vary in cost: a replan, a reset), so that
+/// with more envs than threads the load evens out. Which thread runs which env changes
+/// nothing in it. Workers spin a little before they sleep, so that a loop of short steps
+/// does not pay a wake-up every step.
 class VectorStepEnv::Pool {
  public:
   explicit Pool(int threads) {
-    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { Work(t); });
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { Work(); });
   }
   ~Pool() {
     {
@@ -140,6 +142,7 @@ class VectorStepEnv::Pool {
   void Run(int n, const std::function<void(int)>& job) {
     job_ = &job;
     n_ = n;
+    next_.store(0, std::memory_order_relaxed);
     error_ = nullptr;
     pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
     {
@@ -147,24 +150,22 @@ class VectorStepEnv::Pool {
       generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    Share(0);
+    Share();
     while (pending_.load(std::memory_order_acquire) > 0) std::this_thread::yield();
     if (error_) std::rethrow_exception(error_);
   }
 
  private:
-  int threads() const { return static_cast<int>(workers_.size()) + 1; }
-
-  void Share(int t) {
+  void Share() {
     try {
-      for (int k = t; k < n_; k += threads()) (*job_)(k);
+      for (int k; (k = next_.fetch_add(1, std::memory_order_relaxed)) < n_;) (*job_)(k);
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!error_) error_ = std::current_exception();
     }
   }
 
-  void Work(int t) {
+  void Work() {
     std::uint64_t seen = 0;
     for (;;) {
       // Spin for about 0.2 ms, then sleep until the next generation.
@@ -178,7 +179,7 @@ class VectorStepEnv::Pool {
       }
       seen = generation_.load(std::memory_order_acquire);
       if (quit_) return;
-      Share(t);
+      Share();
       pending_.fetch_sub(1, std::memory_order_acq_rel);
     }
   }
@@ -188,6 +189,7 @@ class VectorStepEnv::Pool {
   std::condition_variable wake_;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> pending_{0};
+  std::atomic<int> next_{0};  ///< the next job to take
   const std::function<void(int)>* job_ = nullptr;
   int n_ = 0;
   bool quit_ = false;

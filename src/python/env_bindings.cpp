@@ -96,37 +96,47 @@ void BindStepEnv(py::module_& m) {
   py::class_<PyEnv>(m, "StepEnv", "One episode stepped a control period at a time.")
       .def(py::init<Loaded, const std::string&, int>(), py::arg("scenario"), py::arg("action"),
            py::arg("window_cells"))
-      .def("reset", [](PyEnv& e, std::uint64_t seed) {
+      .def("reset",
+           [](PyEnv& e, std::uint64_t seed) {
              py::gil_scoped_release release;
              e.env.Reset(seed);
            })
-      .def("step",
-           [](PyEnv& e, double a0, double a1) {
-             RequireRunning(e.env);
-             const episode::StepStatus s = Guarded("InputError", [&] {
-               py::gil_scoped_release release;
-               return e.env.Step(a0, a1);
-             });
-             Arrays a = ObserveOne(e.env);
-             return py::make_tuple(a.Tuple(), a.distance.at(0), s.terminated, s.truncated);
-           },
-           "Steps; returns ((scan, goal, twist, window), distance to goal, terminated, truncated).")
-      .def("observe", [](const PyEnv& e) {
+      .def(
+          "step",
+          [](PyEnv& e, double a0, double a1) {
+            RequireRunning(e.env);
+            const episode::StepStatus s = Guarded("InputError", [&] {
+              py::gil_scoped_release release;
+              return e.env.Step(a0, a1);
+            });
+            Arrays a = ObserveOne(e.env);
+            return py::make_tuple(a.scan, a.goal, a.twist, a.window, a.distance.at(0), s.terminated,
+                                  s.truncated, e.env.episode().time_s());
+          },
+          "Steps; returns (scan, goal, twist, window, distance to goal, terminated, truncated, "
+          "time_s).")
+      .def("observe",
+           [](const PyEnv& e) {
              Arrays a = ObserveOne(e.env);
              return py::make_tuple(a.Tuple(), a.distance.at(0));
            })
-      .def("expert_action", [](PyEnv& e) {
+      .def("expert_action",
+           [](PyEnv& e) {
              RequireRunning(e.env);
              const auto a = e.env.ExpertAction();
              return py::make_tuple(a[0], a[1]);
            })
-      .def("result_json", [](PyEnv& e) { return episode::EpisodeJson(e.env.episode().Finish(), -1); })
+      .def("result_json",
+           [](PyEnv& e) { return episode::EpisodeJson(e.env.episode().Finish(), -1); })
       .def("render", &Render, py::arg("width"), py::arg("height"))
       .def_property_readonly("running", [](const PyEnv& e) { return e.env.running(); })
       .def_property_readonly("time_s", [](const PyEnv& e) { return e.env.episode().time_s(); })
-      .def_property_readonly("outcome", [](PyEnv& e) {
-             return e.env.running() ? std::string() : std::string(ToString(e.env.episode().Finish().outcome));
-           })
+      .def_property_readonly("outcome",
+                             [](PyEnv& e) {
+                               return e.env.running()
+                                          ? std::string()
+                                          : std::string(ToString(e.env.episode().Finish().outcome));
+                             })
       .def_property_readonly("seed", [](const PyEnv& e) { return e.env.seed(); })
       .def_property_readonly("action_low", [](const PyEnv& e) { return e.env.action_low(); })
       .def_property_readonly("action_high", [](const PyEnv& e) { return e.env.action_high(); })

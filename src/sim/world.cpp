@@ -109,6 +109,10 @@ struct World::Impl {
       : grid(grid_in), config(config_in), robot_spec(spec), dt_s(1.0 / config_in.physics_hz),
         motors(spec.motors), odometry(spec.start) {
     world.setGravity(btVector3(0, 0, 0));
+    // Bounding boxes of static objects (the mesh, bodies that never move) do not change:
+    // Bullet need not recompute them every step (it still does for the robot and the
+    // kinematic bodies).
+    world.setForceUpdateAllAabbs(false);
     BuildStaticMesh();
     BuildRobot();
     UpdateClearance();

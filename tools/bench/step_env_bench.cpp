@@ -1,17 +1,18 @@
 // The reinforcement-learning environment's speed in C++ (issue "Python"), one run:
 //  - StepEnv: steps per second on one core with two policies: the expert's actions of each
-//    seed (1..160, cycled) recorded first and replayed open loop (the robot drives to the
+//    seed (1..SEEDS, cycled) recorded first and replayed open loop (the robot drives to the
 //    goal as in `navbed run`, resets included), and uniform random actions (the robot soon
 //    collides: resets are frequent);
 //  - its parts: the reset alone, and a step with the wheels held (no motion);
-//  - VectorStepEnv with n = 2 on 1 and on 2 threads.
+//  - VectorStepEnv with n = 2 and n = 8 on 1 and on 2 threads.
 // tools/bench/python_env adds the Python layer's cost beside these.
 //
-//   build/release/tools/bench/step_env_bench [SCENARIO [STEPS]]   (default: the paper's
-//   fusion scenario, 40000 steps)
+//   build/release/tools/bench/step_env_bench [SCENARIO [STEPS [SEEDS]]]   (default: the
+//   paper's fusion scenario, 40000 steps, seeds 1..100)
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ namespace {
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
 using Actions = std::vector<std::array<double, 2>>;
-constexpr std::uint64_t kRecordedSeeds = 160;
+std::uint64_t kRecordedSeeds = 100;  // argv[3]
 
 /// The expert's actions along seed's episode.
 Actions RecordExpert(episode::StepEnv& env, std::uint64_t seed) {
@@ -58,11 +59,50 @@ double StepsPerSecond(episode::StepEnv& env, long steps, std::uint64_t first_see
   return steps / Seconds(started);
 }
 
+/// VectorStepEnv of n envs on `threads` threads, each env replaying its seed's expert actions
+/// (env k runs seeds k + 1, k + 1 + n, ...: VectorEnv's autoreset rule): steps/s of all envs.
+double VectorStepsPerSecond(const std::shared_ptr<const scenario::LoadedScenario>& loaded,
+                            const std::vector<Actions>& expert, int n, int threads, long steps) {
+  episode::VectorStepEnv vec(loaded, {}, n, threads);
+  std::vector<std::uint64_t> seeds(n), next(n);
+  for (int e = 0; e < n; ++e) seeds[e] = e + 1, next[e] = e + 1 + n;
+  vec.Reset(seeds);
+  std::vector<long> k(n, 0);
+  std::vector<episode::StepStatus> status;
+  const std::size_t beams = vec.env(0).beams();
+  std::vector<float> scan(n * beams), goal(2 * n), twist(2 * n), fscan(n * beams), fgoal(2 * n),
+      ftwist(2 * n);
+  std::vector<double> dist(n), fdist(n), actions(2 * n);
+  const episode::VectorStepEnv::Output out{scan.data(), goal.data(),  twist.data(), nullptr,
+                                           dist.data(), fscan.data(), fgoal.data(), ftwist.data(),
+                                           nullptr,     fdist.data()};
+  const long vector_steps = steps / n;
+  const auto started = Clock::now();
+  for (long t = 0; t < vector_steps; ++t) {
+    for (int e = 0; e < n; ++e) {
+      const Actions& a = expert[(seeds[e] - 1) % expert.size()];
+      const auto& x = a[std::min<std::size_t>(k[e]++, a.size() - 1)];
+      actions[2 * e] = x[0];
+      actions[2 * e + 1] = x[1];
+    }
+    vec.Step(actions.data(), next, status, out);
+    for (int e = 0; e < n; ++e) {
+      if (status[e].terminated || status[e].truncated) {
+        seeds[e] = next[e];
+        next[e] += n;
+        k[e] = 0;
+      }
+    }
+  }
+  return static_cast<double>(n) * vector_steps / Seconds(started);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : NAVBED_SOURCE_DIR "/scenarios/paper/fusion_unknown_obstacles.yaml";
   const long steps = argc > 2 ? std::atol(argv[2]) : 40000;
+  if (argc > 3) kRecordedSeeds = std::strtoull(argv[3], nullptr, 10);
   auto loaded = std::make_shared<const scenario::LoadedScenario>(scenario::LoadScenario(path));
   episode::StepEnv env(loaded, {});
   // Every seed the runs below reach gets its own expert actions (a seed's unknown obstacles
@@ -94,38 +134,12 @@ int main(int argc, char** argv) {
   std::printf("| wheels held (no motion, no reset) | %.0f |\n", held);
   std::printf("| reset alone | %.2f ms |\n\n", reset_ms);
 
-  std::printf("| VectorStepEnv n=2, expert replay | steps/s (both envs) |\n|---|---|\n");
-  for (int threads : {1, 2}) {
-    episode::VectorStepEnv vec(loaded, {}, 2, threads);
-    std::vector<std::uint64_t> seeds{1, 2}, next{3, 4};
-    vec.Reset(seeds);
-    std::vector<long> k(2, 0);
-    std::vector<episode::StepStatus> status;
-    const int beams = vec.env(0).beams();
-    std::vector<float> scan(2 * beams), goal(4), twist(4), fscan(2 * beams), fgoal(4), ftwist(4);
-    std::vector<double> dist(2), fdist(2);
-    episode::VectorStepEnv::Output out{scan.data(), goal.data(), twist.data(), nullptr, dist.data(),
-                                       fscan.data(), fgoal.data(), ftwist.data(), nullptr, fdist.data()};
-    const long vector_steps = steps / 2;
-    const auto started = Clock::now();
-    for (long t = 0; t < vector_steps; ++t) {
-      double actions[4];
-      for (int e = 0; e < 2; ++e) {
-        const Actions& a = expert[(seeds[e] - 1) % expert.size()];
-        const auto& x = a[std::min<std::size_t>(k[e]++, a.size() - 1)];
-        actions[2 * e] = x[0];
-        actions[2 * e + 1] = x[1];
-      }
-      vec.Step(actions, next, status, out);
-      for (int e = 0; e < 2; ++e) {
-        if (status[e].terminated || status[e].truncated) {
-          seeds[e] = next[e];
-          next[e] = next[e] + 2 > kRecordedSeeds ? next[e] + 2 - kRecordedSeeds : next[e] + 2;
-          k[e] = 0;
-        }
-      }
+  std::printf("| VectorStepEnv, expert replay | steps/s (all envs) |\n|---|---|\n");
+  for (int n : {2, 8}) {
+    for (int threads : {1, 2}) {
+      std::printf("| n=%d, %d thread%s | %.0f |\n", n, threads, threads > 1 ? "s" : "",
+                  VectorStepsPerSecond(loaded, expert, n, threads, steps));
     }
-    std::printf("| %d thread%s | %.0f |\n", threads, threads > 1 ? "s" : "", 2.0 * vector_steps / Seconds(started));
   }
   return 0;
 }
