@@ -49,11 +49,16 @@ def default_reward(obs: Dict[str, np.ndarray], action: np.ndarray, info: Dict[st
     return float(r)
 
 
-def default_rewards(progress_m: np.ndarray, outcomes: np.ndarray) -> np.ndarray:
+def default_rewards(progress_m: np.ndarray, outcomes: Sequence[Optional[str]]) -> np.ndarray:
     """:func:`default_reward` over arrays (VectorEnv): progress_m per env, outcomes (None
-    while running)."""
-    return (progress_m + STEP_PENALTY + ARRIVAL_REWARD * (outcomes == "arrived")
-            + COLLISION_PENALTY * (outcomes == "collision"))
+    while running); the same figures, term by term."""
+    rewards = progress_m + STEP_PENALTY
+    for k, outcome in enumerate(outcomes):
+        if outcome == "arrived":
+            rewards[k] += ARRIVAL_REWARD
+        elif outcome == "collision":
+            rewards[k] += COLLISION_PENALTY
+    return rewards
 
 
 def _scenario(scenario):
@@ -245,9 +250,9 @@ class VectorEnv:
         d_now = np.where(ended, final_distance, distance)
         progress = self._distance - d_now
         self._distance = distance
-        outcome = np.full(n, None, dtype=object)
-        final_observation = np.full(n, None, dtype=object)
-        final_info = np.full(n, None, dtype=object)
+        outcome = np.empty(n, dtype=object)  # None where no episode ended
+        final_observation = np.empty(n, dtype=object)
+        final_info = np.empty(n, dtype=object)
         seeds = np.array(self._current)
         if ended.any():
             final_obs = self._obs(final_arrays)

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -225,11 +226,40 @@ void BindVectorEnv(py::module_& m) {
       .def_property_readonly("size", [](const PyVectorEnv& v) { return v.env.size(); });
 }
 
+/// The benchmark's C++ loop (tools/bench/python_env), in this process: `steps` steps of a
+/// StepEnv replaying actions[seed - 1] on each seed 1, 2, ..., resetting at each episode's
+/// end; steps per second.
+double ReplayBench(const Loaded& loaded, const std::vector<py::array_t<double>>& actions, long steps) {
+  std::vector<std::vector<std::array<double, 2>>> replay;
+  for (const auto& a : actions) {
+    if (a.ndim() != 2 || a.shape(1) != 2) throw py::value_error("actions must be (k, 2) arrays");
+    auto& r = replay.emplace_back();
+    for (py::ssize_t k = 0; k < a.shape(0); ++k) r.push_back({a.at(k, 0), a.at(k, 1)});
+  }
+  if (replay.empty()) throw py::value_error("no actions");
+  py::gil_scoped_release release;
+  StepEnv env(loaded, {});
+  std::size_t seed = 1, k = 0;
+  env.Reset(seed);
+  const auto started = std::chrono::steady_clock::now();
+  for (long t = 0; t < steps; ++t) {
+    const auto& a = replay[seed - 1][std::min(k++, replay[seed - 1].size() - 1)];
+    if (const auto s = env.Step(a[0], a[1]); s.terminated || s.truncated) {
+      seed = seed % replay.size() + 1;
+      k = 0;
+      env.Reset(seed);
+    }
+  }
+  return steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
 }  // namespace
 
 void BindEnv(py::module_& m) {
   BindStepEnv(m);
   BindVectorEnv(m);
+  m.def("_replay_bench", &ReplayBench, py::arg("scenario"), py::arg("actions"), py::arg("steps"),
+        "tools/bench/python_env's C++ loop.");
 }
 
 }  // namespace navbed::python

@@ -25,11 +25,12 @@ double MarchGrid(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec
 }
 
 /// False only when the ray from `origin` along unit `direction` cannot meet `box` before
-/// `range_m`: it misses the box's circumscribed circle (grown by a relative 1e-9 against
-/// rounding) or meets it only beyond range_m. A cheap cull before RayBox's exact test; it
-/// never changes a scan.
+/// `range_m`: it misses a circle around the box (radius the sum of the half extents, at least
+/// the circumscribed one's, grown by a relative 1e-9 against rounding; no square root per
+/// ray) or meets it only beyond range_m. A cheap cull before RayBox's exact test; it never
+/// changes a scan.
 bool MayHitBefore(const Vec2& origin, const Vec2& direction, const BoxShape& box, double range_m) {
-  const double r = box.half_extents_m.norm() * (1.0 + 1e-9) + 1e-12;
+  const double r = (std::abs(box.half_extents_m.x()) + std::abs(box.half_extents_m.y())) * (1.0 + 1e-9) + 1e-12;
   const Vec2 offset = box.centre_m - origin;
   const double along = offset.dot(direction);
   if (along < -r || along - r > range_m) return false;
