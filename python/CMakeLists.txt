@@ -2,8 +2,8 @@
 # layer (python/navbed/*.py), laid out together in the build tree's python/ folder, so that
 #   PYTHONPATH=build/release/python /usr/bin/python3 -c "import navbed"
 # works without installing; `cmake --install` puts the package into the site-packages of the
-# Python it was built for (NAVBED_PYTHON_INSTALL_DIR; for Debian's python3 and the prefix
-# /usr/local that is /usr/local/lib/python3.11/dist-packages).
+# Python it was built for (PREFIX/NAVBED_PYTHON_INSTALL_DIR; for Debian's python3 and the
+# prefix /usr/local that is /usr/local/lib/python3.11/dist-packages).
 set(NAVBED_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/navbed)
 
 pybind11_add_module(navbed_python
@@ -27,17 +27,20 @@ endforeach()
 add_custom_target(navbed_python_files ALL DEPENDS ${copied})
 add_dependencies(navbed_python navbed_python_files)
 
-# Debian's python3 looks in /usr/local/lib/python3.X/dist-packages (its default platlib);
-# any other prefix gets PREFIX/lib/python3.X/site-packages (put it on PYTHONPATH).
+# Relative to the install prefix (so that cmake --install --prefix P honours P): where the
+# Python's own platlib lies under the prefix (Debian's python3 and /usr/local:
+# lib/python3.X/dist-packages), else lib/python3.X/site-packages (put PREFIX/... on PYTHONPATH).
 if(NOT DEFINED NAVBED_PYTHON_INSTALL_DIR)
-  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr/local")
-    execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-                    OUTPUT_VARIABLE NAVBED_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                  OUTPUT_VARIABLE platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(FIND "${platlib}" "${CMAKE_INSTALL_PREFIX}/" under)
+  if(under EQUAL 0)
+    file(RELATIVE_PATH NAVBED_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_PREFIX} ${platlib})
   else()
     set(NAVBED_PYTHON_INSTALL_DIR
-        ${CMAKE_INSTALL_PREFIX}/lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages)
+        lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages)
   endif()
 endif()
-set(NAVBED_PYTHON_INSTALL_DIR ${NAVBED_PYTHON_INSTALL_DIR} CACHE PATH "Where cmake --install puts the navbed package")
+set(NAVBED_PYTHON_INSTALL_DIR ${NAVBED_PYTHON_INSTALL_DIR} CACHE STRING "Where cmake --install puts the navbed package")
 install(TARGETS navbed_python LIBRARY DESTINATION ${NAVBED_PYTHON_INSTALL_DIR}/navbed)
 install(FILES ${NAVBED_PYTHON_SOURCES} DESTINATION ${NAVBED_PYTHON_INSTALL_DIR}/navbed)

@@ -104,3 +104,10 @@ if(NAVBED_PYTHON)
   set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 600
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NAVBED_BINARY=$<TARGET_FILE:navbed>;MPLBACKEND=Agg")
 endif()
+if(NAVBED_PYTHON)
+  # cmake --install into a scratch prefix, then import from there (and not from the build tree).
+  set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/python_install)
+  add_test(NAME python.install_and_import
+           COMMAND sh -c "rm -rf '${install_prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${install_prefix}' >/dev/null && cd / && PYTHONPATH='${install_prefix}/${NAVBED_PYTHON_INSTALL_DIR}' '${Python_EXECUTABLE}' -c 'import sys, navbed; assert navbed.__file__.startswith(sys.argv[1]), navbed.__file__; print(navbed.run(sys.argv[2])[\"outcome\"])' '${install_prefix}' '${PROJECT_SOURCE_DIR}/scenarios/paper/static_20x20.yaml'")
+  set_tests_properties(python.install_and_import PROPERTIES LABELS "unit;python" PASS_REGULAR_EXPRESSION "arrived")
+endif()
