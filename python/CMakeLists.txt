@@ -6,7 +6,9 @@
 # prefix /usr/local that is /usr/local/lib/python3.11/dist-packages).
 set(NAVBED_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/navbed)
 
-pybind11_add_module(navbed_python
+# NO_EXTRAS: no link-time optimisation (GCC would warn about its serial jobs and the build
+# would take longer); symbols stay hidden.
+pybind11_add_module(navbed_python NO_EXTRAS
   ${PROJECT_SOURCE_DIR}/src/python/module.cpp
   ${PROJECT_SOURCE_DIR}/src/python/scenario_bindings.cpp
   ${PROJECT_SOURCE_DIR}/src/python/env_bindings.cpp)

@@ -119,7 +119,7 @@ class Episode::Impl {
   int steps_per_control_ = 1;
   std::int64_t step_ = 0, max_steps_ = 0;
   bool running_ = false, finished_ = false;
-  /// This cycle's planner command, once asked, and its wall time.
+  /// This cycle's planner command, once asked.
   std::optional<Twist2> planned_;
   std::optional<sim::LidarScan> last_scan_;  ///< the last scan delivered to the planner
   std::optional<MetricsAccumulator> metrics_;

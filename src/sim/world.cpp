@@ -78,7 +78,6 @@ struct World::Impl {
   std::unique_ptr<btRigidBody> mesh_body;
 
   std::unique_ptr<btCylinderShapeZ> robot_shape;
-  std::unique_ptr<btDefaultMotionState> robot_motion;
   std::unique_ptr<btRigidBody> robot_body;
 
   struct MovingBody {
@@ -173,11 +172,13 @@ struct World::Impl {
     start.setIdentity();
     start.setOrigin(btVector3(robot_spec.start.p_m.x(), robot_spec.start.p_m.y(), h / 2));
     start.setRotation(btQuaternion(btVector3(0, 0, 1), robot_spec.start.yaw_rad));
-    robot_motion = std::make_unique<btDefaultMotionState>(start);
+    // No motion state: navbed reads the body's own transform, and Bullet then skips
+    // interpolating one every step.
     const btScalar mass = 10.0;
     btVector3 inertia(0, 0, 0);
     robot_shape->calculateLocalInertia(mass, inertia);
-    btRigidBody::btRigidBodyConstructionInfo info(mass, robot_motion.get(), robot_shape.get(), inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, robot_shape.get(), inertia);
+    info.m_startWorldTransform = start;
     info.m_friction = 0.0;
     info.m_restitution = 0.0;
     robot_body = std::make_unique<btRigidBody>(info);
@@ -254,8 +255,7 @@ struct World::Impl {
       const double right = motors.right_radps() * (1.0 - robot_spec.wheel_slip * robot_spec.slip_rng.Uniform01());
       twist = TwistFromWheels(robot_spec.geometry, left, right);
     }
-    const double yaw = Yaw();
-    commanded_velocity = btVector3(twist.v_mps * std::cos(yaw), twist.v_mps * std::sin(yaw), 0);
+    commanded_velocity = btVector3(twist.v_mps * CosYaw(), twist.v_mps * SinYaw(), 0);
     robot_body->setLinearVelocity(commanded_velocity);
     robot_body->setAngularVelocity(btVector3(0, 0, twist.w_radps));
     world.stepSimulation(static_cast<btScalar>(dt_s), 0, static_cast<btScalar>(dt_s));
@@ -272,13 +272,23 @@ struct World::Impl {
       btScalar roll, pitch, yaw;
       t.getRotation().getEulerZYX(yaw, pitch, roll);
       cached_yaw = yaw;
+      cached_cos_yaw = std::cos(cached_yaw);
+      cached_sin_yaw = std::sin(cached_yaw);
       yaw_valid = true;
     }
     return cached_yaw;
   }
+  double CosYaw() const {
+    Yaw();
+    return cached_cos_yaw;
+  }
+  double SinYaw() const {
+    Yaw();
+    return cached_sin_yaw;
+  }
   /// After anything that moves the robot's body.
   void TransformChanged() { yaw_valid = false; }
-  mutable double cached_yaw = 0.0;
+  mutable double cached_yaw = 0.0, cached_cos_yaw = 1.0, cached_sin_yaw = 0.0;
   mutable bool yaw_valid = false;
 
   void MonitorContacts(double now) {
@@ -387,8 +397,7 @@ void World::SetRobotPose(const Pose2& pose) {
 }
 Twist2 World::robot_twist() const {
   const btVector3 v = impl_->robot_body->getLinearVelocity();
-  const double yaw = impl_->Yaw();
-  return Twist2{v.x() * std::cos(yaw) + v.y() * std::sin(yaw),
+  return Twist2{v.x() * impl_->CosYaw() + v.y() * impl_->SinYaw(),
                 impl_->robot_body->getAngularVelocity().z()};
 }
 const WheelMotors& World::motors() const { return impl_->motors; }
