@@ -6,6 +6,7 @@
 
 #include "core/angles.hpp"
 #include "core/check.hpp"
+#include "core/shared_cache.hpp"
 #include "map/distance_field.hpp"
 #include "map/grid_traversal.hpp"
 #include "planning/planners.hpp"
@@ -104,14 +105,63 @@ std::vector<double> FusionPlanner::inflation_radii_m() const {
   return {footprint};
 }
 
+std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
+  const auto plan = [&](planning::PlanStatus* status) {
+    return PlanGlobalPath(planning_map_, from_m, goal_m_, config_.global_planner,
+                          inflation_radii_m(), config_.smoothing, config_.tracking.spacing_m,
+                          config_.plan_budget, status);
+  };
+  // A time budget makes the plan depend on the machine: such plans are not shared.
+  if (config_.plan_budget.max_time_s > 0.0) return plan(&last_plan_status_);
+  struct Key {
+    map::OccupancyGrid map;
+    Vec2 from_m, goal_m;
+    std::string planner;
+    std::vector<double> radii_m;
+    planning::SmoothingConfig smoothing;
+    double spacing_m;
+    std::int64_t max_expansions;
+    bool operator==(const Key& o) const {
+      return from_m == o.from_m && goal_m == o.goal_m && planner == o.planner &&
+             radii_m == o.radii_m && smoothing == o.smoothing && spacing_m == o.spacing_m &&
+             max_expansions == o.max_expansions && map == o.map;
+    }
+  };
+  struct Planned {
+    std::optional<GlobalPath> path;
+    planning::PlanStatus status;
+    std::size_t bytes;
+  };
+  // The last 8 first plans, up to 64 MiB of maps.
+  static SharedCache<Key, Planned> cache(8, std::size_t{64} << 20,
+                                         [](const Planned& p) { return p.bytes; });
+  const auto planned = cache.Get(
+      Key{planning_map_, from_m, goal_m_, config_.global_planner, inflation_radii_m(),
+          config_.smoothing, config_.tracking.spacing_m, config_.plan_budget.max_expansions},
+      [&] {
+        Planned p;
+        p.status = planning::PlanStatus::kSuccess;
+        p.path = plan(&p.status);
+        p.bytes = planning_map_.cell_count() + (p.path ? p.path->points_m.size() * sizeof(Vec2) +
+                                                             p.path->cells.size() * sizeof(Cell)
+                                                       : 0);
+        return p;
+      });
+  last_plan_status_ = planned->status;
+  return planned->path;
+}
+
 bool FusionPlanner::Plan(const Pose2& pose) {
   if (config_.global_planner == "none") {
     tracker_.SetPath({goal_m_}, {planning::KeyPoint{goal_m_, 0.0}});
     if (const auto cell = known_.CellContaining(goal_m_)) first_path_cells_ = {*cell};
   } else {
-    std::optional<GlobalPath> path = PlanGlobalPath(
-        planning_map_, pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(),
-        config_.smoothing, config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
+    const bool first = first_path_cells_.empty();
+    std::optional<GlobalPath> path =
+        first ? FirstPlan(pose.p_m)
+              : PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner,
+                               inflation_radii_m(), config_.smoothing, config_.tracking.spacing_m,
+                               config_.plan_budget, &last_plan_status_);
     if (!path) return false;
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);

@@ -163,6 +163,10 @@ class FusionPlanner {
   void ClearBeams(const ScanView& scan);
   /// Whether the beam's segment may pass a cell of sensed_blocked_ (false: it cannot).
   bool BeamMayMeetSensed(const Vec2& origin, const Vec2& direction, double range_m) const;
+  /// The first plan, from `from_m` on the known map: a pure function of the map, the ends and
+  /// the planner's settings, so the episodes of one scenario (and their threads) share one
+  /// computation (the last 8; not with a time budget, which makes a plan machine-dependent).
+  std::optional<GlobalPath> FirstPlan(const Vec2& from_m);
   /// Plans from `pose` on planning_map_; on success replaces the path. Returns success.
   bool Plan(const Pose2& pose);
   void Log(double t_s, std::string kind, std::string detail);

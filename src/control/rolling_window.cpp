@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include "core/check.hpp"
+#include "core/shared_cache.hpp"
 
 namespace navbed::control {
 
@@ -26,62 +26,52 @@ RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfi
   if (!tiled_) BuildFine(0, 0, w, h);  // else at the first Update()
 }
 
-std::shared_ptr<const RollingWindow::FineMap> RollingWindow::MakeFineMap(
-    const map::OccupancyGrid& known, int n, std::int64_t i0, std::int64_t j0, std::int64_t width,
-    std::int64_t height, bool outside_blocked) {
+RollingWindow::FineMap RollingWindow::MakeFineMap(const map::OccupancyGrid& known, int n,
+                                                  std::int64_t i0, std::int64_t j0,
+                                                  std::int64_t width, std::int64_t height,
+                                                  bool outside_blocked) {
   const double res = known.resolution_m() / n;
-  auto fine = std::make_shared<FineMap>();
-  fine->grid = map::OccupancyGrid(static_cast<int>(width), static_cast<int>(height), res,
-                                  known.origin_m() + res * Vec2(double(i0), double(j0)));
+  FineMap fine;
+  fine.grid = map::OccupancyGrid(static_cast<int>(width), static_cast<int>(height), res,
+                                 known.origin_m() + res * Vec2(double(i0), double(j0)));
   const auto coarse = [n](std::int64_t f) {  // floor division, for tiles past the border
     return static_cast<int>(f >= 0 ? f / n : -((-f + n - 1) / n));
   };
-  for (int j = 0; j < fine->grid.height(); ++j) {
-    for (int i = 0; i < fine->grid.width(); ++i) {
+  for (int j = 0; j < fine.grid.height(); ++j) {
+    for (int i = 0; i < fine.grid.width(); ++i) {
       if (known.IsBlocked(Cell{coarse(i0 + i), coarse(j0 + j)}))
-        fine->grid.SetBlocked(Cell{i, j}, true);
+        fine.grid.SetBlocked(Cell{i, j}, true);
     }
   }
-  fine->field = map::DistanceField(fine->grid, map::DistanceFieldOptions{outside_blocked});
+  fine.field = map::DistanceField(fine.grid, map::DistanceFieldOptions{outside_blocked});
   return fine;
 }
 
 std::shared_ptr<const RollingWindow::FineMap> RollingWindow::SharedFineMap(
     const map::OccupancyGrid& known, int subdivision) {
-  // The few maps seen last, newest first, up to kSharedBytes of fine maps (always the newest).
-  struct Entry {
+  struct Key {
     map::OccupancyGrid known;
     int subdivision;
-    std::shared_ptr<const FineMap> fine;
-  };
-  constexpr std::size_t kSharedBytes = std::size_t{256} << 20;
-  static std::mutex mutex;
-  static std::vector<Entry> entries;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (const Entry& e : entries) {
-      if (e.subdivision == subdivision && e.known == known) return e.fine;
+    bool operator==(const Key& other) const {
+      return subdivision == other.subdivision && known == other.known;
     }
-  }
-  // Computed outside the lock: two threads may both compute one map; the results are equal.
-  auto fine = MakeFineMap(known, subdivision, 0, 0, std::int64_t{known.width()} * subdivision,
-                          std::int64_t{known.height()} * subdivision, true);
-  std::lock_guard<std::mutex> lock(mutex);
-  entries.insert(entries.begin(), Entry{known, subdivision, fine});
-  std::size_t bytes = 0, keep = 0;
-  for (; keep < entries.size(); ++keep) {
-    bytes += entries[keep].fine->grid.cell_count() * (sizeof(double) + 1);
-    if (keep > 0 && bytes > kSharedBytes) break;
-  }
-  entries.resize(keep);
-  return fine;
+  };
+  // The last 4 maps, up to 256 MiB of fine maps.
+  static SharedCache<Key, FineMap> cache(4, std::size_t{256} << 20, [](const FineMap& f) {
+    return f.grid.cell_count() * (sizeof(double) + 1);
+  });
+  return cache.Get(Key{known, subdivision}, [&] {
+    return MakeFineMap(known, subdivision, 0, 0, std::int64_t{known.width()} * subdivision,
+                       std::int64_t{known.height()} * subdivision, true);
+  });
 }
 
 void RollingWindow::BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width,
                               std::int64_t height) {
   // The whole map's outside is blocked; a tile's outside is more of the map (its cells past
   // the map's border are blocked cells of the tile itself).
-  fine_ = tiled_ ? MakeFineMap(known_, subdivision_, i0, j0, width, height, false)
+  fine_ = tiled_ ? std::make_shared<const FineMap>(
+                       MakeFineMap(known_, subdivision_, i0, j0, width, height, false))
                  : SharedFineMap(known_, subdivision_);
   fine_lookup_ = LookupOf(fine_->grid, fine_->field);
 }

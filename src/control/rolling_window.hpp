@@ -169,10 +169,9 @@ class RollingWindow {
   /// The known map's fine map: computed, or the one a window of the same map made before.
   static std::shared_ptr<const FineMap> SharedFineMap(const map::OccupancyGrid& known,
                                                       int subdivision);
-  static std::shared_ptr<const FineMap> MakeFineMap(const map::OccupancyGrid& known,
-                                                    int subdivision, std::int64_t i0,
-                                                    std::int64_t j0, std::int64_t width,
-                                                    std::int64_t height, bool outside_blocked);
+  static FineMap MakeFineMap(const map::OccupancyGrid& known, int subdivision, std::int64_t i0,
+                             std::int64_t j0, std::int64_t width, std::int64_t height,
+                             bool outside_blocked);
   std::shared_ptr<const FineMap> fine_;
   Lookup fine_lookup_;
   int i0_ = 0, j0_ = 0, cells_ = 0;  ///< the window: cells [i0, i0 + cells) of fine_->grid

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/rng.hpp"
+#include "core/shared_cache.hpp"
 #include "core/text.hpp"
 #include "episode/components.hpp"
 #include "episode/metrics.hpp"
@@ -27,11 +28,36 @@ double MillisecondsSince(Clock::time_point since) {
 }
 
 /// The shortest collision-free path on `truth` for a disc of `radius_m`: Theta* on the map
-/// inflated by the radius, m; 0 when there is none.
+/// inflated by the radius, m; 0 when there is none. A pure function of its arguments, so the
+/// episodes of one map, start and goal without unknown obstacles (their truth is the known
+/// map) share one computation (the last 8, up to 64 MiB of maps).
 double ShortestPathM(const map::OccupancyGrid& truth, Cell start, Cell goal, double radius_m) {
-  const planning::PlanResult r = planning::PlanForDisc(*planning::MakeGridPlanner("theta"), truth,
-                                                      map::DistanceField(truth), start, goal, radius_m);
-  return r.status == planning::PlanStatus::kSuccess ? r.length_cells * truth.resolution_m() : 0.0;
+  struct Key {
+    map::OccupancyGrid truth;
+    Cell start, goal;
+    double radius_m;
+    bool operator==(const Key& o) const {
+      return start == o.start && goal == o.goal && radius_m == o.radius_m && truth == o.truth;
+    }
+  };
+  struct Length {
+    double m;
+    std::size_t bytes;
+  };
+  static SharedCache<Key, Length> cache(8, std::size_t{64} << 20,
+                                        [](const Length& l) { return l.bytes; });
+  return cache
+      .Get(Key{truth, start, goal, radius_m},
+           [&] {
+             const planning::PlanResult r =
+                 planning::PlanForDisc(*planning::MakeGridPlanner("theta"), truth,
+                                       map::DistanceField(truth), start, goal, radius_m);
+             return Length{r.status == planning::PlanStatus::kSuccess
+                               ? r.length_cells * truth.resolution_m()
+                               : 0.0,
+                           truth.cell_count() + sizeof(Key)};
+           })
+      ->m;
 }
 
 /// The first beam of `scan` whose range is not finite, if any.

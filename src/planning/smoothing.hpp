@@ -31,6 +31,8 @@ struct SmoothingConfig {
   double max_arc_radius_m = 2.0;
   /// Spacing of the clearance samples along an arc, m, > 0.
   double arc_check_spacing_m = 0.02;
+
+  bool operator==(const SmoothingConfig&) const = default;
 };
 
 /// One piece of a smoothed path: a straight segment, or an arc from `start_m` to `end_m`
