@@ -41,13 +41,13 @@ episode::StepEnvConfig ConfigOf(const std::string& action, int window_cells) {
 struct Arrays {
   py::array_t<float> scan, goal, twist;
   py::object window = py::none();
-  py::array_t<double> distance;
+  py::array_t<double> distance;  ///< rows of n (none for one env: its distance is a float)
 
   Arrays(int n, int beams, int cells)
       : scan(n ? std::vector<py::ssize_t>{n, beams} : std::vector<py::ssize_t>{beams}),
         goal(n ? std::vector<py::ssize_t>{n, 2} : std::vector<py::ssize_t>{2}),
         twist(n ? std::vector<py::ssize_t>{n, 2} : std::vector<py::ssize_t>{2}),
-        distance(std::max(n, 1)) {
+        distance(n) {
     if (cells > 0) {
       window = py::array_t<std::uint8_t>(n ? std::vector<py::ssize_t>{n, cells, cells}
                                            : std::vector<py::ssize_t>{cells, cells});
@@ -63,7 +63,6 @@ Arrays ObserveOne(const StepEnv& env) {
   Arrays a(0, env.beams(), env.config().window_cells);
   env.Observe(a.scan.mutable_data(), a.goal.mutable_data(), a.twist.mutable_data(),
               a.window_data());
-  a.distance.mutable_at(0) = env.distance_to_goal_m();
   return a;
 }
 
@@ -111,15 +110,15 @@ void BindStepEnv(py::module_& m) {
               return e.env.Step(a0, a1);
             });
             Arrays a = ObserveOne(e.env);
-            return py::make_tuple(a.scan, a.goal, a.twist, a.window, a.distance.at(0), s.terminated,
-                                  s.truncated, e.env.episode().time_s());
+            return py::make_tuple(a.scan, a.goal, a.twist, a.window, e.env.distance_to_goal_m(),
+                                  s.terminated, s.truncated, e.env.episode().time_s());
           },
           "Steps; returns (scan, goal, twist, window, distance to goal, terminated, truncated, "
           "time_s).")
       .def("observe",
            [](const PyEnv& e) {
              Arrays a = ObserveOne(e.env);
-             return py::make_tuple(a.Tuple(), a.distance.at(0));
+             return py::make_tuple(a.Tuple(), e.env.distance_to_goal_m());
            })
       .def("expert_action",
            [](PyEnv& e) {

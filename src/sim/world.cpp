@@ -350,11 +350,17 @@ struct World::Impl {
     for (const auto& m : moving) {
       if (!m->present) continue;
       const Vec2 from_body = pose.p_m - m->spec.motion.position_m();
+      // A body farther along either axis than the nearest so far cannot be the nearest (the
+      // root below is at least that far), so no root is taken; the slack, 1e-12 of the
+      // magnitudes involved, is far beyond any rounding of the root.
+      const double ax = std::abs(from_body.x()) - m->spec.radius_m;
+      const double ay = std::abs(from_body.y()) - m->spec.radius_m;
+      const double slack = 1e-12 * (std::abs(nearest) + std::abs(from_body.x()) +
+                                    std::abs(from_body.y()) + m->spec.radius_m);
+      if (std::max(ax, ay) > nearest + slack) continue;
       double gap;
       if (m->spec.box) {  // axis-aligned square box
-        const double dx = std::max(std::abs(from_body.x()) - m->spec.radius_m, 0.0);
-        const double dy = std::max(std::abs(from_body.y()) - m->spec.radius_m, 0.0);
-        gap = std::hypot(dx, dy);
+        gap = std::hypot(std::max(ax, 0.0), std::max(ay, 0.0));
       } else {
         gap = from_body.norm() - m->spec.radius_m;
       }
