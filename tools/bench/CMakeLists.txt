@@ -21,5 +21,8 @@ target_link_libraries(render_bench PRIVATE navbed_episode navbed_render navbed_o
 target_compile_definitions(render_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(step_env_bench step_env_bench.cpp)
-target_link_libraries(step_env_bench PRIVATE navbed_episode navbed_options)
+target_link_libraries(step_env_bench PRIVATE navbed_episode Threads::Threads navbed_options)
 target_compile_definitions(step_env_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(parallel_ceiling parallel_ceiling.cpp)
+target_link_libraries(parallel_ceiling PRIVATE Threads::Threads navbed_options)

@@ -4,6 +4,8 @@
 //    goal as in `navbed run`, resets included), and uniform random actions (the robot soon
 //    collides: resets are frequent);
 //  - its parts: the reset alone, and a step with the wheels held (no motion);
+//  - two StepEnvs on two threads without any synchronisation: what two threads can give
+//    this work on this machine;
 //  - VectorStepEnv with n = 2 and n = 8 on 1 and on 2 threads.
 // tools/bench/python_env adds the Python layer's cost beside these.
 //
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -134,6 +137,21 @@ int main(int argc, char** argv) {
   std::printf("| wheels held (no motion, no reset) | %.0f |\n", held);
   std::printf("| reset alone | %.2f ms |\n\n", reset_ms);
 
+  // The ceiling for two threads on this machine for this very work: two StepEnvs replaying
+  // on two threads with no synchronisation at all (each its own seeds).
+  {
+    episode::StepEnv second(loaded, {});
+    double rates[2] = {0.0, 0.0};
+    const auto replay_policy = [&](std::uint64_t seed, long k) {
+      const Actions& a = expert[(seed - 1) % expert.size()];
+      return a[std::min<std::size_t>(k, a.size() - 1)];
+    };
+    std::thread other([&] { rates[1] = StepsPerSecond(second, steps, 2, replay_policy); });
+    rates[0] = StepsPerSecond(env, steps, 1, replay_policy);
+    other.join();
+    std::printf("| two StepEnvs on two threads, no lockstep (the ceiling) | %.0f (%.2fx one) |\n\n",
+                rates[0] + rates[1], (rates[0] + rates[1]) / replay);
+  }
   std::printf("| VectorStepEnv, expert replay | steps/s (all envs) |\n|---|---|\n");
   for (int n : {2, 8}) {
     for (int threads : {1, 2}) {
