@@ -44,6 +44,9 @@ def test_vector_env_equals_single_envs_across_autoresets():
     actions = random_actions(low, high, steps, 42, n)
     obs, _ = vec.reset()
     single_obs = [e.reset()[0] for e in singles]
+    for k, o in enumerate(single_obs):
+        for key in o:
+            np.testing.assert_array_equal(obs[key][k], o[key])
     resets = 0
     for t in range(steps):
         obs, rewards, terminated, truncated, infos = vec.step(actions[t])
