@@ -240,7 +240,10 @@ void VectorStepEnv::Step(const double* actions, const std::vector<std::uint64_t>
   pool_->Run(size(), [&](int k) {
     StepEnv& env = *envs_[k];
     ended_[k].reset();
-    status[k] = env.Step(actions[2 * k], actions[2 * k + 1]);
+    // An episode that ended at its reset (no path from the start, a void first scan) ends
+    // now, as a terminated step.
+    status[k] =
+        env.running() ? env.Step(actions[2 * k], actions[2 * k + 1]) : StepStatus{true, false};
     if (status[k].terminated || status[k].truncated) {
       if (out.final_scan) {
         ObserveRow(env, k, out.final_scan, out.final_goal, out.final_twist, out.final_window,

@@ -117,7 +117,8 @@ class VectorStepEnv {
     double* final_distance_m = nullptr;
   };
   /// Steps every env with its action (actions[2k], actions[2k+1]); an ended env is reset to
-  /// next_seeds[k] and its result kept. Actions are all checked before any env steps.
+  /// next_seeds[k] and its result kept (an env whose episode ended at its reset, with no
+  /// path, say, ends in this step, terminated). Actions are all checked before any env steps.
   void Step(const double* actions, const std::vector<std::uint64_t>& next_seeds,
             std::vector<StepStatus>& status, const Output& out);
   /// Every env's observation as it stands, into rows of `out` (the final_* are not written).

@@ -132,3 +132,18 @@ def test_no_memory_growth_over_100000_steps():
     before = rss_kib()
     run(100_000)
     assert rss_kib() - before < 4096  # KiB: no per-step or per-episode leak
+
+
+def test_an_episode_that_ends_at_its_reset_is_reported_not_crashed():
+    # A NaN in the first scan voids the episode before its first step.
+    s = navbed.load_scenario(PAPER, {"debug.inject_nan_into": "scan", "debug.inject_nan_at_s": 0})
+    env = navbed.Env(s, seed=1)
+    _, info = env.reset()
+    assert info["outcome"] == "sim_invalid" and info["result"]["outcome"] == "sim_invalid"
+    with pytest.raises(ValueError, match="reset"):
+        env.step((0.0, 0.0))
+    vec = navbed.VectorEnv(s, 2, threads=2)
+    vec.reset()
+    _, _, terminated, truncated, infos = vec.step(np.zeros((2, 2)))
+    assert terminated.all() and not truncated.any()
+    assert [i["outcome"] for i in infos["final_info"]] == ["sim_invalid", "sim_invalid"]
