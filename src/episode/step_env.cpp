@@ -120,14 +120,15 @@ void ObserveEpisode(const Episode& episode, int window_cells, float* scan, float
 }
 
 /// Runs job(k) for k in [0, n) on `threads` threads: the caller's and threads - 1 workers,
-/// each taking the next job not yet taken (steps vary in cost: a replan, a reset), so that
-/// with more envs than threads the load evens out. Which thread runs which env changes
-/// nothing in it. Workers spin a little before they sleep, so that a loop of short steps
-/// does not pay a wake-up every step.
+/// thread t always taking k = t, t + threads, ...: an env stays on its thread, its memory in
+/// that core's caches and its allocator's arena (handing envs to whichever thread is free
+/// measured 15-20 % slower on two threads, though it evens out uneven steps). Which thread
+/// runs which env changes nothing in it. Workers spin a little before they sleep, so that a
+/// loop of short steps does not pay a wake-up every step.
 class VectorStepEnv::Pool {
  public:
   explicit Pool(int threads) {
-    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { Work(); });
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { Work(t); });
   }
   ~Pool() {
     {
@@ -142,7 +143,6 @@ class VectorStepEnv::Pool {
   void Run(int n, const std::function<void(int)>& job) {
     job_ = &job;
     n_ = n;
-    next_.store(0, std::memory_order_relaxed);
     error_ = nullptr;
     pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
     {
@@ -150,22 +150,22 @@ class VectorStepEnv::Pool {
       generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    Share();
+    Share(0);
     while (pending_.load(std::memory_order_acquire) > 0) std::this_thread::yield();
     if (error_) std::rethrow_exception(error_);
   }
 
  private:
-  void Share() {
+  void Share(int t) {
     try {
-      for (int k; (k = next_.fetch_add(1, std::memory_order_relaxed)) < n_;) (*job_)(k);
+      for (int k = t; k < n_; k += static_cast<int>(workers_.size()) + 1) (*job_)(k);
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!error_) error_ = std::current_exception();
     }
   }
 
-  void Work() {
+  void Work(int t) {
     std::uint64_t seen = 0;
     for (;;) {
       // Spin for about 0.2 ms, then sleep until the next generation.
@@ -179,7 +179,7 @@ class VectorStepEnv::Pool {
       }
       seen = generation_.load(std::memory_order_acquire);
       if (quit_) return;
-      Share();
+      Share(t);
       pending_.fetch_sub(1, std::memory_order_acq_rel);
     }
   }
@@ -189,7 +189,6 @@ class VectorStepEnv::Pool {
   std::condition_variable wake_;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> pending_{0};
-  std::atomic<int> next_{0};  ///< the next job to take
   const std::function<void(int)>* job_ = nullptr;
   int n_ = 0;
   bool quit_ = false;

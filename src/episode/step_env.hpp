@@ -90,7 +90,7 @@ void ObserveEpisode(const Episode& episode, int window_cells, float* scan, float
                     float* twist, std::uint8_t* window);
 
 /// n StepEnvs stepped together by `threads` threads (the caller's and threads - 1 workers
-/// that live as long as this object; each takes the next env not yet stepped). Each env auto-resets
+/// that live as long as this object; env k always on thread k mod threads). Each env auto-resets
 /// when its episode ends, as Gymnasium's vector API does (before 1.0): the observation returned is
 /// the new episode's first, the ended episode's result is kept for the caller (last_result).
 class VectorStepEnv {

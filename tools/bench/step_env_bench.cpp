@@ -6,7 +6,7 @@
 //  - its parts: the reset alone, and a step with the wheels held (no motion);
 //  - two StepEnvs on two threads without any synchronisation: what two threads can give
 //    this work on this machine;
-//  - VectorStepEnv with n = 2 and n = 8 on 1 and on 2 threads.
+//  - VectorStepEnv with n = 2, 4 and 8 on 1 and on 2 threads.
 // tools/bench/python_env adds the Python layer's cost beside these.
 //
 //   build/release/tools/bench/step_env_bench [SCENARIO [STEPS [SEEDS]]]   (default: the
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
                 rates[0] + rates[1], (rates[0] + rates[1]) / replay);
   }
   std::printf("| VectorStepEnv, expert replay | steps/s (all envs) |\n|---|---|\n");
-  for (int n : {2, 8}) {
+  for (int n : {2, 4, 8}) {
     for (int threads : {1, 2}) {
       std::printf("| n=%d, %d thread%s | %.0f |\n", n, threads, threads > 1 ? "s" : "",
                   VectorStepsPerSecond(loaded, expert, n, threads, steps));
