@@ -49,18 +49,6 @@ def default_reward(obs: Dict[str, np.ndarray], action: np.ndarray, info: Dict[st
     return float(r)
 
 
-def default_rewards(progress_m: np.ndarray, outcomes: Sequence[Optional[str]]) -> np.ndarray:
-    """:func:`default_reward` over arrays (VectorEnv): progress_m per env, outcomes (None
-    while running); the same figures, term by term."""
-    rewards = progress_m + STEP_PENALTY
-    for k, outcome in enumerate(outcomes):
-        if outcome == "arrived":
-            rewards[k] += ARRIVAL_REWARD
-        elif outcome == "collision":
-            rewards[k] += COLLISION_PENALTY
-    return rewards
-
-
 def _scenario(scenario):
     from . import load_scenario  # late: the package imports this module
     return scenario if isinstance(scenario, _core.Scenario) else load_scenario(scenario)
@@ -220,8 +208,6 @@ class VectorEnv:
         self.action_space = spaces.box(np.tile(single.action_low, (n, 1)).astype(np.float32),
                                        np.tile(single.action_high, (n, 1)).astype(np.float32),
                                        (n, 2), np.float32)
-        self._distance = np.zeros(n)
-        self._current = list(self._seeds)
 
     def _obs(self, arrays) -> Dict[str, np.ndarray]:
         scan, goal, twist, window = arrays
@@ -233,49 +219,43 @@ class VectorEnv:
         own); returns (observations, infos)."""
         if seed is not None:
             self._seeds = [seed + k for k in range(self.num_envs)] if isinstance(seed, int) else list(seed)
-        self._current = list(self._seeds)
-        arrays, self._distance = self._core.reset(self._current)
-        self._distance = self._distance.copy()
-        return self._obs(arrays), {"seed": np.array(self._current)}
+        arrays, _ = self._core.reset(list(self._seeds))
+        return self._obs(arrays), {"seed": self._core.seeds}
 
     def step(self, actions):
         """Steps every env; returns (observations, rewards, terminated, truncated, infos)."""
         a = np.asarray(actions, dtype=np.float64)
-        n = self.num_envs
-        next_seeds = [s + n for s in self._current]
-        (arrays, distance, terminated, truncated, final_arrays, final_distance,
-         results) = self._core.step(a, next_seeds)
+        arrays, distance, progress, seeds, terminated, truncated, ended = self._core.step(a)
         obs = self._obs(arrays)
-        ended = terminated | truncated
-        d_now = np.where(ended, final_distance, distance)
-        progress = self._distance - d_now
-        self._distance = distance
+        n = self.num_envs
         outcome = np.empty(n, dtype=object)  # None where no episode ended
         final_observation = np.empty(n, dtype=object)
         final_info = np.empty(n, dtype=object)
-        seeds = np.array(self._current)
-        if ended.any():
-            final_obs = self._obs(final_arrays)
-            for k in np.flatnonzero(ended):
-                result = json.loads(results[k])
-                outcome[k] = result["outcome"]
-                final_observation[k] = {key: value[k] for key, value in final_obs.items()}
-                final_info[k] = {"outcome": outcome[k], "progress_m": progress[k],
-                                 "distance_to_goal_m": d_now[k], "seed": self._current[k],
-                                 "time_s": result["time_s"], "result": result}
-                self._current[k] = next_seeds[k]
+        for k, final_arrays, final_distance, text in ended:
+            result = json.loads(text)
+            outcome[k] = result["outcome"]
+            final_observation[k] = self._obs(final_arrays)
+            final_info[k] = {"outcome": outcome[k], "progress_m": progress[k],
+                             "distance_to_goal_m": final_distance, "seed": int(seeds[k]),
+                             "time_s": result["time_s"], "result": result}
         if self._reward is default_reward:  # vectorised, the same figures
-            rewards = default_rewards(progress, outcome)
+            rewards = progress + STEP_PENALTY
+            for k, *_ in ended:
+                if outcome[k] == "arrived":
+                    rewards[k] += ARRIVAL_REWARD
+                elif outcome[k] == "collision":
+                    rewards[k] += COLLISION_PENALTY
         else:
             rewards = np.zeros(n)
             for k in range(n):
                 info = final_info[k] or {"outcome": None, "progress_m": progress[k],
-                                         "distance_to_goal_m": d_now[k], "seed": seeds[k]}
+                                         "distance_to_goal_m": distance[k], "seed": int(seeds[k])}
                 o = final_observation[k] or {key: value[k] for key, value in obs.items()}
                 rewards[k] = self._reward(o, a[k], info)
+        ended_mask = terminated | truncated
         infos = {"final_observation": final_observation, "final_info": final_info,
-                 "_final_observation": ended, "_final_info": ended, "outcome": outcome,
-                 "progress_m": progress, "distance_to_goal_m": d_now, "seed": seeds}
+                 "_final_observation": ended_mask, "_final_info": ended_mask, "outcome": outcome,
+                 "progress_m": progress, "distance_to_goal_m": distance, "seed": seeds}
         return obs, rewards, terminated, truncated, infos
 
     def expert_actions(self) -> np.ndarray:

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -144,30 +145,104 @@ void BindStepEnv(py::module_& m) {
       .def_property_readonly("range_m", [](const PyEnv& e) { return e.env.max_range_m(); });
 }
 
+/// A VectorStepEnv with the bookkeeping navbed.VectorEnv needs each step done here: each env's
+/// seed (the next episode takes the previous seed + n), its distance to the goal before the
+/// step (for the progress), and the final observations of ended episodes (kept in C++
+/// buffers, turned into arrays only for the envs that ended).
 struct PyVectorEnv {
   PyVectorEnv(Loaded loaded, const std::string& action, int window_cells, int n, int threads)
       : env(std::move(loaded), ConfigOf(action, window_cells), n, threads),
         beams(env.env(0).beams()),
-        cells(window_cells) {}
+        cells(window_cells),
+        seeds(n),
+        distance(n),
+        final_scan(static_cast<std::size_t>(n) * beams),
+        final_goal(2 * n),
+        final_twist(2 * n),
+        final_window(static_cast<std::size_t>(n) * cells * cells),
+        final_distance(n) {}
   VectorStepEnv env;
   int beams, cells;
+  std::vector<std::uint64_t> seeds;  ///< each env's current episode's seed
+  std::vector<double> distance;      ///< each env's distance to the goal after the last step
+  std::vector<float> final_scan, final_goal, final_twist;
+  std::vector<std::uint8_t> final_window;
+  std::vector<double> final_distance;
 };
 
-VectorStepEnv::Output OutputOf(Arrays& now, Arrays* final_obs) {
+VectorStepEnv::Output OutputOf(Arrays& now, PyVectorEnv& v) {
   VectorStepEnv::Output out;
   out.scan = now.scan.mutable_data();
   out.goal = now.goal.mutable_data();
   out.twist = now.twist.mutable_data();
   out.window = now.window_data();
   out.distance_m = now.distance.mutable_data();
-  if (final_obs) {
-    out.final_scan = final_obs->scan.mutable_data();
-    out.final_goal = final_obs->goal.mutable_data();
-    out.final_twist = final_obs->twist.mutable_data();
-    out.final_window = final_obs->window_data();
-    out.final_distance_m = final_obs->distance.mutable_data();
-  }
+  out.final_scan = v.final_scan.data();
+  out.final_goal = v.final_goal.data();
+  out.final_twist = v.final_twist.data();
+  out.final_window = v.cells > 0 ? v.final_window.data() : nullptr;
+  out.final_distance_m = v.final_distance.data();
   return out;
+}
+
+/// Row k of the final-observation buffers as (scan, goal, twist, window or None).
+py::tuple FinalObservation(const PyVectorEnv& v, int k) {
+  py::array_t<float> scan(v.beams), goal(2), twist(2);
+  std::copy_n(v.final_scan.data() + static_cast<std::size_t>(k) * v.beams, v.beams,
+              scan.mutable_data());
+  std::copy_n(v.final_goal.data() + 2 * k, 2, goal.mutable_data());
+  std::copy_n(v.final_twist.data() + 2 * k, 2, twist.mutable_data());
+  py::object window = py::none();
+  if (v.cells > 0) {
+    py::array_t<std::uint8_t> w({v.cells, v.cells});
+    std::copy_n(v.final_window.data() + static_cast<std::size_t>(k) * v.cells * v.cells,
+                v.cells * v.cells, w.mutable_data());
+    window = w;
+  }
+  return py::make_tuple(scan, goal, twist, window);
+}
+
+py::array_t<std::uint64_t> SeedArray(const std::vector<std::uint64_t>& seeds) {
+  py::array_t<std::uint64_t> a(static_cast<py::ssize_t>(seeds.size()));
+  std::copy(seeds.begin(), seeds.end(), a.mutable_data());
+  return a;
+}
+
+/// (observation, distance, progress, seeds, terminated, truncated, ended): progress is the
+/// step's decrease of each env's distance to the goal (to the final one for an env that
+/// ended), seeds the seed each env ran in this step, ended a list of (k, final observation,
+/// final distance, result JSON) for the envs whose episode ended.
+py::tuple VectorStep(
+    PyVectorEnv& v, const py::array_t<double, py::array::c_style | py::array::forcecast>& actions) {
+  const int n = v.env.size();
+  if (actions.ndim() != 2 || actions.shape(0) != n || actions.shape(1) != 2)
+    throw py::value_error("actions must have shape (" + std::to_string(n) + ", 2)");
+  std::vector<std::uint64_t> next(n);
+  for (int k = 0; k < n; ++k) next[k] = v.seeds[k] + static_cast<std::uint64_t>(n);
+  Arrays now(n, v.beams, v.cells);
+  const VectorStepEnv::Output out = OutputOf(now, v);
+  std::vector<episode::StepStatus> status;
+  Guarded("InputError", [&] {
+    py::gil_scoped_release release;
+    v.env.Step(actions.data(), next, status, out);
+  });
+  py::array_t<bool> terminated(n), truncated(n);
+  py::array_t<double> progress(n);
+  const py::array_t<std::uint64_t> ran = SeedArray(v.seeds);
+  py::list ended;
+  const double* distance = now.distance.data();
+  for (int k = 0; k < n; ++k) {
+    terminated.mutable_at(k) = status[k].terminated;
+    truncated.mutable_at(k) = status[k].truncated;
+    const episode::EpisodeResult* r = v.env.last_result(k);
+    progress.mutable_at(k) = v.distance[k] - (r ? v.final_distance[k] : distance[k]);
+    v.distance[k] = distance[k];
+    if (!r) continue;
+    ended.append(py::make_tuple(k, FinalObservation(v, k), v.final_distance[k],
+                                episode::EpisodeJson(*r, -1)));
+    v.seeds[k] = next[k];
+  }
+  return py::make_tuple(now.Tuple(), now.distance, progress, ran, terminated, truncated, ended);
 }
 
 void BindVectorEnv(py::module_& m) {
@@ -179,41 +254,20 @@ void BindVectorEnv(py::module_& m) {
              if (static_cast<int>(seeds.size()) != v.env.size())
                throw py::value_error("reset needs one seed per env");
              Arrays now(v.env.size(), v.beams, v.cells);
-             const VectorStepEnv::Output out = OutputOf(now, nullptr);
+             const VectorStepEnv::Output out = OutputOf(now, v);
              {
                py::gil_scoped_release release;
                v.env.Reset(seeds);
                v.env.Observe(out);
              }
+             v.seeds = seeds;
+             std::copy_n(now.distance.data(), v.env.size(), v.distance.begin());
              return py::make_tuple(now.Tuple(), now.distance);
            })
-      .def("step",
-           [](PyVectorEnv& v, const py::array_t<double, py::array::c_style | py::array::forcecast>& actions,
-              const std::vector<std::uint64_t>& next_seeds) {
-             const int n = v.env.size();
-             if (actions.ndim() != 2 || actions.shape(0) != n || actions.shape(1) != 2)
-               throw py::value_error("actions must have shape (" + std::to_string(n) + ", 2)");
-             if (static_cast<int>(next_seeds.size()) != n)
-               throw py::value_error("step needs one next seed per env");
-             Arrays now(n, v.beams, v.cells), final_obs(n, v.beams, v.cells);
-             const VectorStepEnv::Output out = OutputOf(now, &final_obs);
-             std::vector<episode::StepStatus> status;
-             Guarded("InputError", [&] {
-               py::gil_scoped_release release;
-               v.env.Step(actions.data(), next_seeds, status, out);
-             });
-             py::array_t<bool> terminated(n), truncated(n);
-             py::list results;
-             for (int k = 0; k < n; ++k) {
-               terminated.mutable_at(k) = status[k].terminated;
-               truncated.mutable_at(k) = status[k].truncated;
-               const episode::EpisodeResult* r = v.env.last_result(k);
-               results.append(r ? py::object(py::str(episode::EpisodeJson(*r, -1))) : py::object(py::none()));
-             }
-             return py::make_tuple(now.Tuple(), now.distance, terminated, truncated, final_obs.Tuple(),
-                                   final_obs.distance, results);
-           })
-      .def("expert_actions", [](PyVectorEnv& v) {
+      .def("step", &VectorStep, py::arg("actions"),
+           "Steps every env (autoreset: the next seed is the previous + n); see VectorStep.")
+      .def("expert_actions",
+           [](PyVectorEnv& v) {
              py::array_t<double> a({v.env.size(), 2});
              for (int k = 0; k < v.env.size(); ++k) {
                const auto e = v.env.env(k).ExpertAction();
@@ -222,6 +276,7 @@ void BindVectorEnv(py::module_& m) {
              }
              return a;
            })
+      .def_property_readonly("seeds", [](const PyVectorEnv& v) { return SeedArray(v.seeds); })
       .def_property_readonly("size", [](const PyVectorEnv& v) { return v.env.size(); });
 }
 
