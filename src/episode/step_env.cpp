@@ -11,11 +11,9 @@
 #include <thread>
 
 #include "control/rolling_window.hpp"
-#include "core/angles.hpp"
 #include "core/check.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
-#include "scenario/scenario_io.hpp"
 
 namespace navbed::episode {
 
