@@ -62,6 +62,12 @@ def _check_keys(observation: Sequence[str]) -> Tuple[str, ...]:
     return keys
 
 
+def _select(arrays, keys) -> Dict[str, np.ndarray]:
+    """The observation dict of the chosen keys from the core's (scan, goal, twist, window)."""
+    values = dict(zip(("scan", "goal", "twist", "window"), arrays))
+    return {key: values[key] for key in keys}
+
+
 def _observation_spaces(beams: int, range_m: float, cells: int, keys) -> Dict[str, Any]:
     big = np.finfo(np.float32).max
     all_spaces = {
@@ -106,16 +112,11 @@ class Env:
         self.action_space = spaces.box(np.array(self._core.action_low, np.float32),
                                        np.array(self._core.action_high, np.float32), (2,), np.float32)
 
-    def _obs(self, arrays) -> Dict[str, np.ndarray]:
-        scan, goal, twist, window = arrays
-        values = {"scan": scan, "goal": goal, "twist": twist, "window": window}
-        return {key: values[key] for key in self._keys}
-
-    def _info(self, distance: float, progress: float) -> Dict[str, Any]:
-        outcome = None if self._core.running else self._core.outcome
-        info = {"outcome": outcome, "time_s": self._core.time_s, "distance_to_goal_m": distance,
-                "progress_m": progress, "seed": self._core.seed}
-        if outcome is not None:
+    def _info(self, distance: float, progress: float, time_s: float, ended: bool) -> Dict[str, Any]:
+        info = {"outcome": None, "time_s": time_s, "distance_to_goal_m": distance,
+                "progress_m": progress, "seed": self._seed}
+        if ended:
+            info["outcome"] = self._core.outcome
             info["result"] = json.loads(self._core.result_json())
         return info
 
@@ -128,7 +129,8 @@ class Env:
         self._next_seed += self._seed_step
         self._started = True
         arrays, self._distance = self._core.observe()
-        return self._obs(arrays), self._info(self._distance, 0.0)
+        info = self._info(self._distance, 0.0, self._core.time_s, not self._core.running)
+        return _select(arrays, self._keys), info
 
     def step(self, action):
         """One control period; returns (observation, reward, terminated, truncated, info)."""
@@ -138,15 +140,10 @@ class Env:
         if a.size != 2:
             raise ValueError(f"action must have 2 elements, not {a.size}")
         a0, a1 = a.flat
-        scan, goal, twist, window, distance, terminated, truncated, time_s = self._core.step(a0, a1)
-        info = {"outcome": None, "time_s": time_s, "distance_to_goal_m": distance,
-                "progress_m": self._distance - distance, "seed": self._seed}
-        if terminated or truncated:
-            info["outcome"] = self._core.outcome
-            info["result"] = json.loads(self._core.result_json())
+        *arrays, distance, terminated, truncated, time_s = self._core.step(a0, a1)
+        info = self._info(distance, self._distance - distance, time_s, terminated or truncated)
         self._distance = distance
-        values = {"scan": scan, "goal": goal, "twist": twist, "window": window}
-        obs = {key: values[key] for key in self._keys}
+        obs = _select(arrays, self._keys)
         return obs, self._reward(obs, a, info), terminated, truncated, info
 
     def expert_action(self) -> np.ndarray:
@@ -209,24 +206,19 @@ class VectorEnv:
                                        np.tile(single.action_high, (n, 1)).astype(np.float32),
                                        (n, 2), np.float32)
 
-    def _obs(self, arrays) -> Dict[str, np.ndarray]:
-        scan, goal, twist, window = arrays
-        values = {"scan": scan, "goal": goal, "twist": twist, "window": window}
-        return {key: values[key] for key in self._keys}
-
     def reset(self, seed: Union[None, int, Sequence[int]] = None, options: Optional[dict] = None):
         """Resets every env (seed: an int s gives env k seed s + k; a list gives each its
         own); returns (observations, infos)."""
         if seed is not None:
             self._seeds = [seed + k for k in range(self.num_envs)] if isinstance(seed, int) else list(seed)
         arrays, _ = self._core.reset(list(self._seeds))
-        return self._obs(arrays), {"seed": self._core.seeds}
+        return _select(arrays, self._keys), {"seed": self._core.seeds}
 
     def step(self, actions):
         """Steps every env; returns (observations, rewards, terminated, truncated, infos)."""
         a = np.asarray(actions, dtype=np.float64)
         arrays, distance, progress, seeds, terminated, truncated, ended = self._core.step(a)
-        obs = self._obs(arrays)
+        obs = _select(arrays, self._keys)
         n = self.num_envs
         outcome = np.empty(n, dtype=object)  # None where no episode ended
         final_observation = np.empty(n, dtype=object)
@@ -234,17 +226,14 @@ class VectorEnv:
         for k, final_arrays, final_distance, text in ended:
             result = json.loads(text)
             outcome[k] = result["outcome"]
-            final_observation[k] = self._obs(final_arrays)
+            final_observation[k] = _select(final_arrays, self._keys)
             final_info[k] = {"outcome": outcome[k], "progress_m": progress[k],
                              "distance_to_goal_m": final_distance, "seed": int(seeds[k]),
                              "time_s": result["time_s"], "result": result}
-        if self._reward is default_reward:  # vectorised, the same figures
+        if self._reward is default_reward:  # vectorised for the running envs: the same figures
             rewards = progress + STEP_PENALTY
             for k, *_ in ended:
-                if outcome[k] == "arrived":
-                    rewards[k] += ARRIVAL_REWARD
-                elif outcome[k] == "collision":
-                    rewards[k] += COLLISION_PENALTY
+                rewards[k] = default_reward(final_observation[k], a[k], final_info[k])
         else:
             rewards = np.zeros(n)
             for k in range(n):

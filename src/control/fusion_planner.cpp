@@ -188,15 +188,11 @@ bool FusionPlanner::Start(const Pose2& pose, double t_s) {
 bool FusionPlanner::BeamMayMeetSensed(const Vec2& origin, const Vec2& direction,
                                       double range_m) const {
   // A cell the beam's traversal visits meets the segment, so it meets the cell's circumscribed
-  // circle (grown a little against rounding).
-  const double r = known_.resolution_m() * (0.5 * std::sqrt(2.0) + 1e-9) + 1e-12;
-  for (const Cell& c : sensed_blocked_) {
-    const Vec2 offset = known_.CellCenter(c) - origin;
-    const double along = offset.dot(direction);
-    if (along < -r || along - r > range_m) continue;
-    if (offset.squaredNorm() - along * along <= r * r * (1.0 + 1e-9) + 1e-12) return true;
-  }
-  return false;
+  // circle.
+  const double r = known_.resolution_m() * 0.5 * std::sqrt(2.0);
+  return std::any_of(sensed_blocked_.begin(), sensed_blocked_.end(), [&](const Cell& c) {
+    return SegmentMayMeetDisc(origin, direction, range_m, known_.CellCenter(c), r);
+  });
 }
 
 void FusionPlanner::ClearBeams(const ScanView& scan) {

@@ -38,6 +38,19 @@ struct Cell {
 };
 
 /// Distance from point p to the segment a-b (a point when a == b).
+/// Whether the segment from `origin` along unit `direction` for `length_m` may meet the disc
+/// of `radius_m` around `centre`: false only when it certainly does not (the disc grown by a
+/// relative 1e-9 and an absolute 1e-12, far beyond any rounding). A cheap cull before an
+/// exact test that it never changes.
+inline bool SegmentMayMeetDisc(const Vec2& origin, const Vec2& direction, double length_m,
+                               const Vec2& centre, double radius_m) {
+  const double r = radius_m * (1.0 + 1e-9) + 1e-12;
+  const Vec2 offset = centre - origin;
+  const double along = offset.dot(direction);
+  if (along < -r || along - r > length_m) return false;
+  return offset.squaredNorm() - along * along <= r * r;
+}
+
 inline double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double length_sq = ab.squaredNorm();

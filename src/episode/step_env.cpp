@@ -17,6 +17,18 @@
 
 namespace navbed::episode {
 
+namespace {
+
+/// An InputError naming `where` and `field` unless both parts of the action are finite.
+void RequireFinite(double a0, double a1, const char* where, const std::string& field) {
+  if (std::isfinite(a0) && std::isfinite(a1)) return;
+  throw InputError(Problem{SourceLocation{where, 0, 0}, field,
+                           "(" + FormatNumber(a0) + ", " + FormatNumber(a1) + ")",
+                           "must be finite"});
+}
+
+}  // namespace
+
 StepEnv::StepEnv(std::shared_ptr<const scenario::LoadedScenario> loaded, StepEnvConfig config)
     : loaded_(std::move(loaded)), config_(config) {
   NAVBED_CHECK(loaded_ != nullptr);
@@ -48,11 +60,7 @@ std::array<double, 2> StepEnv::action_low() const {
 }
 
 Twist2 StepEnv::TwistOfAction(double a0, double a1) const {
-  if (!std::isfinite(a0) || !std::isfinite(a1)) {
-    throw InputError(Problem{SourceLocation{"action", 0, 0}, "",
-                             "(" + FormatNumber(a0) + ", " + FormatNumber(a1) + ")",
-                             "must be finite"});
-  }
+  RequireFinite(a0, a1, "action", "");
   const auto lo = action_low(), hi = action_high();
   a0 = std::clamp(a0, lo[0], hi[0]);
   a1 = std::clamp(a1, lo[1], hi[1]);
@@ -226,12 +234,7 @@ void VectorStepEnv::Step(const double* actions, const std::vector<std::uint64_t>
                          std::vector<StepStatus>& status, const Output& out) {
   NAVBED_CHECK(static_cast<int>(next_seeds.size()) == size());
   for (int k = 0; k < size(); ++k) {
-    if (!std::isfinite(actions[2 * k]) || !std::isfinite(actions[2 * k + 1])) {
-      throw InputError(Problem{SourceLocation{"actions", 0, 0}, "row " + std::to_string(k),
-                               "(" + FormatNumber(actions[2 * k]) + ", " +
-                                   FormatNumber(actions[2 * k + 1]) + ")",
-                               "must be finite"});
-    }
+    RequireFinite(actions[2 * k], actions[2 * k + 1], "actions", "row " + std::to_string(k));
   }
   status.assign(size(), StepStatus{});
   pool_->Run(size(), [&](int k) {

@@ -24,19 +24,6 @@ double MarchGrid(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec
   return range;
 }
 
-/// False only when the ray from `origin` along unit `direction` cannot meet `box` before
-/// `range_m`: it misses a circle around the box (radius the sum of the half extents, at least
-/// the circumscribed one's, grown by a relative 1e-9 against rounding; no square root per
-/// ray) or meets it only beyond range_m. A cheap cull before RayBox's exact test; it never
-/// changes a scan.
-bool MayHitBefore(const Vec2& origin, const Vec2& direction, const BoxShape& box, double range_m) {
-  const double r = (std::abs(box.half_extents_m.x()) + std::abs(box.half_extents_m.y())) * (1.0 + 1e-9) + 1e-12;
-  const Vec2 offset = box.centre_m - origin;
-  const double along = offset.dot(direction);
-  if (along < -r || along - r > range_m) return false;
-  return offset.squaredNorm() - along * along <= r * r * (1.0 + 1e-9) + 1e-12;
-}
-
 }  // namespace
 
 double RayCircle(const Vec2& origin, const Vec2& direction, const CircleShape& circle) {
@@ -83,7 +70,11 @@ double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angl
   double range = MarchGrid(grid, origin_m, direction, max_range_m);
   for (const CircleShape& circle : circles) range = std::min(range, RayCircle(origin_m, direction, circle));
   for (const BoxShape& box : boxes) {
-    if (MayHitBefore(origin_m, direction, box, std::min(range, max_range_m))) {
+    // Culled by a disc around the box (radius the sum of the half extents, at least the
+    // circumscribed one's: no square root per ray and box).
+    const double around_m = std::abs(box.half_extents_m.x()) + std::abs(box.half_extents_m.y());
+    if (SegmentMayMeetDisc(origin_m, direction, std::min(range, max_range_m), box.centre_m,
+                           around_m)) {
       range = std::min(range, RayBox(origin_m, direction, box));
     }
   }

@@ -33,6 +33,13 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 using Actions = std::vector<std::array<double, 2>>;
 std::uint64_t kRecordedSeeds = 100;  // argv[3]
 
+/// Step k of seed's recorded expert actions (the last one past the episode's end).
+const std::array<double, 2>& ExpertAt(const std::vector<Actions>& expert, std::uint64_t seed,
+                                      long k) {
+  const Actions& a = expert[(seed - 1) % expert.size()];
+  return a[std::min<std::size_t>(static_cast<std::size_t>(k), a.size() - 1)];
+}
+
 /// The expert's actions along seed's episode.
 Actions RecordExpert(episode::StepEnv& env, std::uint64_t seed) {
   Actions actions;
@@ -83,8 +90,7 @@ double VectorStepsPerSecond(const std::shared_ptr<const scenario::LoadedScenario
   const auto started = Clock::now();
   for (long t = 0; t < vector_steps; ++t) {
     for (int e = 0; e < n; ++e) {
-      const Actions& a = expert[(seeds[e] - 1) % expert.size()];
-      const auto& x = a[std::min<std::size_t>(k[e]++, a.size() - 1)];
+      const auto& x = ExpertAt(expert, seeds[e], k[e]++);
       actions[2 * e] = x[0];
       actions[2 * e + 1] = x[1];
     }
@@ -114,10 +120,8 @@ int main(int argc, char** argv) {
   for (std::uint64_t seed = 1; seed <= kRecordedSeeds; ++seed)
     expert.push_back(RecordExpert(env, seed));
 
-  const double replay = StepsPerSecond(env, steps, 1, [&](std::uint64_t seed, long k) {
-    const Actions& a = expert[(seed - 1) % expert.size()];
-    return a[std::min<std::size_t>(k, a.size() - 1)];
-  });
+  const auto replay_policy = [&](std::uint64_t seed, long k) { return ExpertAt(expert, seed, k); };
+  const double replay = StepsPerSecond(env, steps, 1, replay_policy);
   Rng rng(7);
   const auto lo = env.action_low(), hi = env.action_high();
   const double random = StepsPerSecond(env, steps, 1, [&](std::uint64_t, long) {
@@ -142,10 +146,6 @@ int main(int argc, char** argv) {
   {
     episode::StepEnv second(loaded, {});
     double rates[2] = {0.0, 0.0};
-    const auto replay_policy = [&](std::uint64_t seed, long k) {
-      const Actions& a = expert[(seed - 1) % expert.size()];
-      return a[std::min<std::size_t>(k, a.size() - 1)];
-    };
     std::thread other([&] { rates[1] = StepsPerSecond(second, steps, 2, replay_policy); });
     rates[0] = StepsPerSecond(env, steps, 1, replay_policy);
     other.join();
