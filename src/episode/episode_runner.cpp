@@ -14,6 +14,7 @@
 #include "episode/metrics.hpp"
 #include "episode/world_builder.hpp"
 #include "map/distance_field.hpp"
+#include "map/rectangles.hpp"
 #include "planning/planners.hpp"
 #include "scenario/scenario_io.hpp"
 #include "sim/unknown_obstacles.hpp"
@@ -113,8 +114,8 @@ class Episode::Impl {
   void Finish();
 
   /// Places the paper's unknown obstacles (on the first path of the improved planner) and
-  /// measures the shortest path on the true map.
-  void PlaceUnknownObstacles();
+  /// measures the shortest path on the true map; returns that map.
+  map::OccupancyGrid PlaceUnknownObstacles();
   /// Each sensor due at `step` read and handed to the planner; false when the run ends.
   bool Sense(std::int64_t step);
   /// One control cycle with `command`; false when the run ends.
@@ -140,6 +141,7 @@ class Episode::Impl {
   const control::FusionConfig config_;
   control::FusionPlanner fusion_;
   std::unique_ptr<sim::World> world_;
+  std::vector<map::CellRect> map_rects_;  ///< the map's blocked cells, merged, for scenes
   std::vector<std::unique_ptr<sim::Sensor>> sensors_;
   std::vector<int> steps_per_reading_;
   int steps_per_control_ = 1;
@@ -168,12 +170,21 @@ std::optional<scenario::LoadedScenario> DrawMap(const scenario::LoadedScenario& 
   return drawn;
 }
 
+/// What the planner knows beforehand (planner.prior): the map, or for "none" a free grid of
+/// its extent.
+map::OccupancyGrid PriorMap(const scenario::LoadedScenario& loaded) {
+  const map::OccupancyGrid& m = loaded.grid;
+  if (loaded.scenario.planner.prior == "full") return m;
+  return map::OccupancyGrid(m.width(), m.height(), m.resolution_m(), m.origin_m());
+}
+
 control::FusionPlanner MakeFusion(const scenario::LoadedScenario& loaded,
                                   const control::FusionConfig& config,
                                   const EpisodeOptions& options) {
   const Vec2 goal_m(loaded.scenario.goal.x_m, loaded.scenario.goal.y_m);
-  if (!options.local_planner) return control::FusionPlanner(loaded.grid, goal_m, config);
-  return control::FusionPlanner(loaded.grid, goal_m, config, options.local_planner(config.local));
+  const map::OccupancyGrid prior = PriorMap(loaded);
+  if (!options.local_planner) return control::FusionPlanner(prior, goal_m, config);
+  return control::FusionPlanner(prior, goal_m, config, options.local_planner(config.local));
 }
 
 }  // namespace
@@ -203,8 +214,8 @@ bool Episode::Impl::Start() {
     result_.events = fusion_.events();
     return false;
   }
-  world_ = BuildWorld(loaded_, seed_);
-  PlaceUnknownObstacles();
+  world_ = BuildWorld(loaded_, PlaceUnknownObstacles(), seed_);
+  if (drawing_) map_rects_ = map::MergeBlockedCells(loaded_.grid);
   sensors_ = SensorsFor(s_, seed_);
   for (const auto& sensor : sensors_) {
     steps_per_reading_.push_back(
@@ -220,15 +231,15 @@ bool Episode::Impl::Start() {
   return true;
 }
 
-void Episode::Impl::PlaceUnknownObstacles() {
+map::OccupancyGrid Episode::Impl::PlaceUnknownObstacles() {
   const map::OccupancyGrid& known = loaded_.grid;
-  map::OccupancyGrid truth = known;
-  for (const Cell& c : s_.unknown_obstacles.cells) truth.SetBlocked(c, true);
   result_.unknown_cells = s_.unknown_obstacles.cells;
+  map::OccupancyGrid truth = TrueMap(loaded_, result_.unknown_cells);
   const int unknown_count = scenario::UnknownObstacleCount(s_, seed_);
   if (unknown_count > 0) {
+    // The paper's reference: the improved planner's first path on the map.
     const std::vector<Cell> reference =
-        s_.planner.global == "improved"
+        s_.planner.global == "improved" && s_.planner.prior == "full"
             ? fusion_.first_path_cells()
             : control::PlanGlobalPath(known, start_.p_m, goal_m_, "improved",
                                       fusion_.inflation_radii_m(), config_.smoothing,
@@ -239,14 +250,13 @@ void Episode::Impl::PlaceUnknownObstacles() {
     const map::OccupancyGrid with_fixed = truth;
     for (const Cell& c : sim::PlaceOnPath(with_fixed, reference,
                                           sim::UnknownPlacement{unknown_count, 2}, placement)) {
-      world_->AddMovingBody(sim::MovingBodySpec{
-          true, 0.5 * known.resolution_m(), 0.5, sim::StillMotion(known.CellCenter(c)), {}, {}});
       result_.unknown_cells.push_back(c);
       truth.SetBlocked(c, true);
     }
   }
   result_.shortest_path_m = ShortestPathM(truth, *known.CellContaining(start_.p_m),
                                           *known.CellContaining(goal_m_), s_.robot.radius_m);
+  return truth;
 }
 
 void Episode::Impl::Invalid(const std::string& what) {
@@ -417,7 +427,7 @@ render::SceneInput Episode::Impl::SceneInputNow(const std::string& outcome) cons
   in.resolution_m = known.resolution_m();
   in.width = known.width();
   in.height = known.height();
-  in.static_rects = snap.static_rectangles;
+  in.static_rects = &map_rects_;
   in.unknown_cells = result_.unknown_cells;
   in.unknown_sensed = ever_sensed_;
   in.time_s = snap.time_s;

@@ -36,11 +36,22 @@ sim::Motion MotionFor(const scenario::MotionSpec& m, std::uint64_t seed, std::si
 
 }  // namespace
 
+map::OccupancyGrid TrueMap(const scenario::LoadedScenario& loaded, const std::vector<Cell>& unknown) {
+  map::OccupancyGrid truth = loaded.grid;
+  for (const Cell& c : unknown) truth.SetBlocked(c, true);
+  return truth;
+}
+
 std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, std::uint64_t seed) {
+  return BuildWorld(loaded, TrueMap(loaded, loaded.scenario.unknown_obstacles.cells), seed);
+}
+
+std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded,
+                                       const map::OccupancyGrid& truth, std::uint64_t seed) {
   const scenario::Scenario& s = loaded.scenario;
   sim::RobotSpec robot = RobotSpecFor(s);
   robot.slip_rng = Rng::ForStream(seed, "wheel_slip");
-  auto world = std::make_unique<sim::World>(loaded.grid, sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
+  auto world = std::make_unique<sim::World>(truth, sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
     const scenario::DynamicObstacleSpec& o = s.dynamic_obstacles[k];
     sim::MovingBodySpec body{o.shape == "box", o.radius_m, 0.5, MotionFor(o.motion, seed, k), {}, {}};
@@ -49,12 +60,6 @@ std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, s
       body.appear_within_m = o.motion.within_m;
     }
     world->AddMovingBody(body);
-  }
-  // Fixed unknown cells: static square boxes the known map (and so the planner) lacks.
-  const double half = 0.5 * loaded.grid.resolution_m();
-  for (const Cell& cell : s.unknown_obstacles.cells) {
-    world->AddMovingBody(sim::MovingBodySpec{true, half, 0.5,
-                                             sim::StillMotion(loaded.grid.CellCenter(cell)), {}, {}});
   }
   return world;
 }

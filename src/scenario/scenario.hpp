@@ -238,6 +238,10 @@ struct PlannerConfig {
   DwaWeights dwa;
   std::vector<CriticSpec> critics;  ///< when not empty, the DWA's critics instead of `dwa`
   WindowSpec window;
+  /// What the robot knows beforehand: full, the map as loaded less `unknown_obstacles` (the
+  /// default); none, nothing but the map's extent, its own pose and the goal (mapless: every
+  /// obstacle is sensed). The world itself is the same either way.
+  std::string prior = "full";
   /// Limits on each global search (planning::PlanBudget); 0: none. An exhausted budget fails
   /// the plan (no_path at the start). max_plan_time_s makes a run depend on the machine.
   int max_expansions = 0;
@@ -250,6 +254,7 @@ struct PlannerConfig {
     v("dwa", dwa);
     v("critics", critics);
     v("window", window);
+    v("prior", prior, ChoiceRule{"full", "none"});
     v("max_expansions", max_expansions, NumberRule::Between(0, 2000000000));
     v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));
   }

@@ -40,7 +40,7 @@ void AppendBox(std::vector<btScalar>& vertices, std::vector<int>& indices, doubl
 }  // namespace
 
 struct World::Impl {
-  const map::OccupancyGrid& grid;
+  const map::OccupancyGrid grid;  ///< the true static world, the World's own copy
   WorldConfig config;
   RobotSpec robot_spec;
   double dt_s;

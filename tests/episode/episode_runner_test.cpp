@@ -37,6 +37,23 @@ TEST(RunEpisode, SameSeedSameRun) {
   EXPECT_NE(other.unknown_cells, a.unknown_cells);  // the seed does change the experiment
 }
 
+// Mapless (planner.prior = none): the world is the same, the robot knows only its pose and the
+// goal, so it plans straight through walls it has not seen, senses them, replans and still
+// arrives without a collision; the metric's shortest path is the true map's either way.
+TEST(RunEpisode, MaplessSensesTheWallsAndArrives) {
+  const std::string path = kScenarios + "paper/static_20x20.yaml";
+  const scenario::LoadedScenario full = scenario::LoadScenario(path);
+  const scenario::LoadedScenario none = scenario::LoadScenario(path, {{"planner.prior=none"}});
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const EpisodeResult known = RunEpisode(full, seed), mapless = RunEpisode(none, seed);
+    EXPECT_EQ(mapless.outcome, "arrived") << seed << ": " << mapless.outcome_detail;
+    EXPECT_EQ(mapless.collisions, 0);
+    EXPECT_GT(mapless.replans, known.replans);
+    EXPECT_EQ(mapless.shortest_path_m, known.shortest_path_m);
+    EXPECT_NE(mapless.run_hash, known.run_hash);
+  }
+}
+
 // A NaN in a scan, a command or the robot's state ends the episode sim_invalid at the moment
 // it appears, naming where, and never becomes another outcome; the same run without the
 // NaN arrives.

@@ -38,6 +38,26 @@ TEST(BuildWorld, TheExampleScenarioMovesAsWritten) {
   EXPECT_EQ(world->StateHash(), again->StateHash());
 }
 
+// A fixed unknown cell is part of the true static world (the mesh and the lidar's grid), not
+// a body: a beam towards it stops at its face.
+TEST(BuildWorld, UnknownCellsAreStaticWorldNotBodies) {
+  const scenario::LoadedScenario loaded = scenario::LoadScenario(
+      std::string(NAVBED_SOURCE_DIR) + "/scenarios/paper/fusion_unknown_obstacles.yaml",
+      {{"start.x_m=10.5"}, {"start.y_m=9.5"}});  // cell (10, 9), two cells west of (12, 9)
+  ASSERT_EQ(loaded.scenario.unknown_obstacles.cells.size(), 1u);
+  ASSERT_FALSE(loaded.grid.IsBlocked(Cell{12, 9}));
+  auto world = BuildWorld(loaded, 1);
+  EXPECT_TRUE(world->moving_bodies().empty());
+  sim::LidarConfig lidar;
+  lidar.beams = 1;
+  lidar.fov_rad = 1e-9;  // one beam straight ahead (+x)
+  lidar.max_range_m = 6.0;
+  Rng rng(1);
+  const sim::LidarScan scan = world->ScanGrid(lidar, rng);
+  ASSERT_EQ(scan.ranges_m.size(), 1u);
+  EXPECT_NEAR(scan.ranges_m[0], 12.0 - 10.5, 1e-9);  // the cell's west face at x = 12
+}
+
 // The motors default to the robot's limits over the wheel radius; `motors` overrides them.
 TEST(RobotSpecFor, MotorsDefaultToTheRobotsLimits) {
   const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenario);
