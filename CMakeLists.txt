@@ -25,6 +25,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 # OSMesa through pkg-config only: linking -lGL beside it turns every GL call into a no-op.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)  # Gazebo worlds (navbed import)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)  # 0.7: the target is plain 'yaml-cpp'

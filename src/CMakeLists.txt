@@ -3,11 +3,12 @@ navbed_module(core
   DEPS Eigen3::Eigen)
 navbed_module(map
   SOURCES map/connectivity.cpp map/distance_field.cpp map/map_io.cpp map/moving_ai_scen.cpp
-          map/occupancy_grid.cpp map/rectangles.cpp map/yaml_document.cpp
+          map/npy.cpp map/occupancy_grid.cpp map/rectangles.cpp map/sdf_world.cpp map/shapes.cpp
+          map/yaml_document.cpp
   DEPS navbed_core
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS yaml-cpp PkgConfig::TINYXML2)
 navbed_module(scenario
-  SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp
+  SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp scenario/world_import.cpp
   DEPS navbed_map navbed_control
   PRIVATE_DEPS yaml-cpp)
 navbed_module(planning
@@ -42,7 +43,7 @@ navbed_module(episode
           episode/statistics.cpp episode/step_env.cpp episode/world_builder.cpp
   DEPS navbed_scenario navbed_sim navbed_control navbed_render nlohmann_json::nlohmann_json Threads::Threads)
 
-add_executable(navbed cli/main.cpp cli/batch_command.cpp cli/interrupt.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
+add_executable(navbed cli/main.cpp cli/batch_command.cpp cli/import_command.cpp cli/interrupt.cpp cli/plan_command.cpp cli/plan_figure.cpp cli/run_command.cpp
                cli/scen_command.cpp
                cli/validate_command.cpp)
 target_link_libraries(navbed PRIVATE navbed_episode navbed_render navbed_scenario navbed_planning navbed_sim CLI11::CLI11

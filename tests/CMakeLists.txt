@@ -27,13 +27,13 @@ navbed_test(core_test
   DEPS navbed_core)
 navbed_test(map_test
   SOURCES map/distance_field_test.cpp map/map_io_test.cpp map/moving_ai_scen_test.cpp
-          map/rectangles_test.cpp
+          map/import_test.cpp map/rectangles_test.cpp
   DEPS navbed_map)
 navbed_test(scenario_test
   SOURCES scenario/scenario_io_test.cpp
   DEPS navbed_scenario)
 navbed_test(cli_test
-  SOURCES cli/validate_cli_test.cpp cli/run_cli_test.cpp
+  SOURCES cli/import_cli_test.cpp cli/validate_cli_test.cpp cli/run_cli_test.cpp
   DEPS navbed_core
   LABELS cli)
 add_dependencies(cli_test navbed)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/batch_command.hpp"
+#include "cli/import_command.hpp"
 #include "cli/plan_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scen_command.hpp"
@@ -181,6 +182,37 @@ void AddBatchCommand(CLI::App& app, int* exit_code) {
   command->callback([options, exit_code] { *exit_code = navbed::cli::RunBatchCommand(*options); });
 }
 
+void AddImportCommand(CLI::App& app, int* exit_code) {
+  CLI::App* command = app.add_subcommand("import", "A scenario from a Gazebo world (SDF)");
+  command->require_subcommand(1);
+  for (const std::string kind : {"sdf", "barn"}) {
+    auto options = std::make_shared<navbed::cli::ImportOptions>();
+    options->kind = kind;
+    CLI::App* sub = command->add_subcommand(
+        kind, kind == "sdf" ? "Static cylinders and boxes of a world as map.shapes"
+                            : "A BARN Challenge world with the challenge's rules and score");
+    sub->add_option("world", options->world_file, "The .world (SDF) file")->required();
+    sub->add_option("--out", options->out, "The scenario .yaml to write")->required();
+    sub->add_option("--resolution", options->resolution_m, "Map cell size, m (default 0.05)")
+        ->check(CLI::PositiveNumber);
+    sub->add_option("--name", options->name, "Scenario name (default: the world file's stem)");
+    if (kind == "sdf") {
+      sub->add_option("--start", options->start, "X,Y[,YAW]: the robot's start")->required();
+      sub->add_option("--goal", options->goal, "X,Y: the goal")->required();
+      sub->add_option("--tolerance", options->tolerance_m, "Goal tolerance, m (default 0.3)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--margin", options->margin_m, "Free space around everything, m (default 1)")
+          ->check(CLI::NonNegativeNumber);
+    } else {
+      sub->add_option("--path", options->path_file, "The world's reference path, path_N.npy")
+          ->required();
+      sub->add_option("--prior", options->prior, "full or none (default: none, as the challenge)")
+          ->check(CLI::IsMember({"full", "none"}));
+    }
+    sub->callback([options, exit_code] { *exit_code = navbed::cli::RunImport(*options); });
+  }
+}
+
 void AddReportCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<navbed::episode::ReportOptions>();
   CLI::App* command =
@@ -219,6 +251,7 @@ int Main(int argc, char** argv) {
   AddRenderCommand(app, &exit_code);
   AddBatchCommand(app, &exit_code);
   AddReportCommand(app, &exit_code);
+  AddImportCommand(app, &exit_code);
   try {
     app.parse(argc, argv);  // runs the parsed subcommand's callback
   } catch (const CLI::ParseError& error) {

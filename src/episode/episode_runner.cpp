@@ -112,6 +112,8 @@ class Episode::Impl {
   /// One control period; false when the run ends.
   bool Advance(const std::optional<Twist2>& command);
   void Finish();
+  /// The benchmark's score, when the scenario has a reference path.
+  void Score();
 
   /// Places the paper's unknown obstacles (on the first path of the improved planner) and
   /// measures the shortest path on the true map; returns that map.
@@ -387,7 +389,7 @@ void Episode::Impl::Finish() {
   if (finished_) return;
   finished_ = true;
   running_ = false;
-  if (!world_) return;  // no path: Start said so
+  if (!world_) return Score();  // no path: Start said so
   result_.events = fusion_.events();
   // A state that is not finite is not drawn.
   if (observer_ && observer_->on_end && result_.outcome != Outcome::kSimInvalid &&
@@ -404,6 +406,14 @@ void Episode::Impl::Finish() {
   result_.escapes = fusion_.escapes();
   result_.local_rejections = fusion_.rejections();
   metrics_->Finish(result_);
+  Score();
+}
+
+void Episode::Impl::Score() {
+  const scenario::BenchmarkSpec& b = s_.benchmark;
+  if (b.reference_length_m <= 0.0) return;
+  result_.barn_score = BarnScore(result_.outcome == Outcome::kArrived, result_.time_s,
+                                 b.reference_length_m, b.reference_speed_mps);
 }
 
 void Episode::Impl::FramesDue() {

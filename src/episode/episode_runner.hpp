@@ -58,6 +58,9 @@ struct EpisodeResult {
   double shortest_path_m = 0.0;
   /// shortest_path_m / path_length_m of an arrived episode (1: the shortest path), else 0.
   double path_efficiency = 0.0;
+  /// With benchmark.reference_length_m: the BARN Challenge's score of this episode,
+  /// BarnScore(arrived, time_s, ...) (metrics.hpp); absent without a reference (and from the JSON).
+  std::optional<double> barn_score;
   double min_clearance_m = 0.0;   ///< robot surface to the nearest obstacle, every physics step
   double p5_clearance_m = 0.0;    ///< 5th percentile of it over the control cycles
   double time_in_danger_s = 0.0;  ///< time with clearance below kDangerDistanceM

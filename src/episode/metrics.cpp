@@ -33,6 +33,13 @@ void MetricsAccumulator::OnControlCycle(const Twist2& twist, double clearance_m,
   cycle_twist_.push_back(twist);
 }
 
+double BarnScore(bool success, double time_s, double reference_length_m,
+                 double reference_speed_mps) {
+  if (!success) return 0.0;
+  const double optimal_s = reference_length_m / reference_speed_mps;
+  return optimal_s / std::clamp(time_s, 2.0 * optimal_s, 8.0 * optimal_s);
+}
+
 void MetricsAccumulator::Finish(EpisodeResult& r) const {
   r.path_length_m = path_length_m_;
   r.min_clearance_m = min_clearance_m_;

@@ -13,6 +13,12 @@ namespace navbed::episode {
 
 struct EpisodeResult;
 
+/// The BARN Challenge's score of one episode: success x OT / clip(T, 2 OT, 8 OT), OT =
+/// reference_length_m / reference_speed_mps (the optimal time), T = time_s. At most 0.5 (an
+/// arrival within twice the optimal time), 0 for any failure.
+double BarnScore(bool success, double time_s, double reference_length_m,
+                 double reference_speed_mps);
+
 class MetricsAccumulator {
  public:
   /// `start` the robot's first pose, `clearance_m` its clearance there; `physics_hz` and

@@ -226,7 +226,7 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
   const int n = static_cast<int>(members.size());
   int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0, invalid = 0,
       overruns = 0;
-  std::vector<double> times, lengths, efficiencies, clearances, sct, jerk;
+  std::vector<double> times, lengths, efficiencies, clearances, sct, jerk, scores;
   double replans = 0, worst_p99 = 0;
   for (const Json* r : members) {
     const bool ok = Success(*r);
@@ -250,6 +250,7 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
     clearances.push_back(Number(*r, "min_clearance_m"));
     jerk.push_back(Number(*r, "linear_jerk_sq_integral"));
     replans += Number(*r, "replans");
+    if (r->contains("barn_score")) scores.push_back(Number(*r, "barn_score"));
     worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
   }
   const auto mean = [](const std::vector<double>& v) {
@@ -289,6 +290,10 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
   row.values["non_stoppable_cycles"] = non_stoppable;
   row.values["sim_invalid"] = invalid;
   row.values["control_overruns"] = overruns;
+  if (!scores.empty()) {
+    const Interval score = BootstrapMean(scores);
+    row.values["barn_score"] = {score.estimate, score.lo, score.hi};
+  }
   return row;
 }
 
@@ -351,11 +356,23 @@ void WritePlots(const std::string& plots_dir, const std::vector<Row>& rows) {
 
 /// The table's headers, and one row's cells under them.
 const std::vector<std::string>& TableHeaders() {
-  static const std::vector<std::string> headers{
-      "episodes",   "success (95% CI)",        "collision",   "at fault",
-      "timeout",    "time to goal s (95% CI)", "SCT",         "path m",
-      "efficiency", "min clearance p5 m",      "jerk",        "cycle p99 ms",
-      "replans",    "non-stoppable",           "sim invalid", "overruns"};
+  static const std::vector<std::string> headers{"episodes",
+                                                "success (95% CI)",
+                                                "collision",
+                                                "at fault",
+                                                "timeout",
+                                                "time to goal s (95% CI)",
+                                                "SCT",
+                                                "path m",
+                                                "efficiency",
+                                                "min clearance p5 m",
+                                                "jerk",
+                                                "cycle p99 ms",
+                                                "replans",
+                                                "non-stoppable",
+                                                "sim invalid",
+                                                "overruns",
+                                                "BARN score (95% CI)"};
   return headers;
 }
 
@@ -383,7 +400,11 @@ std::vector<std::string> TableCells(const Json& v) {
       Fixed(number(v["replans_mean"]), 1),
       std::to_string(v["non_stoppable_cycles"].get<int>()),
       std::to_string(v["sim_invalid"].get<int>()),
-      std::to_string(v["control_overruns"].get<int>())};
+      std::to_string(v["control_overruns"].get<int>()),
+      v.contains("barn_score") ? Fixed(v["barn_score"][0].get<double>(), 3) + " [" +
+                                     Fixed(v["barn_score"][1].get<double>(), 3) + ", " +
+                                     Fixed(v["barn_score"][2].get<double>(), 3) + "]"
+                               : "-"};
 }
 
 /// The paired comparison as one sentence (the Markdown report's last line).

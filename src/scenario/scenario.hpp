@@ -38,6 +38,58 @@ struct RandomMapSpec {
   }
 };
 
+/// A free grid of the given extent, for a map made of `shapes` (instead of rows, file or
+/// random). Its cells are size / resolution, rounded up.
+struct ExtentSpec {
+  Vec2 origin_m = Vec2::Zero();  ///< the lower-left corner
+  Vec2 size_m = Vec2::Zero();    ///< width and height, m; (0, 0): no extent
+
+  template <typename V>
+  void Visit(V& v) {
+    v("origin_m", origin_m);
+    v("size_m", size_m);
+  }
+};
+
+/// Vertical cylinders of one radius (a Gazebo world's, seen from above).
+struct CylinderGroupSpec {
+  double radius_m = 0.0;
+  std::vector<Vec2> centers_m;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("radius_m", radius_m, NumberRule::Positive().Required());
+    v("centers_m", centers_m);
+  }
+};
+
+/// A box seen from above: a rectangle of `size_m`, turned by `yaw_rad` about its centre.
+struct BoxShapeSpec {
+  Vec2 center_m = Vec2::Zero();
+  Vec2 size_m = Vec2::Zero();  ///< each > 0
+  double yaw_rad = 0.0;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("center_m", center_m, Presence::kRequired);
+    v("size_m", size_m, Presence::kRequired);
+    v("yaw_rad", yaw_rad, NumberRule::Between(-100.0, 100.0));
+  }
+};
+
+/// Static shapes rasterised onto the map (map/shapes.hpp: a cell is blocked when its square
+/// meets the shape with positive area), in metres, so the map's resolution can change.
+struct ShapesSpec {
+  std::vector<CylinderGroupSpec> cylinders;
+  std::vector<BoxShapeSpec> boxes;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("cylinders", cylinders);
+    v("boxes", boxes);
+  }
+};
+
 struct MapSpec {
   /// Cell size for inline rows, Moving AI and random maps, m. A ROS map's own .yaml sets its
   /// size.
@@ -50,6 +102,10 @@ struct MapSpec {
   bool unknown_is_blocked = true;
   /// Instead of rows or file: a map drawn from the episode seed.
   RandomMapSpec random;
+  /// Instead of rows, file or random: a free grid of this extent (for `shapes`).
+  ExtentSpec extent;
+  /// Static shapes blocked on the map (with rows, file or extent; not with random).
+  ShapesSpec shapes;
 
   template <typename V>
   void Visit(V& v) {
@@ -58,6 +114,8 @@ struct MapSpec {
     v("file", file, ChoiceRule{});
     v("unknown_is_blocked", unknown_is_blocked);
     v("random", random);
+    v("extent", extent);
+    v("shapes", shapes);
   }
 };
 
@@ -341,6 +399,20 @@ struct SimConfig {
   }
 };
 
+/// A benchmark's scoring (the BARN Challenge's): with a reference path, each episode's result
+/// has barn_score = success x OT / clip(T, 2 OT, 8 OT), OT = reference_length_m /
+/// reference_speed_mps, T the episode's time.
+struct BenchmarkSpec {
+  double reference_length_m = 0.0;   ///< 0: no score
+  double reference_speed_mps = 2.0;  ///< BARN: the Jackal's top speed
+
+  template <typename V>
+  void Visit(V& v) {
+    v("reference_length_m", reference_length_m, NumberRule::NonNegative());
+    v("reference_speed_mps", reference_speed_mps, NumberRule::Positive());
+  }
+};
+
 /// Fault injection for testing a pipeline's handling of numerical faults: at the first
 /// opportunity at or after inject_nan_at_s, a NaN goes into a scan's first beam, the command's
 /// linear speed, or the robot's pose in the physics world. The episode must end `sim_invalid`.
@@ -367,6 +439,7 @@ struct Scenario {
   UnknownObstaclesSpec unknown_obstacles;
   std::vector<DynamicObstacleSpec> dynamic_obstacles;
   SimConfig sim;
+  BenchmarkSpec benchmark;
   DebugSpec debug;
 
   template <typename V>
@@ -383,6 +456,7 @@ struct Scenario {
     v("unknown_obstacles", unknown_obstacles);
     v("dynamic_obstacles", dynamic_obstacles);
     v("sim", sim);
+    v("benchmark", benchmark);
     v("debug", debug);
   }
 };

@@ -13,6 +13,7 @@
 #include "map/connectivity.hpp"
 #include "map/distance_field.hpp"
 #include "map/map_io.hpp"
+#include "map/shapes.hpp"
 #include "map/yaml_document.hpp"
 
 namespace navbed::scenario {
@@ -127,8 +128,8 @@ class MappingReader {
     if (had) value = read;  // set only when present (a broken value is reported above)
   }
 
-  void operator()(const char* key, Vec2& point) {
-    const YAML::Node* node = Find(key, Presence::kOptional);
+  void operator()(const char* key, Vec2& point, Presence presence = Presence::kOptional) {
+    const YAML::Node* node = Find(key, presence);
     if (node == nullptr) return;
     if (!node->IsSequence() || node->size() != 2) {
       Problem(key, *node, "must be a pair [x, y]");
@@ -371,6 +372,35 @@ std::optional<map::OccupancyGrid> DrawRandomMap(const Scenario& s, Rng& rng) {
   return grid;
 }
 
+bool HasExtent(const MapSpec& spec) { return spec.extent.size_m != Vec2::Zero(); }
+
+/// The free grid of map.extent: size / resolution cells, rounded up.
+map::OccupancyGrid ExtentGrid(const MapSpec& spec, const ReadContext& context) {
+  const Vec2 size = spec.extent.size_m;
+  if (!(size.x() > 0.0 && size.y() > 0.0 && size.allFinite())) {
+    throw InputError(Problem{context.WhereField("map.extent.size_m"), "map.extent.size_m",
+                             FormatNumber(size.x()) + ", " + FormatNumber(size.y()),
+                             "both must be > 0"});
+  }
+  const auto cells = [&](double side) {
+    return static_cast<std::int64_t>(std::ceil(std::min(side / spec.resolution_m, 1e9) - 1e-9));
+  };
+  map::CheckGridSizeOrThrow(cells(size.x()), cells(size.y()),
+                            context.WhereField("map.extent.size_m"), "map.extent.size_m");
+  return map::OccupancyGrid(static_cast<int>(cells(size.x())), static_cast<int>(cells(size.y())),
+                            spec.resolution_m, spec.extent.origin_m);
+}
+
+/// map.shapes blocked on `grid`.
+void AddShapes(const ShapesSpec& shapes, map::OccupancyGrid& grid) {
+  for (const CylinderGroupSpec& group : shapes.cylinders) {
+    for (const Vec2& c : group.centers_m) map::Rasterize(grid, map::Disc{c, group.radius_m});
+  }
+  for (const BoxShapeSpec& b : shapes.boxes) {
+    map::Rasterize(grid, map::OrientedBox{b.center_m, 0.5 * b.size_m, b.yaw_rad});
+  }
+}
+
 map::OccupancyGrid LoadKnownMap(LoadedScenario& loaded, const ReadContext& context) {
   const MapSpec& spec = loaded.scenario.map;
   if (spec.random.width > 0) {
@@ -386,6 +416,7 @@ map::OccupancyGrid LoadKnownMap(LoadedScenario& loaded, const ReadContext& conte
     return map::ParseRows(InlineRows(loaded.scenario, context, context.document.root["map"]["rows"]),
                           spec.resolution_m);
   }
+  if (HasExtent(spec)) return ExtentGrid(spec, context);
   fs::path file = spec.file;
   if (file.is_relative()) file = fs::path(loaded.path).parent_path() / file;
   loaded.map_path = file.lexically_normal().string();
@@ -600,6 +631,24 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
   if (ends_ok) CheckReachable(s, grid, ends, radius, context, problems);
 }
 
+/// map.shapes: not on a random map (its draw would not know them), boxes of positive size,
+/// finite centres.
+void CheckShapes(const MapSpec& map, const ReadContext& context, ProblemList& problems) {
+  const ShapesSpec& shapes = map.shapes;
+  if (map.random.width > 0 && (!shapes.cylinders.empty() || !shapes.boxes.empty())) {
+    problems.Add(context.WhereField("map.shapes"), "map.shapes", "",
+                 "cannot be used with map.random");
+  }
+  for (std::size_t k = 0; k < shapes.boxes.size(); ++k) {
+    const std::string field = "map.shapes.boxes[" + std::to_string(k) + "].size_m";
+    const Vec2 size = shapes.boxes[k].size_m;
+    if (!(size.x() > 0.0 && size.y() > 0.0)) {
+      problems.Add(context.WhereField(field), field,
+                   FormatNumber(size.x()) + ", " + FormatNumber(size.y()), "both must be > 0");
+    }
+  }
+}
+
 }  // namespace
 
 LoadedScenario ParseScenario(const std::string& text, const std::string& path,
@@ -623,11 +672,13 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
 
   Scenario& s = loaded.scenario;
   if (s.name.empty()) s.name = fs::path(path).stem().string();
-  const int map_sources = !s.map.rows.empty() + !s.map.file.empty() + (s.map.random.width > 0);
+  const int map_sources =
+      !s.map.rows.empty() + !s.map.file.empty() + (s.map.random.width > 0) + HasExtent(s.map);
   if (map_sources != 1) {
     problems.Add(context.WhereField("map"), "map", "",
-                 "give exactly one of rows (inline), file (.map or ROS .yaml) and random");
+                 "give exactly one of rows (inline), file (.map or ROS .yaml), random and extent");
   }
+  CheckShapes(s.map, context, problems);
   if ((s.map.random.width > 0) != (s.map.random.height > 0)) {
     problems.Add(context.WhereField("map.random"), "map.random", "", "needs both width and height");
   }
@@ -649,6 +700,7 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
   if (map_sources == 1 && (s.map.random.width > 0) == (s.map.random.height > 0)) {
     try {
       loaded.grid = LoadKnownMap(loaded, context);
+      AddShapes(s.map.shapes, loaded.grid);
     } catch (const InputError& error) {
       for (const Problem& problem : error.problems()) problems.Add(problem);
     }

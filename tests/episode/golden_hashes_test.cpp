@@ -35,13 +35,20 @@ struct Golden {
   std::string hash;
 };
 
-/// Every scenario file under scenarios/, relative to the repository, sorted.
+/// Of the 150 BARN worlds (a benchmark, run by tools/barn), these two stand for the rest.
+bool IsGoldenBarnWorld(const std::string& file) {
+  return file == "scenarios/barn/world_0.yaml" || file == "scenarios/barn/world_100.yaml";
+}
+
+/// Every scenario file under scenarios/ (of scenarios/barn, two), relative to the
+/// repository, sorted.
 std::vector<std::string> ShippedScenarios() {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kSource + "scenarios")) {
-    if (entry.path().extension() == ".yaml") {
-      files.push_back(std::filesystem::relative(entry.path(), kSource).generic_string());
-    }
+    const std::string file = std::filesystem::relative(entry.path(), kSource).generic_string();
+    if (entry.path().extension() != ".yaml") continue;
+    if (file.rfind("scenarios/barn/", 0) == 0 && !IsGoldenBarnWorld(file)) continue;
+    files.push_back(file);
   }
   std::sort(files.begin(), files.end());
   return files;

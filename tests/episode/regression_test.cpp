@@ -88,12 +88,13 @@ TEST_P(EveryScenario, ArrivesSafelyOnSeeds1To20) {
   }
 }
 
+/// Every shipped scenario but the BARN worlds: those are a benchmark (tools/barn measures
+/// success, collisions and score over all of them), not cases that must each arrive.
 std::vector<std::string> ScenarioFiles() {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
-    if (entry.path().extension() == ".yaml") {
-      files.push_back(std::filesystem::relative(entry.path(), kScenarios).string());
-    }
+    const std::string file = std::filesystem::relative(entry.path(), kScenarios).string();
+    if (entry.path().extension() == ".yaml" && file.rfind("barn/", 0) != 0) files.push_back(file);
   }
   std::sort(files.begin(), files.end());
   return files;
