@@ -18,7 +18,7 @@ navbed_module(planning
   DEPS navbed_map)
 navbed_module(control
   SOURCES control/critic_registry.cpp control/critics/clearance_critic.cpp
-          control/critics/heading_critic.cpp control/critics/path_critic.cpp
+          control/critics/heading_critic.cpp control/critics/obstacle_distance_critic.cpp control/critics/path_critic.cpp
           control/critics/velocity_critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
           control/fusion_planner.cpp control/local_planner.cpp control/local_planner_registry.cpp
           control/path_tracker.cpp control/progress.cpp control/recovery.cpp

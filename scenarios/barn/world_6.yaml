@@ -46,7 +46,15 @@ goal: {x_m: -2, y_m: 13, tolerance_m: 1}
 robot: {radius_m: 0.267, max_speed_mps: 2.0, max_yaw_rate_radps: 2.0,
         max_accel_mps2: 2.0, max_yaw_accel_radps2: 4.0, wheel_radius_m: 0.098,
         wheel_base_m: 0.37}
+motors: {slip: 0.05}
 lidar: {beams: 720, fov_rad: 4.71238898038469, range_m: 30.0, rate_hz: 20}
-planner: {prior: none}
+planner:
+  prior: none
+  window: {memory: true}
+  critics:
+    - {name: heading, weight: 0.3}
+    - {name: velocity, weight: 0.2}
+    - {name: path, weight: 0.3}
+    - {name: obstacle_distance, weight: 0.2}
 sim: {physics_hz: 240, control_hz: 10, time_limit_s: 100}
 benchmark: {reference_length_m: 12.460588287928381, reference_speed_mps: 2}

@@ -3,6 +3,7 @@
 #include "control/critic.hpp"
 #include "control/critics/clearance_critic.hpp"
 #include "control/critics/heading_critic.hpp"
+#include "control/critics/obstacle_distance_critic.hpp"
 #include "control/critics/path_critic.hpp"
 #include "control/critics/velocity_critic.hpp"
 #include "core/registry.hpp"
@@ -20,10 +21,11 @@ std::unique_ptr<Critic> Make() {
 const std::vector<CriticInfo>& CriticTable() {
   // name, paper weight (the paper's alpha, beta, sigma, delta), min span, veto rule, factory
   static const std::vector<CriticInfo> table{
-      {"heading", 0.3, 0.1, VetoRule::kNever, Make<HeadingCritic>},          // rad
-      {"velocity", 0.2, 0.1, VetoRule::kNever, Make<VelocityCritic>},        // m/s
-      {"path", 0.3, 0.1, VetoRule::kNever, Make<PathCritic>},                // m
-      {"clearance", 0.2, 0.1, VetoRule::kOnContact, Make<ClearanceCritic>},  // m
+      {"heading", 0.3, 0.1, VetoRule::kNever, Make<HeadingCritic>},                     // rad
+      {"velocity", 0.2, 0.1, VetoRule::kNever, Make<VelocityCritic>},                   // m/s
+      {"path", 0.3, 0.1, VetoRule::kNever, Make<PathCritic>},                           // m
+      {"clearance", 0.2, 0.1, VetoRule::kOnContact, Make<ClearanceCritic>},             // m
+      {"obstacle_distance", 0.0, 0.1, VetoRule::kNever, Make<ObstacleDistanceCritic>},  // m
   };
   return table;
 }

@@ -230,6 +230,7 @@ void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
     sensed_blocked_.push_back(c);
     fresh.push_back(c);
   }
+  if (config_.window_memory) window_.Remember(sensed_blocked_);
   // Replan when a newly sensed cell lies on the path ahead.
   const double near = config_.local.rollout.radius_m + 0.5 * known_.resolution_m();
   const std::vector<Vec2>& path = path_m();

@@ -83,6 +83,10 @@ struct FusionConfig {
   /// the start, "no other path" on a replan. A time budget makes runs machine-dependent.
   planning::PlanBudget plan_budget;
   RollingWindowConfig window;
+  /// The rolling window also holds the planning map's sensed cells (RollingWindow::Remember),
+  /// not only the latest scan's: what a limited field of view saw before stays an obstacle
+  /// to the local planner and the recoveries until a beam passes through it.
+  bool window_memory = false;
   double progress_timeout_s = 6.0;           ///< no progress for this long starts a recovery
   double progress_step_m = 0.1;              ///< progress is counted in steps of this
   double oscillation_window_s = 4.0;         ///< the oscillation detector looks back this far

@@ -209,6 +209,7 @@ void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
   // The sensed cells' field over their bounding box grown by reach (not clipped to the window:
   // a query just outside the window may still be near a hit inside it).
   const int grow = static_cast<int>(std::ceil(config_.reach_m / res));
+  sensed_points_m_.clear();
   int lo_i = sensed[0].i, hi_i = sensed[0].i, lo_j = sensed[0].j, hi_j = sensed[0].j;
   for (const Cell& c : sensed) {
     lo_i = std::min(lo_i, c.i), hi_i = std::max(hi_i, c.i);
@@ -234,9 +235,34 @@ void RollingWindow::Update(const ScanView& scan) {
   MoveTileIfNeeded(scan);
   PlaceWindow(scan.pose);
   UpdateDirections(scan);
-  const std::vector<Cell> sensed = MarkReturns(scan);
-  has_sensed_ = !sensed.empty();
-  if (has_sensed_) BuildSensedField(sensed);
+  sensed_fine_ = MarkReturns(scan);
+  has_sensed_ = !sensed_fine_.empty();
+  if (has_sensed_) BuildSensedField(sensed_fine_);
+}
+
+void RollingWindow::Remember(const std::vector<Cell>& known_cells) {
+  if (known_cells.empty() || cells_ == 0) return;
+  const std::size_t before = sensed_fine_.size();
+  const int n = subdivision_;
+  // In fine_->grid's indexing: the known cell (i, j) covers fine (n i, n j) + [0, n)^2 less the
+  // tile's offset; only those inside the window count.
+  const Vec2 o = (fine_->grid.origin_m() - known_.origin_m()) / fine_->grid.resolution_m();
+  const Cell offset{static_cast<int>(std::lround(o.x())), static_cast<int>(std::lround(o.y()))};
+  for (const Cell& c : known_cells) {
+    for (int dj = 0; dj < n; ++dj) {
+      for (int di = 0; di < n; ++di) {
+        const Cell fine{n * c.i + di - offset.i, n * c.j + dj - offset.j};
+        if (fine.i >= i0_ && fine.j >= j0_ && fine.i < i0_ + cells_ && fine.j < j0_ + cells_)
+          sensed_fine_.push_back(fine);
+      }
+    }
+  }
+  if (sensed_fine_.size() == before) return;
+  std::sort(sensed_fine_.begin(), sensed_fine_.end());
+  sensed_fine_.erase(std::unique(sensed_fine_.begin(), sensed_fine_.end()), sensed_fine_.end());
+  has_sensed_ = true;
+  BuildSensedField(sensed_fine_);
+  grid_stale_ = true;
 }
 
 }  // namespace navbed::control

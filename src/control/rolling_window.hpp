@@ -88,6 +88,11 @@ class RollingWindow {
 
   /// Rebuilds the window around scan.pose from the known map and the scan's hits.
   void Update(const ScanView& scan);
+  /// Adds `known_cells` (cells of the known map's indexing, say the planner's memory of what
+  /// earlier scans sensed) to the latest scan's hits, where they lie in the window: the
+  /// clearance then sees obstacles the lidar does not see now (behind a limited field of view).
+  /// Until the next Update().
+  void Remember(const std::vector<Cell>& known_cells);
   /// Whether the fine field covers a tile rather than the whole map.
   bool tiled() const { return tiled_; }
 
@@ -99,7 +104,7 @@ class RollingWindow {
   const map::OccupancyGrid& grid() const;
   /// min(distance from p to the nearest obstacle, reach_m), m: the known map everywhere (its
   /// outside is blocked, so 0 there), the latest scan's hits inside the window. Exact at the
-  /// window's cell centres, a lower bound elsewhere (the offset from the centre is subtracted).
+  /// window's cell centres, a lower bound elsewhere (Lookup::At).
   /// The sensed cells' field is computed by the first call after an Update() (a window whose
   /// clearance nobody asks for, as in a Python environment without the expert, never pays
   /// for it); so a window is not to be read from two threads at once.
@@ -119,9 +124,14 @@ class RollingWindow {
   const std::vector<Vec2>& beam_directions() const { return directions_; }
 
  private:
-  /// A field for fast lookups: the lower bound of the distance from p to the blocked cells,
-  /// `outside` off the grid. (Cell lookups multiply by 1 / resolution; a point on a cell edge
-  /// may land in either neighbour, and the bound holds for both.)
+  /// A field for fast lookups: a lower bound of the distance from p to the blocked cells,
+  /// `outside` off the grid. The field is exact at cell centres and 1-Lipschitz, so each of
+  /// the (up to) four centres around p gives the bound d(c) - |p - c|; the largest of them is
+  /// taken: where the field is locally linear that is nearly exact, where the one centre's
+  /// bound alone is up to a whole diagonal short (measured on random maps: 0.0095 m short on
+  /// average against 0.031 m, on 0.1 m cells; on a ridge between two obstacles both can be a
+  /// diagonal short). (Cell lookups multiply by 1 / resolution; a point on a cell edge may land
+  /// in either neighbour, and the bound holds for both.)
   struct Lookup {
     Vec2 origin_m = Vec2::Zero();
     double resolution_m = 1.0, inverse_resolution = 1.0;
@@ -134,8 +144,18 @@ class RollingWindow {
       if (!(x >= 0.0 && y >= 0.0 && x < width && y < height)) return outside;
       const int i = static_cast<int>(x), j = static_cast<int>(y);
       const double dx = x - (i + 0.5), dy = y - (j + 0.5);
-      return std::max(0.0, distances_m[static_cast<std::size_t>(j) * width + i] -
-                               resolution_m * std::sqrt(dx * dx + dy * dy));
+      // The neighbours on p's side of its cell's centre, where they are on the grid.
+      const int ni = dx >= 0.0 ? (i + 1 < width ? i + 1 : i) : (i > 0 ? i - 1 : i);
+      const int nj = dy >= 0.0 ? (j + 1 < height ? j + 1 : j) : (j > 0 ? j - 1 : j);
+      const double ex = std::abs(dx) - 1.0, ey = std::abs(dy) - 1.0;  // offsets to them
+      const double* row = distances_m + static_cast<std::size_t>(j) * width;
+      const double* other = distances_m + static_cast<std::size_t>(nj) * width;
+      const double best =
+          std::max(std::max(row[i] - resolution_m * std::sqrt(dx * dx + dy * dy),
+                            row[ni] - resolution_m * std::sqrt(ex * ex + dy * dy)),
+                   std::max(other[i] - resolution_m * std::sqrt(dx * dx + ey * ey),
+                            other[ni] - resolution_m * std::sqrt(ex * ex + ey * ey)));
+      return std::max(0.0, best);
     }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);
@@ -150,6 +170,7 @@ class RollingWindow {
   std::vector<Cell> MarkReturns(const ScanView& scan);
   /// The sensed cells' grid (sensed_, its field made lazily) and sensed_points_m_.
   void BuildSensedField(const std::vector<Cell>& sensed);
+  std::vector<Cell> sensed_fine_;  ///< the fine cells the sensed field is made of
   /// Makes fine_ the fine cells [i0, i0 + width) x [j0, j0 + height) of the known map
   /// subdivided by subdivision_ (cells off the map blocked) with its field.
   void BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t width, std::int64_t height);

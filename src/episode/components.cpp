@@ -62,6 +62,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.plan_budget = planning::PlanBudget{s.planner.max_expansions, s.planner.max_plan_time_s};
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
+  config.window_memory = s.planner.window.memory;
   config.window.known_tolerance_m =
       std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
   config.window.behind_return_m = 3.0 * s.lidar.noise_std_m;

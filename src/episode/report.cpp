@@ -253,8 +253,11 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
     if (r->contains("barn_score")) scores.push_back(Number(*r, "barn_score"));
     worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
   }
-  const auto mean = [](const std::vector<double>& v) {
+  // Summed in sorted order: the same records in any order (a merged sweep's shards, say)
+  // give the same report, to the bit.
+  const auto mean = [](std::vector<double> v) {
     if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
     double s = 0;
     for (double x : v) s += x;
     return s / static_cast<double>(v.size());

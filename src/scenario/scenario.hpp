@@ -255,11 +255,15 @@ struct DwaWeights {
 struct WindowSpec {
   double size_m = 6.0;         ///< side of the square window
   double resolution_m = 0.05;  ///< its cell size (the map's when that is finer)
+  /// Whether the window holds every sensed cell the planner remembers, not only the latest
+  /// scan's (control::FusionConfig::window_memory): for lidars that do not see all round.
+  bool memory = false;
 
   template <typename V>
   void Visit(V& v) {
     v("size_m", size_m, NumberRule::Between(0.5, 100.0));
     v("resolution_m", resolution_m, NumberRule::Between(0.005, 10.0));
+    v("memory", memory);
   }
 };
 

@@ -116,8 +116,15 @@ ImportSettings Settings(const std::string& name, const std::string& source, doub
   extra << "robot: {radius_m: 0.267, max_speed_mps: 2.0, max_yaw_rate_radps: 2.0,\n"
            "        max_accel_mps2: 2.0, max_yaw_accel_radps2: 4.0, wheel_radius_m: 0.098,\n"
            "        wheel_base_m: 0.37}\n";
+  // Skid-steered, it slips: 5 % (which also makes each seed a different run).
+  extra << "motors: {slip: 0.05}\n";
   extra << "lidar: {beams: 720, fov_rad: 4.71238898038469, range_m: 30.0, rate_hz: 20}\n";
-  extra << "planner: {prior: " << prior << "}\n";
+  // Cluttered and seen through 270 degrees: the DWA keeps rollouts that meet an obstacle
+  // beyond their braking distance (obstacle_distance, Fox et al.'s dist), and the window
+  // remembers what the lidar saw before.
+  extra << "planner:\n  prior: " << prior << "\n  window: {memory: true}\n"
+        << "  critics:\n    - {name: heading, weight: 0.3}\n    - {name: velocity, weight: 0.2}\n"
+        << "    - {name: path, weight: 0.3}\n    - {name: obstacle_distance, weight: 0.2}\n";
   extra << "sim: {physics_hz: 240, control_hz: 10, time_limit_s: " << ExactNumber(kTimeLimitS)
         << "}\n";
   extra << "benchmark: {reference_length_m: " << ExactNumber(reference_length_m)

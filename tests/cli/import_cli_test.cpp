@@ -51,7 +51,7 @@ TEST_F(ImportCli, BarnWorldGetsTheChallengesRules) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string yaml = Read(out);
   for (const char* line : {"start: {x_m: -2, y_m: 3, yaw_rad: 1.5707963267948966}",
-                           "goal: {x_m: -2, y_m: 13, tolerance_m: 1}", "planner: {prior: none}",
+                           "goal: {x_m: -2, y_m: 13, tolerance_m: 1}", "  prior: none",
                            "time_limit_s: 100", "beams: 720"}) {
     EXPECT_NE(yaml.find(line), std::string::npos) << line << "\n" << yaml;
   }

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/angles.hpp"
 #include "core/rng.hpp"
+#include "map/distance_field.hpp"
 
 namespace navbed::control {
 namespace {
@@ -160,6 +162,45 @@ void CheckClearanceAgainstBruteForce(std::size_t max_fine_cells, bool expect_til
       }
     }
   }
+}
+
+// Off the cell centres the clearance is a lower bound of the true distance: at random points
+// of random maps never above the brute force, and on average less than 0.4 times as far
+// below it as the bound of one centre alone, d(c) - |p - c| (measured: 0.0095 against 0.031 m
+// on 0.1 m cells; the worst cases, on ridges between two obstacles, 0.11 against 0.13 m).
+TEST(RollingWindow, ClearanceOffCentresIsATightLowerBound) {
+  Rng rng(21);
+  const double res = 0.1, half_diagonal = 0.5 * res * std::sqrt(2.0);  // one cell's
+  double worst = 0.0, worst_one_centre = 0.0, sum = 0.0, sum_one_centre = 0.0;
+  int n = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    map::OccupancyGrid known(16, 16, 0.5);
+    for (std::size_t c = 0; c < known.cell_count(); ++c) {
+      if (rng.Bernoulli(0.15)) known.SetBlocked(known.CellAt(c), true);
+    }
+    RollingWindow window(known, RollingWindowConfig{6.0, res, 3.0});
+    const std::vector<double> none;
+    window.Update(ScanView{Pose2{Vec2(4.0, 4.0), 0.0}, &none, &none, 10.0});
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 p(rng.Uniform(0.01, 7.99), rng.Uniform(0.01, 7.99));
+      const double truth = map::PointClearance(known, p, 3.0);
+      if (truth >= 2.5) continue;  // the cap
+      const double bound = window.Clearance(p);
+      ASSERT_LE(bound, truth + 1e-12) << p.transpose();
+      const Vec2 centre = res * ((p / res).array().floor() + 0.5).matrix();
+      const double one_centre = std::max(0.0, window.Clearance(centre) - (p - centre).norm());
+      worst = std::max(worst, truth - bound);
+      worst_one_centre = std::max(worst_one_centre, truth - one_centre);
+      sum += truth - bound, sum_one_centre += truth - one_centre, ++n;
+    }
+  }
+  EXPECT_LT(sum, 0.4 * sum_one_centre);
+  EXPECT_LE(worst, worst_one_centre);
+  EXPECT_LE(worst, 2.0 * half_diagonal);
+  std::printf(
+      "clearance lower bound, shortfall mean %.4f worst %.4f m (one centre: %.4f, %.4f m), cell "
+      "%.2f m\n",
+      sum / n, worst, sum_one_centre / n, worst_one_centre, res);
 }
 
 TEST(RollingWindow, ClearanceEqualsBruteForceOverTheFusedWindow) {

@@ -112,8 +112,9 @@ namespace {
 TEST(RunEpisode, LocalRejectionsAreKeyedByReason) {
   const std::string file = std::string(NAVBED_SOURCE_DIR) + "/scenarios/paper/static_20x20.yaml";
   const EpisodeResult dwa = RunEpisode(scenario::LoadScenario(file), 1);
-  std::vector<std::string> expected{"wheels", "admissible"};
-  for (const std::string& name : control::CriticNames()) expected.push_back(name);
+  std::vector<std::string> expected{"wheels", "admissible"};  // and the scenario's critics
+  for (const control::CriticEntry& critic : control::PaperCritics())
+    expected.push_back(critic.name);
   std::sort(expected.begin(), expected.end());
   std::vector<std::string> keys;
   long total = 0;
