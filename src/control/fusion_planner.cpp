@@ -185,37 +185,62 @@ bool FusionPlanner::Start(const Pose2& pose, double t_s) {
   return true;
 }
 
-bool FusionPlanner::BeamMayMeetSensed(const Vec2& origin, const Vec2& direction,
-                                      double range_m) const {
-  // A cell the beam's traversal visits meets the segment, so it meets the cell's circumscribed
-  // circle.
+std::vector<double> FusionPlanner::SensedReach(const ScanView& scan) const {
+  const std::vector<double>& angles = *scan.angles_rad;
+  std::vector<double> reach(angles.size(), 0.0);
+  const auto everything = [&] {
+    std::fill(reach.begin(), reach.end(), std::numeric_limits<double>::infinity());
+    return reach;
+  };
+  if (!std::is_sorted(angles.begin(), angles.end()) || angles.empty()) return everything();
   const double r = known_.resolution_m() * 0.5 * std::sqrt(2.0);
-  return std::any_of(sensed_blocked_.begin(), sensed_blocked_.end(), [&](const Cell& c) {
-    return SegmentMayMeetDisc(origin, direction, range_m, known_.CellCenter(c), r);
-  });
+  const double first = angles.front();
+  for (const Cell& c : sensed_blocked_) {
+    const Vec2 v = known_.CellCenter(c) - scan.pose.p_m;
+    const double d = v.norm();
+    if (d <= r * (1.0 + 1e-9)) return everything();
+    // The cell's bearing in the sensor frame, in [first, first + 2 pi), and its half-width
+    // (widened against rounding in the beams' directions).
+    const double bearing =
+        first + kPi + WrapToPi(std::atan2(v.y(), v.x()) - scan.pose.yaw_rad - first - kPi);
+    const double half = std::asin(r / d) + 1e-6;
+    const auto mark = [&](double lo, double hi) {
+      for (auto it = std::lower_bound(angles.begin(), angles.end(), lo);
+           it != angles.end() && *it <= hi; ++it) {
+        double& beam = reach[static_cast<std::size_t>(it - angles.begin())];
+        beam = std::max(beam, d + r);
+      }
+    };
+    mark(bearing - half, bearing + half);
+    mark(bearing - half - 2.0 * kPi, bearing + half - 2.0 * kPi);  // the interval's wrapped ends
+    mark(bearing - half + 2.0 * kPi, bearing + half + 2.0 * kPi);
+  }
+  return reach;
 }
 
 void FusionPlanner::ClearBeams(const ScanView& scan) {
   // Only sensed cells are blocked on the planning map and free on the known one: with none,
-  // or none near a beam, that beam clears nothing (checked per beam while they are few).
+  // or none near a beam, that beam clears nothing.
   if (sensed_blocked_.empty()) return;
-  const bool cull = sensed_blocked_.size() <= kCullSensedCells;
+  const std::vector<double> reach = SensedReach(scan);
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
+    if (reach[b] <= 0.0) continue;
     const double range = std::min((*scan.ranges_m)[b], scan.max_range_m);
     const Vec2& direction = window_.beam_directions()[b];
-    if (cull && !BeamMayMeetSensed(scan.pose.p_m, direction, range)) continue;
     const Vec2 end = scan.pose.p_m + range * direction;
     const auto end_cell = known_.CellContaining(end);
     const bool hit = (*scan.ranges_m)[b] < scan.max_range_m;
-    map::TraverseRay(known_, scan.pose.p_m, direction, range, [&](Cell c, double) {
-      if (hit && end_cell && c == *end_cell) return false;           // the cell of the return stays
-      if (!known_.InBounds(c) || known_.IsBlocked(c)) return false;  // a known wall ends the beam
-      if (planning_map_.IsBlocked(c)) {
-        planning_map_.SetBlocked(c, false);
-        sensed_blocked_.erase(std::find(sensed_blocked_.begin(), sensed_blocked_.end(), c));
-      }
-      return true;
-    });
+    map::TraverseRay(
+        known_, scan.pose.p_m, direction, std::min(range, reach[b]), [&](Cell c, double) {
+          if (hit && end_cell && c == *end_cell) return false;  // the cell of the return stays
+          if (!known_.InBounds(c) || known_.IsBlocked(c))
+            return false;  // a known wall ends the beam
+          if (planning_map_.IsBlocked(c)) {
+            planning_map_.SetBlocked(c, false);
+            sensed_blocked_.erase(std::find(sensed_blocked_.begin(), sensed_blocked_.end(), c));
+          }
+          return true;
+        });
   }
 }
 

@@ -165,8 +165,13 @@ class FusionPlanner {
   /// Clears every cell a beam passes through before its return (or to its maximum range):
   /// what the lidar sees now wins over what it saw before. Then OnScan marks the returns.
   void ClearBeams(const ScanView& scan);
-  /// Whether the beam's segment may pass a cell of sensed_blocked_ (false: it cannot).
-  bool BeamMayMeetSensed(const Vec2& origin, const Vec2& direction, double range_m) const;
+  /// For each beam of `scan`, how far along it a cell of sensed_blocked_ may lie (0: none
+  /// can): a beam meets a cell only within the cell's circumscribed disc, so only the beams
+  /// within asin(r / D) of the bearing of a cell at distance D need walking, and only to
+  /// D + r (every beam to its end when the scan's origin is inside such a disc, or when the
+  /// scan's angles are not ascending). Walking a beam to less than its range visits a prefix
+  /// of its cells, so clearing gives what walking every beam whole gives.
+  std::vector<double> SensedReach(const ScanView& scan) const;
   /// The first plan, from `from_m` on the known map: a pure function of the map, the ends and
   /// the planner's settings, so the episodes of one scenario (and their threads) share one
   /// computation (the last 8; not with a time budget, which makes a plan machine-dependent).
@@ -186,9 +191,6 @@ class FusionPlanner {
   map::OccupancyGrid planning_map_;
   /// The cells blocked on planning_map_ and free on known_: the sensed ones (no duplicates).
   std::vector<Cell> sensed_blocked_;
-  /// Up to this many sensed cells, each beam is first checked against them (BeamMayMeetSensed)
-  /// before its cells are traversed.
-  static constexpr std::size_t kCullSensedCells = 32;
   PathTracker tracker_;
   ProgressChecker progress_;
   OscillationDetector oscillation_;
