@@ -1,5 +1,5 @@
 navbed_module(core
-  SOURCES core/error.cpp core/file_io.cpp core/rng.cpp core/text.cpp
+  SOURCES core/error.cpp core/file_io.cpp core/footprint.cpp core/rng.cpp core/text.cpp
   DEPS Eigen3::Eigen)
 navbed_module(map
   SOURCES map/connectivity.cpp map/distance_field.cpp map/map_io.cpp map/moving_ai_scen.cpp

@@ -50,7 +50,8 @@ map:
     boxes: []
 start: {x_m: -2, y_m: 3, yaw_rad: 1.5707963267948966}
 goal: {x_m: -2, y_m: 13, tolerance_m: 1}
-robot: {radius_m: 0.267, max_speed_mps: 2.0, max_yaw_rate_radps: 2.0,
+robot: {footprint_m: [[-0.21, -0.165], [0.21, -0.165], [0.21, 0.165], [-0.21, 0.165]],
+        max_speed_mps: 2.0, max_yaw_rate_radps: 2.0,
         max_accel_mps2: 2.0, max_yaw_accel_radps2: 4.0, wheel_radius_m: 0.098,
         wheel_base_m: 0.37}
 motors: {slip: 0.05}

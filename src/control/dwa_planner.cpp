@@ -107,7 +107,12 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
     const RolloutTrig trig{cos_yaw, sin_yaw, step_trig[column].first, step_trig[column].second};
     result.candidates.push_back(Simulate(pose, sample, rollout_config, clearance, trig));
     const Rollout& rollout = result.candidates.back();
-    bool ok = Admissible(sample, rollout.distance_to_collision_m, config_.limits, config_.window.period_s);
+    // A polygon sweeps when it turns: its admissibility is in time as well.
+    bool ok =
+        Admissible(sample, rollout.distance_to_collision_m, config_.limits,
+                   config_.window.period_s) &&
+        (!rollout_config.polygon || AdmissibleInTime(sample, rollout.time_to_collision_s,
+                                                     config_.limits, config_.window.period_s));
     if (!ok) ++result.dropped[1].second;
     for (std::size_t c = 0; c < n_critics && ok; ++c) {
       const std::optional<double> score = critics_[c]->Score(rollout, context);

@@ -71,4 +71,12 @@ bool Admissible(const Twist2& command, double distance_m, const RobotLimits& lim
   return v * (reaction_s + 0.5 * stop_s) <= std::max(distance_m, 0.0);
 }
 
+bool AdmissibleInTime(const Twist2& command, double time_to_collision_s, const RobotLimits& limits,
+                      double reaction_s) {
+  if (std::isinf(time_to_collision_s)) return true;
+  const double stop_s = std::max(std::abs(command.v_mps) / limits.max_brake_mps2,
+                                 std::abs(command.w_radps) / limits.max_yaw_accel_radps2);
+  return reaction_s + 0.5 * stop_s <= std::max(time_to_collision_s, 0.0);
+}
+
 }  // namespace navbed::control

@@ -70,5 +70,11 @@ bool WheelFeasible(const Twist2& sample, const Twist2& current, const RobotLimit
 /// infinite distance is always admissible.
 bool Admissible(const Twist2& command, double distance_m, const RobotLimits& limits,
                 double reaction_s = 0.0);
+/// The same in time, for a footprint that sweeps when it turns (a polygon): the robot, holding
+/// the command for `reaction_s` and then braking along the arc, stops before the time its
+/// footprint would meet the obstacle at the command's speed: reaction_s + t_s / 2 <=
+/// time_to_collision_s (for v != 0 the same condition as above, divided by |v|).
+bool AdmissibleInTime(const Twist2& command, double time_to_collision_s, const RobotLimits& limits,
+                      double reaction_s);
 
 }  // namespace navbed::control

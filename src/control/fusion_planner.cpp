@@ -49,7 +49,7 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
                    config_.oscillation_radius_m),
       recovery_(RecoveryConfig{config_.rotate_max_s, config_.back_off_m, config_.back_off_speed_mps,
                                0.5 * config_.local.limits.max_yaw_rate_radps,
-                               config_.local.robot_radius_m}) {
+                               config_.local.robot_radius_m, config_.local.rollout.polygon}) {
   NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 &&
                config_.max_recoveries >= 0);
 }
@@ -100,7 +100,10 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
 
 std::vector<double> FusionPlanner::inflation_radii_m() const {
   // At least the local planner's footprint: a passage the planner takes must be one it accepts.
-  const double footprint = std::max(config_.local.robot_radius_m, config_.local.rollout.radius_m);
+  const double footprint =
+      config_.passage_radius_m > 0.0
+          ? config_.passage_radius_m
+          : std::max(config_.local.robot_radius_m, config_.local.rollout.radius_m);
   if (config_.preferred_inflation_m > footprint) return {config_.preferred_inflation_m, footprint};
   return {footprint};
 }
@@ -353,8 +356,16 @@ void FusionPlanner::PlanLocally(LocalPlanInput& input, const Twist2& twist) {
   if (last_local_.can_translate || std::abs(twist.v_mps) >= 0.05) return;
   const double blur = 0.5 * std::sqrt(2.0) * window_.resolution_m();
   const double margin_radius = config_.local.rollout.radius_m;
-  const double footprint = std::clamp(window_.Clearance(input.pose.p_m) - blur - kEscapeSlackM,
-                                      config_.local.robot_radius_m, margin_radius);
+  const auto clearance = [this](const Vec2& p) { return window_.Clearance(p); };
+  // What the robot has now: the disc's surface, or the polygon's outline (its own bound).
+  const double have = config_.local.rollout.polygon
+                          ? config_.local.robot_radius_m +
+                                config_.local.rollout.polygon->SurfaceLowerBound(
+                                    input.pose.p_m, std::cos(input.pose.yaw_rad),
+                                    std::sin(input.pose.yaw_rad), 0.0, clearance, margin_radius)
+                          : window_.Clearance(input.pose.p_m) - blur;
+  const double footprint =
+      std::clamp(have - kEscapeSlackM, config_.local.robot_radius_m, margin_radius);
   if (footprint >= margin_radius) return;
   input.footprint_radius_m = footprint;
   LocalPlan escape = local_->Compute(input);

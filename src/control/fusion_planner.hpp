@@ -77,6 +77,12 @@ struct FusionConfig {
   /// clearance (the smoothing's safety distance), so that the local planner is not left to
   /// thread a gap exactly its own width; by the footprint only where no such path exists.
   double preferred_inflation_m = 0.3;
+  /// The least the global planner inflates by, m; 0: the local planner's footprint radius (a
+  /// disc). A polygon footprint (local.rollout.polygon) sets its inscribed radius plus the
+  /// margin: a passage that wide the polygon can take turned along it, and the local planner
+  /// checks the polygon itself. So a polygon robot's path is guaranteed only to keep the
+  /// inscribed disc (plus margin) clear, not the whole polygon at every heading.
+  double passage_radius_m = 0.0;
   planning::SmoothingConfig smoothing;       ///< safety_distance_m: radius + kSafetyMarginM
   PathTrackerConfig tracking;                ///< path spacing, key point radius, lookahead
   /// Limits on each global search (0: none). An exhausted budget is a failed plan: no_path at

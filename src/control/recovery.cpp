@@ -26,18 +26,27 @@ std::optional<Twist2> RecoveryMotion::Drive(const Pose2& pose, double t_s, const
                                             const RollingWindow& window) {
   if (!active_) return std::nullopt;
   const std::optional<Twist2> command =
-      kind_ == Kind::kRotate ? Rotate(pose, t_s, guide_m) : BackOff(pose, t_s, window);
+      kind_ == Kind::kRotate ? Rotate(pose, t_s, guide_m, window) : BackOff(pose, t_s, window);
   active_ = command.has_value();
   return command;
 }
 
-std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s,
-                                             const Vec2& guide_m) const {
+bool RecoveryMotion::Clear(const Pose2& pose, const Twist2& command,
+                           const RollingWindow& window) const {
+  const Rollout ahead = Simulate(
+      pose, command, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01, config_.polygon},
+      [&window](const Vec2& p) { return window.Clearance(p); });
+  return std::isinf(ahead.distance_to_collision_m);
+}
+
+std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s, const Vec2& guide_m,
+                                             const RollingWindow& window) const {
   const Vec2 to_guide = guide_m - pose.p_m;
   const double error = AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
-  if (std::abs(error) > 0.2 && t_s - started_s_ < config_.rotate_max_s) {
-    return Twist2{0.0, std::copysign(config_.turn_speed_radps, error)};
-  }
+  const Twist2 turn{0.0, std::copysign(config_.turn_speed_radps, error)};
+  // A disc turns on the spot without touching anything; a polygon's corners sweep.
+  if (config_.polygon && !Clear(pose, turn, window)) return std::nullopt;
+  if (std::abs(error) > 0.2 && t_s - started_s_ < config_.rotate_max_s) return turn;
   return std::nullopt;
 }
 
@@ -51,7 +60,9 @@ std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s,
   const double sign = away.dot(facing) >= 0.0 ? 1.0 : -1.0;
   const double error = AngleDifference(std::atan2(sign * away.y(), sign * away.x()), pose.yaw_rad);
   if (!away_aligned_ && std::abs(error) > 0.3 && t_s - started_s_ < config_.rotate_max_s) {
-    return Twist2{0.0, std::copysign(config_.turn_speed_radps, error)};
+    const Twist2 turn{0.0, std::copysign(config_.turn_speed_radps, error)};
+    if (config_.polygon && !Clear(pose, turn, window)) return std::nullopt;  // corners sweep
+    return turn;
   }
   if (!away_aligned_) {
     away_aligned_ = true;
@@ -60,10 +71,7 @@ std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s,
   }
   const double moved = (pose.p_m - start_p_m_).norm();
   const Twist2 drive{away_sign_ * config_.back_off_speed_mps, 0.0};
-  const Rollout ahead =
-      Simulate(pose, drive, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01},
-               [&window](const Vec2& p) { return window.Clearance(p); });
-  const bool clear = std::isinf(ahead.distance_to_collision_m);
+  const bool clear = Clear(pose, drive, window);
   const double max_s = config_.rotate_max_s + config_.back_off_m / config_.back_off_speed_mps + 1.0;
   if (moved < config_.back_off_m && clear && t_s - started_s_ < max_s) return drive;
   return std::nullopt;

@@ -5,8 +5,10 @@
 /// runs when, and the third one (clearing the sensed cells and replanning), is the fusion
 /// planner's business; this class only drives. Pure; deterministic.
 
+#include <memory>
 #include <optional>
 
+#include "core/footprint.hpp"
 #include "core/geometry.hpp"
 
 namespace navbed::control {
@@ -18,7 +20,9 @@ struct RecoveryConfig {
   double back_off_m = 0.3;          ///< move away this far ...
   double back_off_speed_mps = 0.2;  ///< ... at this speed
   double turn_speed_radps = 1.0;    ///< how fast both turn
-  double robot_radius_m = 0.2;      ///< backing off checks the robot itself (+1 cm)
+  double robot_radius_m = 0.2;      ///< backing off checks the robot itself (+1 cm) ...
+  std::shared_ptr<const ConvexFootprint> polygon =
+      nullptr;  ///< ... or this footprint (+1 cm), if set
 };
 
 class RecoveryMotion {
@@ -34,7 +38,10 @@ class RecoveryMotion {
                               const RollingWindow& window);
 
  private:
-  std::optional<Twist2> Rotate(const Pose2& pose, double t_s, const Vec2& guide_m) const;
+  std::optional<Twist2> Rotate(const Pose2& pose, double t_s, const Vec2& guide_m,
+                               const RollingWindow& window) const;
+  /// Whether `command` for half a second keeps the robot (+1 cm) off every obstacle.
+  bool Clear(const Pose2& pose, const Twist2& command, const RollingWindow& window) const;
   std::optional<Twist2> BackOff(const Pose2& pose, double t_s, const RollingWindow& window);
 
   RecoveryConfig config_;

@@ -124,38 +124,15 @@ class RollingWindow {
   const std::vector<Vec2>& beam_directions() const { return directions_; }
 
  private:
-  /// A field for fast lookups: a lower bound of the distance from p to the blocked cells,
-  /// `outside` off the grid. The field is exact at cell centres and 1-Lipschitz, so each of
-  /// the (up to) four centres around p gives the bound d(c) - |p - c|; the largest of them is
-  /// taken: where the field is locally linear that is nearly exact, where the one centre's
-  /// bound alone is up to a whole diagonal short (measured on random maps: 0.0095 m short on
-  /// average against 0.031 m, on 0.1 m cells; on a ridge between two obstacles both can be a
-  /// diagonal short). (Cell lookups multiply by 1 / resolution; a point on a cell edge may land
-  /// in either neighbour, and the bound holds for both.)
+  /// A field for fast lookups: map::FieldLowerBound, `outside` off the grid.
   struct Lookup {
     Vec2 origin_m = Vec2::Zero();
     double resolution_m = 1.0, inverse_resolution = 1.0;
     int width = 0, height = 0;
     const double* distances_m = nullptr;
     double At(const Vec2& p_m, double outside) const {
-      const double x = (p_m.x() - origin_m.x()) * inverse_resolution;
-      const double y = (p_m.y() - origin_m.y()) * inverse_resolution;
-      // Written so that NaN lands outside; inside, truncation is the floor.
-      if (!(x >= 0.0 && y >= 0.0 && x < width && y < height)) return outside;
-      const int i = static_cast<int>(x), j = static_cast<int>(y);
-      const double dx = x - (i + 0.5), dy = y - (j + 0.5);
-      // The neighbours on p's side of its cell's centre, where they are on the grid.
-      const int ni = dx >= 0.0 ? (i + 1 < width ? i + 1 : i) : (i > 0 ? i - 1 : i);
-      const int nj = dy >= 0.0 ? (j + 1 < height ? j + 1 : j) : (j > 0 ? j - 1 : j);
-      const double ex = std::abs(dx) - 1.0, ey = std::abs(dy) - 1.0;  // offsets to them
-      const double* row = distances_m + static_cast<std::size_t>(j) * width;
-      const double* other = distances_m + static_cast<std::size_t>(nj) * width;
-      const double best =
-          std::max(std::max(row[i] - resolution_m * std::sqrt(dx * dx + dy * dy),
-                            row[ni] - resolution_m * std::sqrt(ex * ex + dy * dy)),
-                   std::max(other[i] - resolution_m * std::sqrt(dx * dx + ey * ey),
-                            other[ni] - resolution_m * std::sqrt(ex * ex + ey * ey)));
-      return std::max(0.0, best);
+      return map::FieldLowerBound(distances_m, width, height, origin_m, resolution_m,
+                                  inverse_resolution, p_m, outside);
     }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);

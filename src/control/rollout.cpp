@@ -6,6 +6,17 @@
 
 namespace navbed::control {
 
+double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, double at_centre,
+                        const RolloutConfig& config, const ClearanceFunction& clearance,
+                        double enough, double between_m) {
+  // The disc around the footprint: a lower bound for the polygon too, and all a disc needs.
+  const double disc = at_centre - config.radius_m;
+  if (!config.polygon || disc >= enough) return disc;
+  const double padding = config.radius_m - config.polygon->circumscribed_m() + between_m;
+  return std::max(disc, config.polygon->SurfaceLowerBound(pose.p_m, cos_yaw, sin_yaw, padding,
+                                                          clearance, enough));
+}
+
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
                  const ClearanceFunction& clearance) {
   return Simulate(start, command, config, clearance,
@@ -26,9 +37,12 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   const double c0 = trig.cos_yaw, s0 = trig.sin_yaw;
   const double cd = trig.cos_step, sd = trig.sin_step;
   const bool straight = std::abs(w) < 1e-9;
-  // Turning on the spot: the footprint (a disc) stays where it is, one query serves all steps.
-  const bool still = v == 0.0;
+  // Turning on the spot: a disc stays where it is, one query serves all steps.
+  const bool still = v == 0.0 && !config.polygon;
   const double still_clearance = still ? clearance(start.p_m) : 0.0;
+  // How fast the footprint's farthest point can move: a polygon turns its corners too.
+  const double sweep_mps = std::abs(v) + (config.polygon ? config.radius_m * std::abs(w) : 0.0);
+  const double enough = config.saturation_m;
   double c = c0, s = s0;
   double skip_until_m = -1.0;
   for (int k = 1; k <= steps; ++k) {
@@ -43,17 +57,21 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
     } else {  // the exact arc of radius v / w
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
-    const double travelled = std::abs(v) * t;
+    const double travelled = sweep_mps * t;
     if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
       rollout.poses.push_back(pose);
       continue;
     }
-    const double surface = (still ? still_clearance : clearance(pose.p_m)) - config.radius_m;
+    const double surface =
+        still ? still_clearance - config.radius_m
+              : FootprintSurface(pose, c, s, clearance(pose.p_m), config, clearance, enough,
+                                 0.5 * sweep_mps * config.step_s);
     if (surface > config.saturation_m) skip_until_m = travelled + (surface - config.saturation_m);
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
     rollout.poses.push_back(pose);
     if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way
       rollout.distance_to_collision_m = std::abs(v) * (k - 1) * config.step_s;
+      rollout.time_to_collision_s = (k - 1) * config.step_s;
       break;
     }
   }

@@ -5,8 +5,10 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
+#include "core/footprint.hpp"
 #include "core/geometry.hpp"
 
 namespace navbed::control {
@@ -17,7 +19,13 @@ using ClearanceFunction = std::function<double(const Vec2&)>;
 struct RolloutConfig {
   double horizon_s = 2.0;  ///< >= the braking time at top speed (checked by callers), > 0
   double step_s = 0.05;    ///< integration and footprint-check step, > 0
-  double radius_m = 0.2;   ///< the footprint's radius
+  /// The footprint's radius; with `polygon`, the radius of the disc around the polygon grown by
+  /// its padding: the padding is radius_m - polygon->circumscribed_m() (>= 0), so everything
+  /// that needs a disc (the window's reach, the planner's near test) reads a conservative one.
+  double radius_m = 0.2;
+  /// A convex footprint checked along its outline (ConvexFootprint::SurfaceLowerBound) instead
+  /// of the disc, or null (shared by every copy of the config).
+  std::shared_ptr<const ConvexFootprint> polygon = nullptr;
   /// Footprint clearances of at least this are all alike to the caller (its critic saturates
   /// there), m. The clearance is a distance, so it falls by at most the distance travelled:
   /// after a query that reads `saturation_m + e`, the next `e` metres of arc need no query.
@@ -34,8 +42,19 @@ struct Rollout {
   /// Arc length travelled before the footprint first touches an obstacle, m (infinity if it
   /// never does within the horizon). Used for Vd.
   double distance_to_collision_m = std::numeric_limits<double>::infinity();
+  /// The time of that, s (infinity if never): what a turning polygon's admissibility needs.
+  double time_to_collision_s = std::numeric_limits<double>::infinity();
   double min_clearance_m = std::numeric_limits<double>::infinity();  ///< footprint surface, m
 };
+
+/// The footprint's surface clearance at `pose` under `config` (the disc, or the padded polygon,
+/// whichever `config` has), given the centre's clearance `at_centre` and the clearance function
+/// for the polygon's outline; values of at least `enough` may be returned as they are.
+/// `between_m`: how far any point of a polygon footprint moves between two checked poses, halved
+/// (a polygon's bound is lowered by it, so that the motion between the poses is covered too).
+double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, double at_centre,
+                        const RolloutConfig& config, const ClearanceFunction& clearance,
+                        double enough, double between_m = 0.0);
 
 /// Simulates `command` from `start` (exact arcs, not Euler steps).
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,

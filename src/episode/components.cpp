@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "core/footprint.hpp"
 #include "episode/world_builder.hpp"
 #include "planning/smoothing.hpp"
+#include "scenario/scenario_io.hpp"
 
 namespace navbed::episode {
 
@@ -27,7 +29,14 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   control::FusionConfig config;
   config.global_planner = s.planner.global;
   config.local_planner = s.planner.local;
-  config.smoothing.safety_distance_m = s.robot.radius_m + planning::kSafetyMarginM;
+  // A polygon robot passes where its inscribed disc (plus the margin) does, if it is turned
+  // along the passage: the global planner plans for that disc, the local planner checks the
+  // polygon itself. A disc robot: its own radius.
+  const std::shared_ptr<const ConvexFootprint> polygon =
+      s.robot.footprint_m.empty() ? nullptr
+                                  : std::make_shared<const ConvexFootprint>(s.robot.footprint_m);
+  const double passage_radius_m = scenario::PassageRadiusM(s.robot);
+  config.smoothing.safety_distance_m = passage_radius_m + planning::kSafetyMarginM;
   config.preferred_inflation_m = config.smoothing.safety_distance_m;
   control::LocalPlannerSettings& local = config.local;
   local.limits.max_speed_mps = s.robot.max_speed_mps;
@@ -46,6 +55,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   local.rollout =
       control::RolloutConfig{std::max(1.5, s.robot.max_speed_mps / s.robot.max_accel_mps2 + 0.5),
                              0.05, s.robot.radius_m + kFootprintMarginM};
+  local.rollout.polygon = polygon;
   local.robot_radius_m = s.robot.radius_m;
   local.critics = CriticsFor(s.planner);
   // The clearance critic's horizon, m of footprint clearance: rollouts that stay farther than
@@ -54,7 +64,8 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   // does; a larger horizon makes the critic fight progress in every passage the path threads,
   // and a robot at rest there prefers to stay at rest.
   local.clearance_horizon_m =
-      std::max(0.0, config.smoothing.safety_distance_m - local.rollout.radius_m);
+      std::max(0.0, config.smoothing.safety_distance_m - (passage_radius_m + kFootprintMarginM));
+  if (polygon) config.passage_radius_m = passage_radius_m + kFootprintMarginM;
   // Nothing reads clearances beyond the critic's horizon from the footprint: the window's cap
   // (and so the size of the sensed cells' field) need not reach farther.
   config.window.reach_m =

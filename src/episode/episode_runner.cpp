@@ -256,8 +256,9 @@ map::OccupancyGrid Episode::Impl::PlaceUnknownObstacles() {
       truth.SetBlocked(c, true);
     }
   }
-  result_.shortest_path_m = ShortestPathM(truth, *known.CellContaining(start_.p_m),
-                                          *known.CellContaining(goal_m_), s_.robot.radius_m);
+  result_.shortest_path_m =
+      ShortestPathM(truth, *known.CellContaining(start_.p_m), *known.CellContaining(goal_m_),
+                    scenario::PassageRadiusM(s_.robot));
   return truth;
 }
 
@@ -443,6 +444,7 @@ render::SceneInput Episode::Impl::SceneInputNow(const std::string& outcome) cons
   in.time_s = snap.time_s;
   in.robot = snap.robot_pose;
   in.robot_radius_m = s_.robot.radius_m;
+  in.robot_footprint_m = s_.robot.footprint_m;
   in.speed_mps = snap.robot_twist.v_mps;
   for (std::size_t k = 0; k < snap.moving_bodies.size() && k < s_.dynamic_obstacles.size(); ++k) {
     const sim::MovingBodyState& b = snap.moving_bodies[k];

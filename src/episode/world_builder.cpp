@@ -9,6 +9,7 @@ namespace navbed::episode {
 sim::RobotSpec RobotSpecFor(const scenario::Scenario& s) {
   sim::RobotSpec robot;
   robot.radius_m = s.robot.radius_m;
+  robot.footprint_m = s.robot.footprint_m;
   robot.geometry = sim::DiffDriveGeometry{s.robot.wheel_radius_m, s.robot.wheel_base_m};
   const double r = s.robot.wheel_radius_m;
   robot.motors.max_wheel_speed_radps = s.motors.max_wheel_speed_radps.value_or(s.robot.max_speed_mps / r);

@@ -143,8 +143,18 @@ void AddEndsAndRobot(const SceneInput& in, Scene& scene) {
     scene.fans.push_back({Kind::kStart, s, rim, colours::kStart});
     scene.discs.push_back({Kind::kGoal, in.goal_m, 0.35, 0.0, colours::kGoal, true});
   }
-  // The robot on top: a disc and its heading.
-  scene.discs.push_back({Kind::kRobot, in.robot.p_m, in.robot_radius_m, 0.3, colours::kRobot, false});
+  // The robot on top: its disc (or polygon) and its heading.
+  if (in.robot_footprint_m.empty()) {
+    scene.discs.push_back(
+        {Kind::kRobot, in.robot.p_m, in.robot_radius_m, 0.3, colours::kRobot, false});
+  } else {
+    const double c = std::cos(in.robot.yaw_rad), s = std::sin(in.robot.yaw_rad);
+    std::vector<Vec2> rim;
+    for (const Vec2& v : in.robot_footprint_m)
+      rim.push_back(in.robot.p_m + Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y()));
+    rim.push_back(rim.front());
+    scene.fans.push_back({Kind::kRobot, in.robot.p_m, rim, colours::kRobot});
+  }
   const Vec2 heading(std::cos(in.robot.yaw_rad), std::sin(in.robot.yaw_rad));
   scene.lines.push_back({Kind::kRobotHeading, {in.robot.p_m, in.robot.p_m + in.robot_radius_m * heading},
                          colours::kRobotHeading, 2.0, false});

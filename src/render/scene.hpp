@@ -141,6 +141,7 @@ struct SceneInput {
   double time_s = 0.0;
   Pose2 robot;
   double robot_radius_m = 0.2;
+  std::vector<Vec2> robot_footprint_m;  ///< a convex footprint (robot frame), else the disc
   double speed_mps = 0.0;
   std::vector<BodyView> bodies;
   Pose2 scan_pose;

@@ -147,10 +147,15 @@ struct GoalSpec {
   }
 };
 
-/// A differential-drive robot with a circular footprint. These are the limits the planner
-/// assumes; the simulated motors' real limits are a separate setting (issue "Physics world").
+/// A differential-drive robot with a circular (or convex) footprint. These are the limits the
+/// planner assumes; the simulated motors' real limits are a separate setting (issue "Physics
+/// world").
 struct RobotConfig {
   double radius_m = 0.2;              ///< footprint radius, (0, 10]
+  /// A convex polygon footprint instead of the disc ([[x, y], ...] in the robot's frame, x
+  /// ahead, the centre (0, 0) strictly inside; core/footprint.hpp). With it, radius_m is not
+  /// given: it becomes the polygon's circumscribed radius, for whatever needs a disc.
+  std::vector<Vec2> footprint_m;
   double max_speed_mps = control::RobotLimits{}.max_speed_mps;  ///< forward speed limit, > 0
   double max_yaw_rate_radps = control::RobotLimits{}.max_yaw_rate_radps;  ///< yaw rate limit, > 0
   double max_accel_mps2 =
@@ -163,6 +168,7 @@ struct RobotConfig {
   template <typename V>
   void Visit(V& v) {
     v("radius_m", radius_m, NumberRule{0.0, 10.0, true});
+    v("footprint_m", footprint_m);
     v("max_speed_mps", max_speed_mps, NumberRule::Positive());
     v("max_yaw_rate_radps", max_yaw_rate_radps, NumberRule::Positive());
     v("max_accel_mps2", max_accel_mps2, NumberRule::Positive());

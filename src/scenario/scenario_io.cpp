@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/file_io.hpp"
+#include "core/footprint.hpp"
 #include "core/rng.hpp"
 #include "core/text.hpp"
 #include "map/connectivity.hpp"
@@ -347,7 +348,7 @@ std::optional<map::OccupancyGrid> DrawRandomMap(const Scenario& s, Rng& rng) {
   }
   // Free what must be free: the cells a robot at the start or goal overlaps, and the fixed
   // unknown cells (they become obstacles the map does not show).
-  const double reach = s.robot.radius_m + 0.5 * std::sqrt(2.0) * s.map.resolution_m;
+  const double reach = PassageRadiusM(s.robot) + 0.5 * std::sqrt(2.0) * s.map.resolution_m;
   for (const Vec2& end : {Vec2(s.start.x_m, s.start.y_m), Vec2(s.goal.x_m, s.goal.y_m)}) {
     for (std::size_t index = 0; index < grid.cell_count(); ++index) {
       const Cell cell = grid.CellAt(index);
@@ -365,7 +366,7 @@ std::optional<map::OccupancyGrid> DrawRandomMap(const Scenario& s, Rng& rng) {
   const auto start = grid.CellContaining(Vec2(s.start.x_m, s.start.y_m));
   const auto goal = grid.CellContaining(Vec2(s.goal.x_m, s.goal.y_m));
   if (!start || !goal) return grid;  // the geometry checks report it
-  map::OccupancyGrid inflated = map::Inflate(grid, s.robot.radius_m);
+  map::OccupancyGrid inflated = map::Inflate(grid, PassageRadiusM(s.robot));
   inflated.SetBlocked(*start, false);
   inflated.SetBlocked(*goal, false);
   if (map::ReachableCells(inflated, *start)[grid.Index(*goal)] == 0) return std::nullopt;
@@ -621,7 +622,7 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
                    ProblemList& problems) {
   const Scenario& s = loaded.scenario;
   const map::OccupancyGrid& grid = loaded.grid;
-  const double radius = s.robot.radius_m;
+  const double radius = PassageRadiusM(s.robot);
   const End ends[2] = {{"start", Vec2(s.start.x_m, s.start.y_m)},
                        {"goal", Vec2(s.goal.x_m, s.goal.y_m)}};
   const bool ends_ok = CheckEnds(grid, ends, radius, context, problems);
@@ -629,6 +630,23 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k)
     CheckMotion(s, k, grid, context, problems);
   if (ends_ok) CheckReachable(s, grid, ends, radius, context, problems);
+}
+
+/// robot.footprint_m: a convex polygon around the centre, and then no radius_m (it is derived:
+/// the polygon's circumscribed radius).
+void CheckFootprint(RobotConfig& robot, const ReadContext& context, ProblemList& problems) {
+  if (robot.footprint_m.empty()) return;
+  if (const auto problem = ConvexFootprint::Problem(robot.footprint_m)) {
+    problems.Add(context.WhereField("robot.footprint_m"), "robot.footprint_m", "", *problem);
+    return;
+  }
+  if (context.locations.count("robot.radius_m") != 0) {
+    problems.Add(
+        context.WhereField("robot.radius_m"), "robot.radius_m", FormatNumber(robot.radius_m),
+        "give radius_m or footprint_m, not both (with a footprint it is its circumscribed radius)");
+    return;
+  }
+  robot.radius_m = ConvexFootprint(robot.footprint_m).circumscribed_m();
 }
 
 /// map.shapes: not on a random map (its draw would not know them), boxes of positive size,
@@ -679,6 +697,7 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
                  "give exactly one of rows (inline), file (.map or ROS .yaml), random and extent");
   }
   CheckShapes(s.map, context, problems);
+  CheckFootprint(s.robot, context, problems);
   if ((s.map.random.width > 0) != (s.map.random.height > 0)) {
     problems.Add(context.WhereField("map.random"), "map.random", "", "needs both width and height");
   }
@@ -709,6 +728,11 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
   CheckGeometry(loaded, context, problems);
   problems.ThrowIfAny();
   return loaded;
+}
+
+double PassageRadiusM(const RobotConfig& robot) {
+  return robot.footprint_m.empty() ? robot.radius_m
+                                   : ConvexFootprint(robot.footprint_m).inscribed_m();
 }
 
 double MaxRobotSpeedMps(const Scenario& scenario) {

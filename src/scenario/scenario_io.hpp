@@ -33,6 +33,11 @@ LoadedScenario LoadScenario(const std::string& path, const std::vector<Override>
 map::OccupancyGrid KnownMapForSeed(const LoadedScenario& loaded, std::uint64_t seed);
 inline constexpr int kRandomMapAttempts = 1000;
 
+/// The radius of the disc the robot needs to pass through a gap: its own, or for a footprint
+/// the polygon's inscribed radius (turned along the gap). The start, goal and reachability
+/// checks, the global planner and the shortest-path metric use it.
+double PassageRadiusM(const RobotConfig& robot);
+
 /// The fastest the robot's centre can move: the motors' wheel-speed limit times the wheel
 /// radius when motors.max_wheel_speed_radps is set (the motors may be faster than the planner
 /// assumes), else robot.max_speed_mps.

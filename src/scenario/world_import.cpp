@@ -111,11 +111,13 @@ ImportSettings Settings(const std::string& name, const std::string& source, doub
   s.goal_m = kGoalM;
   s.goal_tolerance_m = kGoalToleranceM;
   std::ostringstream extra;
-  // The Jackal (Clearpath's figures: 0.42 m x 0.33 m, wheels 0.098 m on a 0.37 m track, 2 m/s),
-  // as the disc around its footprint until the footprint itself is a robot key.
-  extra << "robot: {radius_m: 0.267, max_speed_mps: 2.0, max_yaw_rate_radps: 2.0,\n"
-           "        max_accel_mps2: 2.0, max_yaw_accel_radps2: 4.0, wheel_radius_m: 0.098,\n"
-           "        wheel_base_m: 0.37}\n";
+  // The Jackal: the challenge's footprint (0.42 m x 0.33 m), Clearpath's wheels (0.098 m on a
+  // 0.37 m track) and top speed (2 m/s).
+  extra
+      << "robot: {footprint_m: [[-0.21, -0.165], [0.21, -0.165], [0.21, 0.165], [-0.21, 0.165]],\n"
+         "        max_speed_mps: 2.0, max_yaw_rate_radps: 2.0,\n"
+         "        max_accel_mps2: 2.0, max_yaw_accel_radps2: 4.0, wheel_radius_m: 0.098,\n"
+         "        wheel_base_m: 0.37}\n";
   // Skid-steered, it slips: 5 % (which also makes each seed a different run).
   extra << "motors: {slip: 0.05}\n";
   extra << "lidar: {beams: 720, fov_rad: 4.71238898038469, range_m: 30.0, rate_hz: 20}\n";

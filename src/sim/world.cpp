@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <set>
 
 #include "core/check.hpp"
+#include "core/footprint.hpp"
 #include "core/hash.hpp"
 #include "map/distance_field.hpp"
 #include "map/rectangles.hpp"
@@ -77,7 +79,8 @@ struct World::Impl {
   std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
   std::unique_ptr<btRigidBody> mesh_body;
 
-  std::unique_ptr<btCylinderShapeZ> robot_shape;
+  std::unique_ptr<btConvexShape> robot_shape;
+  std::optional<ConvexFootprint> footprint;  ///< the robot's, when it is not the cylinder
   std::unique_ptr<btRigidBody> robot_body;
 
   struct MovingBody {
@@ -166,8 +169,8 @@ struct World::Impl {
   }
 
   void BuildRobot() {
-    const double r = robot_spec.radius_m, h = robot_spec.height_m;
-    robot_shape = std::make_unique<btCylinderShapeZ>(btVector3(r, r, h / 2));
+    const double h = robot_spec.height_m;
+    robot_shape = RobotShape();
     btTransform start;
     start.setIdentity();
     start.setOrigin(btVector3(robot_spec.start.p_m.x(), robot_spec.start.p_m.y(), h / 2));
@@ -186,6 +189,29 @@ struct World::Impl {
     robot_body->setAngularFactor(btVector3(0, 0, 1));
     robot_body->setActivationState(DISABLE_DEACTIVATION);
     world.addRigidBody(robot_body.get());
+  }
+
+  std::unique_ptr<btConvexShape> RobotShape() {
+    const double r = robot_spec.radius_m, h = robot_spec.height_m;
+    if (robot_spec.footprint_m.empty())
+      return std::make_unique<btCylinderShapeZ>(btVector3(r, r, h / 2));
+    footprint.emplace(robot_spec.footprint_m);
+    const std::vector<Vec2>& v = footprint->vertices();
+    // A centred axis-aligned rectangle (counter-clockwise from any corner): Bullet's box, whose
+    // margin lies inside its extents.
+    const Vec2 half = v[0].cwiseAbs();
+    const bool rectangle = v.size() == 4 && std::all_of(v.begin(), v.end(), [&](const Vec2& p) {
+                             return p.cwiseAbs() == half;
+                           });
+    if (rectangle) return std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), h / 2));
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (const Vec2& p : v) {
+      hull->addPoint(btVector3(p.x(), p.y(), -h / 2), false);
+      hull->addPoint(btVector3(p.x(), p.y(), h / 2), false);
+    }
+    hull->recalcLocalAabb();
+    hull->setMargin(0.001);
+    return hull;
   }
 
   int AddMovingBody(const MovingBodySpec& spec) {
@@ -343,10 +369,10 @@ struct World::Impl {
     const double at_centre = field.Distance(*cell);
     const double offset = (pose.p_m - grid.CellCenter(*cell)).norm();
     const double exact_within = robot_spec.radius_m + kExactClearanceMarginM;
-    const double distance = at_centre - offset > exact_within
-                                ? at_centre - offset
-                                : map::PointClearance(grid, pose.p_m, at_centre + res);
-    double nearest = distance;
+    double nearest = footprint ? FootprintStaticClearance(pose) + robot_spec.radius_m
+                     : at_centre - offset > exact_within
+                         ? at_centre - offset
+                         : map::PointClearance(grid, pose.p_m, at_centre + res);
     for (const auto& m : moving) {
       if (!m->present) continue;
       const Vec2 from_body = pose.p_m - m->spec.motion.position_m();
@@ -367,6 +393,17 @@ struct World::Impl {
       nearest = std::min(nearest, gap);
     }
     clearance_m = nearest - robot_spec.radius_m;
+  }
+
+  /// The footprint's outline against the static grid (map::FieldLowerBound), m.
+  double FootprintStaticClearance(const Pose2& pose) const {
+    const double res = grid.resolution_m();
+    const auto lookup = [&](const Vec2& p) {
+      return map::FieldLowerBound(field.distances_m().data(), grid.width(), grid.height(),
+                                  grid.origin_m(), res, 1.0 / res, p, 0.0);
+    };
+    return footprint->SurfaceLowerBound(pose.p_m, std::cos(pose.yaw_rad), std::sin(pose.yaw_rad),
+                                        0.0, lookup, kExactClearanceMarginM);
   }
 
   Pose2 Pose() const {

@@ -34,7 +34,11 @@ struct WorldConfig {
 };
 
 struct RobotSpec {
-  double radius_m = 0.2;            ///< cylinder radius, > 0
+  double radius_m = 0.2;  ///< cylinder radius, > 0; with a footprint, its circumscribed
+  /// A convex footprint (robot frame) instead of the cylinder: a box when it is a rectangle
+  /// centred on the robot along its axes (the Jackal), else a convex hull with a 1 mm margin
+  /// (contacts then begin 1 mm early). Empty: the cylinder of radius_m.
+  std::vector<Vec2> footprint_m;
   double height_m = 0.3;            ///< cylinder height, > 0
   DiffDriveGeometry geometry;
   WheelMotorConfig motors;
@@ -143,7 +147,9 @@ class World {
   /// Distance from the robot's surface to the nearest obstacle, static or moving, after the
   /// last step, m
   /// (negative when overlapping): exact up to 0.5 m; beyond that a lower bound within one cell
-  /// diagonal of the truth (cheap where nothing is near).
+  /// diagonal of the truth (cheap where nothing is near). A footprint robot: the polygon's
+  /// outline against the static grid (ConvexFootprint::SurfaceLowerBound on the distance field,
+  /// a lower bound within a cell diagonal and 1 cm), moving bodies against its circumscribed disc.
   double robot_clearance_m() const;
   /// Number of rectangles in the static mesh (for benchmarks and tests).
   std::size_t static_rectangles() const;

@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <unordered_set>
 
 #include "core/angles.hpp"
 #include "core/check.hpp"
 #include "core/error.hpp"
+#include "core/footprint.hpp"
 #include "core/geometry.hpp"
+#include "core/rng.hpp"
 #include "core/text.hpp"
 
 namespace navbed {
@@ -88,6 +91,73 @@ TEST(Problem, IsOneLineWhateverBytesTheInputHeld) {
   EXPECT_EQ(line.find('\n'), std::string::npos) << line;
   EXPECT_EQ(line.find('\r'), std::string::npos) << line;
   EXPECT_EQ(line, "a\\x0ab.yaml:3:1: map.x\\x0ay = 1\\x0d\\x0a2: unknown key");
+}
+
+}  // namespace
+}  // namespace navbed
+
+namespace navbed {
+namespace {
+
+// ConvexFootprint::SurfaceLowerBound against a brute force: random rectangles and pentagons at
+// random poses among random point obstacles, with the exact distance function: the bound is
+// never above the outline's true distance (densely sampled edges, 2000 points per edge) and at
+// most kFootprintMinSegmentM / 2 below it.
+TEST(ConvexFootprint, SurfaceLowerBoundIsWithinHalfAMinimumSegment) {
+  Rng rng(5);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec2> polygon;
+    if (trial % 2 == 0) {
+      const double a = rng.Uniform(0.1, 0.4), b = rng.Uniform(0.1, 0.4);
+      polygon = {{-a, -b}, {a, -b}, {a, b}, {-a, b}};
+    } else {
+      for (int k = 0; k < 5; ++k) {
+        const double angle = 2.0 * 3.141592653589793 * k / 5 + rng.Uniform(-0.2, 0.2);
+        polygon.emplace_back(rng.Uniform(0.15, 0.35) * std::cos(angle),
+                             rng.Uniform(0.15, 0.35) * std::sin(angle));
+      }
+      if (ConvexFootprint::Problem(polygon)) continue;
+    }
+    const ConvexFootprint footprint(polygon);
+    std::vector<Vec2> obstacles;
+    for (int k = 0; k < 6; ++k)
+      obstacles.emplace_back(rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0));
+    const auto distance = [&](const Vec2& p) {
+      double d = INFINITY;
+      for (const Vec2& o : obstacles) d = std::min(d, (p - o).norm());
+      return d;
+    };
+    const double yaw = rng.Uniform(-3.2, 3.2), c = std::cos(yaw), s = std::sin(yaw);
+    const Vec2 at(rng.Uniform(-0.2, 0.2), rng.Uniform(-0.2, 0.2));
+    const std::vector<Vec2>& v = footprint.vertices();
+    double truth = INFINITY;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      for (int t = 0; t <= 2000; ++t) {
+        const Vec2 local = v[k] + (t / 2000.0) * (v[(k + 1) % v.size()] - v[k]);
+        truth = std::min(truth, distance(at + Vec2(c * local.x() - s * local.y(),
+                                                   s * local.x() + c * local.y())));
+      }
+    }
+    const double padding = rng.Uniform(0.0, 0.05);
+    const double bound = footprint.SurfaceLowerBound(at, c, s, padding, distance, INFINITY);
+    // The dense sampling itself may miss the true minimum by a little (edges of <= 1.5 m).
+    ASSERT_LE(bound, truth - padding + 1e-3) << trial;
+    ASSERT_GE(bound, truth - padding - 0.5 * kFootprintMinSegmentM - 1e-9) << trial;
+  }
+}
+
+TEST(ConvexFootprint, ProblemsAndRadii) {
+  EXPECT_EQ(ConvexFootprint::Problem({{0, 0}, {1, 0}}), "needs at least 3 vertices [x, y]");
+  EXPECT_EQ(ConvexFootprint::Problem({{-1, -1}, {1, -1}, {0, 0}, {1, 1}, {-1, 1}}),
+            "must be convex, with no repeated or collinear vertex");
+  EXPECT_EQ(ConvexFootprint::Problem({{0.1, -1}, {1, -1}, {1, 1}, {0.1, 1}}),
+            "must hold the robot's centre (0, 0) strictly inside");
+  const ConvexFootprint jackal(
+      {{-0.21, 0.165}, {0.21, 0.165}, {0.21, -0.165}, {-0.21, -0.165}});  // clockwise
+  EXPECT_NEAR(jackal.circumscribed_m(), std::hypot(0.21, 0.165), 1e-15);
+  EXPECT_NEAR(jackal.inscribed_m(), 0.165, 1e-15);
+  EXPECT_EQ(jackal.vertices()[0], Vec2(-0.21, -0.165));  // stored counter-clockwise
+  EXPECT_EQ(jackal.vertices()[1], Vec2(0.21, -0.165));
 }
 
 }  // namespace

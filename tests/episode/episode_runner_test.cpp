@@ -54,6 +54,35 @@ TEST(RunEpisode, MaplessSensesTheWallsAndArrives) {
   }
 }
 
+// The Jackal's footprint (0.42 m x 0.33 m) passes a 0.55 m gap in a wall, 11 cm to spare on
+// each side, without touching it, mapless and with the map; its circumscribed disc (0.267 m)
+// finds no path through it.
+TEST(RunEpisode, AFootprintRobotPassesAGapItsDiscCannot) {
+  std::string rows;
+  for (int j = 59; j >= 0; --j) {
+    std::string row(60, '.');
+    if (j == 30)
+      row = std::string(25, '#') + std::string(11, '.') + std::string(24, '#');  // 0.55 m
+    rows += "    " + row + "\n";
+  }
+  const std::string yaml = "map:\n  resolution_m: 0.05\n  rows: |\n" + rows +
+                           "start: {x_m: 1.5, y_m: 0.6, yaw_rad: 1.5707963267948966}\ngoal: {x_m: "
+                           "1.5, y_m: 2.6, tolerance_m: 0.2}\n"
+                           "lidar: {beams: 360, range_m: 6}\nsim: {time_limit_s: 60}\n";
+  const std::string jackal =
+      "robot.footprint_m=[[-0.21, -0.165], [0.21, -0.165], [0.21, 0.165], [-0.21, 0.165]]";
+  for (const char* prior : {"planner.prior=full", "planner.prior=none"}) {
+    const EpisodeResult r =
+        RunEpisode(scenario::ParseScenario(yaml, "gap.yaml", {{jackal}, {prior}}), 1);
+    EXPECT_EQ(r.outcome, "arrived") << prior << ": " << r.outcome_detail;
+    EXPECT_EQ(r.collisions, 0) << prior;
+  }
+  // The disc fits (0.534 m) but not with the local planner's 5 cm margin: no path.
+  const EpisodeResult disc =
+      RunEpisode(scenario::ParseScenario(yaml, "gap.yaml", {{"robot.radius_m=0.267"}}), 1);
+  EXPECT_EQ(disc.outcome, "no_path");
+}
+
 // A NaN in a scan, a command or the robot's state ends the episode sim_invalid at the moment
 // it appears, naming where, and never becomes another outcome; the same run without the
 // NaN arrives.

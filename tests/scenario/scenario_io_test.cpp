@@ -65,7 +65,7 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
       {"unknown key",
        With("robot: {radius_m: 0.2, colour: red}\n"),
        {},
-       "t.yaml:10:24: robot.colour: unknown key (known here: radius_m, max_speed_mps, "
+       "t.yaml:10:24: robot.colour: unknown key (known here: radius_m, footprint_m, max_speed_mps, "
        "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m)"},
       {"unknown top-level key",
        With("colour: red\n"),
@@ -156,6 +156,18 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        Replace("map:\n", "map:\n  shapes: {cylinders: [{centers_m: [[2, 2]]}]}\n"),
        {},
        "t.yaml:2:24: map.shapes.cylinders[0].radius_m: is required"},
+      {"footprint not convex",
+       Replace("map:\n",
+               "robot: {footprint_m: [[-1, -1], [1, -1], [0, 0.5], [1, 1], [-1, 1]]}\nmap:\n"),
+       {},
+       "t.yaml:1:22: robot.footprint_m: must be convex, with no repeated or collinear vertex"},
+      {"footprint and radius",
+       Replace("map:\n",
+               "robot: {radius_m: 0.3, footprint_m: [[-0.2, -0.1], [0.2, -0.1], [0.2, 0.1], [-0.2, "
+               "0.1]]}\nmap:\n"),
+       {},
+       "t.yaml:1:19: robot.radius_m = 0.3: give radius_m or footprint_m, not both (with a "
+       "footprint it is its circumscribed radius)"},
       {"unknown prior",
        Replace("map:\n", "planner: {prior: partial}\nmap:\n"),
        {},
@@ -287,7 +299,8 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
       {"override unknown key",
        kBase,
        {{"robot.colour=red"}},
-       "--set robot.colour=red: robot.colour: unknown key (known here: radius_m, max_speed_mps, "
+       "--set robot.colour=red: robot.colour: unknown key (known here: radius_m, footprint_m, "
+       "max_speed_mps, "
        "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m)"},
       {"override malformed",
        kBase,

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/angles.hpp"
+#include "core/footprint.hpp"
 #include "scenario/scenario_io.hpp"  // kMaxStepTravelRadii
 
 namespace navbed::sim {
@@ -133,6 +134,49 @@ RingRun DriveThroughRing(double step_travel_m, double heading_rad) {
     if (!world.collisions().empty()) run.collided = true;
   }
   return run;
+}
+
+// A footprint robot (the Jackal's 0.42 m x 0.33 m, Bullet's box) meets the wall with its
+// front face, 0.21 m ahead of its centre, not with its circumscribed disc (0.267 m); turned by
+// 90 degrees, with its side, 0.165 m; a pentagon (a convex hull, 1 mm margin) with its nose.
+// Its clearance reads the face's distance (a lower bound within a cell diagonal and 1 cm).
+TEST(World, AFootprintRobotMeetsTheWallWithItsOutline) {
+  map::OccupancyGrid grid(40, 40, 0.5);
+  for (int j = 0; j < 40; ++j) grid.SetBlocked(Cell{20, j}, true);  // wall face at x = 10 m
+  const std::vector<Vec2> jackal{{-0.21, -0.165}, {0.21, -0.165}, {0.21, 0.165}, {-0.21, 0.165}};
+  const std::vector<Vec2> pentagon{
+      {0.3, 0.0}, {0.0, 0.2}, {-0.2, 0.15}, {-0.2, -0.15}, {0.0, -0.2}};
+  const struct {
+    std::vector<Vec2> footprint;
+    double yaw, reach;  // reach: how far the outline extends towards +x
+    double wheels;      // the wheel speed that drives +x
+  } cases[] = {{jackal, 0.0, 0.21, 10.0},
+               {jackal, 1.5707963267948966, 0.165, 0.0},
+               {pentagon, 0.0, 0.3, 10.0}};
+  for (const auto& c : cases) {
+    RobotSpec spec = Robot(Pose2{Vec2(8.0, 10.0), c.yaw});
+    spec.footprint_m = c.footprint;
+    spec.radius_m = ConvexFootprint(c.footprint).circumscribed_m();
+    World world(grid, WorldConfig{kHz, 0.5}, spec);
+    if (c.wheels == 0.0) {  // turned: push it sideways by placing it nearer each step
+      for (double x = 8.0; world.collisions().empty() && x < 10.0; x += 0.001) {
+        world.SetRobotPose(Pose2{Vec2(x, 10.0), c.yaw});
+        world.Step();
+      }
+    } else {
+      world.CommandWheels(c.wheels, c.wheels);
+      for (int step = 0; step < 10 * 240 && world.collisions().empty(); ++step) world.Step();
+    }
+    ASSERT_FALSE(world.collisions().empty()) << c.reach;
+    EXPECT_NEAR(world.robot_pose().p_m.x() + c.reach, 10.0, 0.006) << c.reach;
+  }
+  RobotSpec spec = Robot(Pose2{Vec2(9.0, 10.0), 0.0});
+  spec.footprint_m = jackal;
+  spec.radius_m = ConvexFootprint(jackal).circumscribed_m();
+  const World world(grid, WorldConfig{kHz, 0.5}, spec);
+  const double face = 10.0 - (9.0 + 0.21);
+  EXPECT_LE(world.robot_clearance_m(), face + 1e-9);
+  EXPECT_GE(world.robot_clearance_m(), face - 0.5 * std::sqrt(2.0) * 0.5 - 0.01);
 }
 
 TEST(World, NoTunnellingThroughAThinWallAtTheFastestAllowedSpeed) {
