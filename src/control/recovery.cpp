@@ -53,16 +53,18 @@ std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s, cons
 std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s,
                                               const RollingWindow& window) {
   // Away from the nearest obstacle: turn until the heading or its reverse (whichever is
-  // nearer) points down the clearance's slope, then drive that way. The footprint here is
-  // the robot's own radius: a robot pinned inside the margin must still be able to leave.
+  // nearer) points down the clearance's slope (or as far as a polygon can), then drive that
+  // way. The footprint here is the robot's own: a robot pinned inside the margin must still
+  // be able to leave.
   const Vec2 away(std::cos(away_heading_rad_), std::sin(away_heading_rad_));
   const Vec2 facing(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
   const double sign = away.dot(facing) >= 0.0 ? 1.0 : -1.0;
   const double error = AngleDifference(std::atan2(sign * away.y(), sign * away.x()), pose.yaw_rad);
   if (!away_aligned_ && std::abs(error) > 0.3 && t_s - started_s_ < config_.rotate_max_s) {
     const Twist2 turn{0.0, std::copysign(config_.turn_speed_radps, error)};
-    if (config_.polygon && !Clear(pose, turn, window)) return std::nullopt;  // corners sweep
-    return turn;
+    // A polygon whose corners would meet something as it turns backs off the way it faces
+    // (or its reverse, whichever leads away) without turning.
+    if (!config_.polygon || Clear(pose, turn, window)) return turn;
   }
   if (!away_aligned_) {
     away_aligned_ = true;

@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cstring>
-#include <regex>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/file_io.hpp"
@@ -21,13 +23,39 @@ std::uint64_t LittleEndian(std::string_view bytes, std::size_t at, int width) {
   return v;
 }
 
-/// The value of `key` in the header's dict literal, as written ('...' quoted, (...) or a word).
+/// The value of `key` in the header's dict literal, as written: a '...' string, a (...) tuple
+/// or a bare word.
 std::string HeaderValue(const std::string& header, const std::string& key,
                         const std::string& path) {
-  const std::regex pattern("'" + key + "'\\s*:\\s*('[^']*'|\\([^)]*\\)|\\w+)");
-  std::smatch m;
-  if (!std::regex_search(header, m, pattern)) Fail(path, "header." + key, "", "is required");
-  return m[1].str();
+  const std::size_t at = header.find("'" + key + "'");
+  const std::size_t colon =
+      at == std::string::npos ? std::string::npos : header.find(':', at + key.size() + 2);
+  const std::size_t begin =
+      colon == std::string::npos ? std::string::npos : header.find_first_not_of(" \t", colon + 1);
+  if (begin == std::string::npos) Fail(path, "header." + key, "", "is required");
+  const char open = header[begin];
+  const char close = open == '\'' ? '\'' : open == '(' ? ')' : '\0';
+  const std::size_t end =
+      close ? header.find(close, begin + 1) : header.find_first_of(",} \t", begin);
+  if (end == std::string::npos) Fail(path, "header." + key, header.substr(begin), "is not closed");
+  return header.substr(begin, end - begin + (close ? 1 : 0));
+}
+
+/// The two numbers of "(rows, cols)" or "(rows, cols,)", as written; nullopt for anything else.
+std::optional<std::pair<std::string, std::string>> TwoDimensions(const std::string& shape) {
+  if (shape.size() < 2 || shape.front() != '(' || shape.back() != ')') return std::nullopt;
+  std::vector<std::string> parts{""};
+  for (const char c : shape.substr(1, shape.size() - 2)) {
+    if (c == ',') {
+      parts.emplace_back();
+    } else if (c != ' ') {
+      if (c < '0' || c > '9') return std::nullopt;
+      parts.back() += c;
+    }
+  }
+  if (parts.size() == 3 && parts.back().empty()) parts.pop_back();  // a trailing comma
+  if (parts.size() != 2 || parts[0].empty() || parts[1].empty()) return std::nullopt;
+  return std::make_pair(parts[0], parts[1]);
 }
 
 }  // namespace
@@ -47,10 +75,8 @@ Int64Matrix ParseNpyInt64Matrix(std::string_view bytes, const std::string& path)
     Fail(path, "header.descr", descr, "must be '<i8' (little-endian int64)");
   const bool fortran = HeaderValue(header, "fortran_order", path) == "True";
   const std::string shape = HeaderValue(header, "shape", path);
-  std::smatch m;
-  const std::regex two_d("\\(\\s*(\\d+)\\s*,\\s*(\\d+)\\s*,?\\s*\\)");
-  if (!std::regex_match(shape, m, two_d))
-    Fail(path, "header.shape", shape, "must be 2-D (rows, cols)");
+  const auto dimensions = TwoDimensions(shape);
+  if (!dimensions) Fail(path, "header.shape", shape, "must be 2-D (rows, cols)");
   Int64Matrix out;
   const auto dimension = [&](const std::string& text) {
     std::int64_t v = 0;
@@ -59,8 +85,8 @@ Int64Matrix ParseNpyInt64Matrix(std::string_view bytes, const std::string& path)
       Fail(path, "header.shape", shape, "is too large (at most 2^32 per dimension)");
     return v;
   };
-  out.rows = dimension(m[1].str());
-  out.cols = dimension(m[2].str());
+  out.rows = dimension(dimensions->first);
+  out.cols = dimension(dimensions->second);
   const std::uint64_t count =
       static_cast<std::uint64_t>(out.rows) * static_cast<std::uint64_t>(out.cols);
   if (bytes.size() - data_at != 8 * count)
