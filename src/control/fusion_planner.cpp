@@ -297,12 +297,20 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
   const int behaviour = (recoveries_in_a_row_ - 1) % 3;
   if (behaviour == 0) {
     // Forget what was sensed before this scan (a body that moved away, say), then replan.
-    planning_map_ = known_;
-    for (const Cell& c : window_.unknown_cells()) planning_map_.SetBlocked(c, true);
-    sensed_blocked_ = window_.unknown_cells();
+    // With the window's memory the cells stay: the beams already clear what the lidar now
+    // sees through, and what it cannot see (behind it) is what a recovery backs into.
+    if (!config_.window_memory) {
+      planning_map_ = known_;
+      for (const Cell& c : window_.unknown_cells()) planning_map_.SetBlocked(c, true);
+      sensed_blocked_ = window_.unknown_cells();
+    }
     const bool planned = config_.global_planner != "none" && Plan(pose);
     if (planned) ++replans_;
-    Log(t_s, "recovery", reason + ": cleared the sensed cells and " + (planned ? "replanned" : "kept the path"));
+    Log(t_s, "recovery",
+        reason +
+            (config_.window_memory ? ": kept the sensed cells and "
+                                   : ": cleared the sensed cells and ") +
+            (planned ? "replanned" : "kept the path"));
   } else {
     recovery_.Begin(behaviour == 1 ? RecoveryMotion::Kind::kRotate : RecoveryMotion::Kind::kBackOff,
                     pose, t_s, window_);
