@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -109,10 +110,10 @@ class RollingWindow {
   /// clearance nobody asks for, as in a Python environment without the expert, never pays
   /// for it); so a window is not to be read from two threads at once.
   double Clearance(const Vec2& p_m) const {  // inline: the DWA's innermost call
-    double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0));
+    double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0, config_.reach_m));
     if (has_sensed_) {
       if (sensed_field_stale_) RefreshSensedField();
-      d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m));
+      d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m, d));
     }
     return d;
   }
@@ -130,9 +131,10 @@ class RollingWindow {
     double resolution_m = 1.0, inverse_resolution = 1.0;
     int width = 0, height = 0;
     const double* distances_m = nullptr;
-    double At(const Vec2& p_m, double outside) const {
+    double At(const Vec2& p_m, double outside,
+              double enough = std::numeric_limits<double>::infinity()) const {
       return map::FieldLowerBound(distances_m, width, height, origin_m, resolution_m,
-                                  inverse_resolution, p_m, outside);
+                                  inverse_resolution, p_m, outside, enough);
     }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "map/occupancy_grid.hpp"
@@ -55,29 +56,40 @@ class DistanceField {
 /// four centres around p gives the bound d(c) - |p - c|; the largest is taken. Where the field
 /// is locally linear that is nearly exact, where the one centre's bound alone is up to a whole
 /// diagonal short (measured on random maps: 0.0095 m short on average against 0.031 m, on
-/// 0.1 m cells; on a ridge between two obstacles both can be a diagonal short). Inline: the
-/// DWA's innermost call. (A point on a cell edge may land in either neighbour; the bound holds
-/// for both.)
+/// 0.1 m cells; on a ridge between two obstacles both can be a diagonal short). A caller to
+/// whom every value of at least `enough` is alike gets the first centre's bound when that is
+/// already there. Inline: the DWA's innermost call. (A point on a cell edge may land in either
+/// neighbour; the bound holds for both.)
 inline double FieldLowerBound(const double* distances_m, int width, int height,
                               const Vec2& origin_m, double resolution_m, double inverse_resolution,
-                              const Vec2& p_m, double outside) {
+                              const Vec2& p_m, double outside,
+                              double enough = std::numeric_limits<double>::infinity()) {
   const double x = (p_m.x() - origin_m.x()) * inverse_resolution;
   const double y = (p_m.y() - origin_m.y()) * inverse_resolution;
   // Written so that NaN lands outside; inside, truncation is the floor.
   if (!(x >= 0.0 && y >= 0.0 && x < width && y < height)) return outside;
   const int i = static_cast<int>(x), j = static_cast<int>(y);
   const double dx = x - (i + 0.5), dy = y - (j + 0.5);
+  const double* row = distances_m + static_cast<std::size_t>(j) * width;
+  double best = row[i] - resolution_m * std::sqrt(dx * dx + dy * dy);
+  // At least `enough` is as good as anything more to the caller: the neighbours need not be
+  // read.
+  if (best >= enough) return best;
   // The neighbours on p's side of its cell's centre, where they are on the grid (else the cell
-  // itself again, with a longer offset: still a bound).
+  // itself again, with a longer offset: still a bound). A neighbour is at least |ex| (or |ey|)
+  // cells away, so one that cannot beat the best so far takes no square root.
   const int ni = dx >= 0.0 ? (i + 1 < width ? i + 1 : i) : (i > 0 ? i - 1 : i);
   const int nj = dy >= 0.0 ? (j + 1 < height ? j + 1 : j) : (j > 0 ? j - 1 : j);
   const double ex = std::abs(dx) - 1.0, ey = std::abs(dy) - 1.0;  // offsets to them
-  const double* row = distances_m + static_cast<std::size_t>(j) * width;
   const double* other = distances_m + static_cast<std::size_t>(nj) * width;
-  const double best = std::max(std::max(row[i] - resolution_m * std::sqrt(dx * dx + dy * dy),
-                                        row[ni] - resolution_m * std::sqrt(ex * ex + dy * dy)),
-                               std::max(other[i] - resolution_m * std::sqrt(dx * dx + ey * ey),
-                                        other[ni] - resolution_m * std::sqrt(ex * ex + ey * ey)));
+  const auto consider = [&](double d, double ox, double oy, double nearest) {
+    // (The 1e-9 keeps the test on the safe side of the square root's last bit.)
+    if (d - resolution_m * nearest * (1.0 - 1e-9) > best)
+      best = std::max(best, d - resolution_m * std::sqrt(ox * ox + oy * oy));
+  };
+  consider(row[ni], ex, dy, -ex);
+  consider(other[i], dx, ey, -ey);
+  consider(other[ni], ex, ey, std::max(-ex, -ey));
   return std::max(0.0, best);
 }
 
