@@ -172,19 +172,18 @@ std::optional<scenario::LoadedScenario> DrawMap(const scenario::LoadedScenario& 
   return drawn;
 }
 
-/// What the planner knows beforehand (planner.prior): the map, or for "none" a free grid of
-/// its extent.
-map::OccupancyGrid PriorMap(const scenario::LoadedScenario& loaded) {
-  const map::OccupancyGrid& m = loaded.grid;
-  if (loaded.scenario.planner.prior == "full") return m;
-  return map::OccupancyGrid(m.width(), m.height(), m.resolution_m(), m.origin_m());
-}
-
 control::FusionPlanner MakeFusion(const scenario::LoadedScenario& loaded,
                                   const control::FusionConfig& config,
                                   const EpisodeOptions& options) {
   const Vec2 goal_m(loaded.scenario.goal.x_m, loaded.scenario.goal.y_m);
-  const map::OccupancyGrid prior = PriorMap(loaded);
+  // What the planner knows beforehand (planner.prior): the map, or a free grid of its extent
+  // (the planner copies it; the map itself is not copied first).
+  const map::OccupancyGrid& m = loaded.grid;
+  const bool mapless = loaded.scenario.planner.prior == "none";
+  const map::OccupancyGrid free_extent =
+      mapless ? map::OccupancyGrid(m.width(), m.height(), m.resolution_m(), m.origin_m())
+              : map::OccupancyGrid();
+  const map::OccupancyGrid& prior = mapless ? free_extent : m;
   if (!options.local_planner) return control::FusionPlanner(prior, goal_m, config);
   return control::FusionPlanner(prior, goal_m, config, options.local_planner(config.local));
 }

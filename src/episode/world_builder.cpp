@@ -1,6 +1,7 @@
 #include "episode/world_builder.hpp"
 
 #include <string>
+#include <utility>
 
 #include "core/rng.hpp"
 
@@ -48,11 +49,12 @@ std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, s
 }
 
 std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded,
-                                       const map::OccupancyGrid& truth, std::uint64_t seed) {
+                                       map::OccupancyGrid truth, std::uint64_t seed) {
   const scenario::Scenario& s = loaded.scenario;
   sim::RobotSpec robot = RobotSpecFor(s);
   robot.slip_rng = Rng::ForStream(seed, "wheel_slip");
-  auto world = std::make_unique<sim::World>(truth, sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
+  auto world = std::make_unique<sim::World>(std::move(truth),
+                                            sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
     const scenario::DynamicObstacleSpec& o = s.dynamic_obstacles[k];
     sim::MovingBodySpec body{o.shape == "box", o.radius_m, 0.5, MotionFor(o.motion, seed, k), {}, {}};

@@ -19,7 +19,7 @@ namespace navbed::episode {
 /// The world for `loaded` with episode seed `seed` on the true static map `truth` (the map's
 /// size and resolution). Preconditions: a validated scenario.
 std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded,
-                                       const map::OccupancyGrid& truth, std::uint64_t seed);
+                                       map::OccupancyGrid truth, std::uint64_t seed);
 /// The same with the truth the scenario fixes: the map plus `unknown_obstacles.cells` (the
 /// random ones need a plan; the episode runner places them).
 std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, std::uint64_t seed);

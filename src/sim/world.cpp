@@ -7,6 +7,7 @@
 #include <cstring>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "core/check.hpp"
 #include "core/footprint.hpp"
@@ -107,9 +108,13 @@ struct World::Impl {
   static constexpr double kExactClearanceMarginM = 0.5;
   double clearance_m = 0.0;
 
-  Impl(const map::OccupancyGrid& grid_in, const WorldConfig& config_in, const RobotSpec& spec)
-      : grid(grid_in), config(config_in), robot_spec(spec), dt_s(1.0 / config_in.physics_hz),
-        motors(spec.motors), odometry(spec.start) {
+  Impl(map::OccupancyGrid grid_in, const WorldConfig& config_in, const RobotSpec& spec)
+      : grid(std::move(grid_in)),
+        config(config_in),
+        robot_spec(spec),
+        dt_s(1.0 / config_in.physics_hz),
+        motors(spec.motors),
+        odometry(spec.start) {
     world.setGravity(btVector3(0, 0, 0));
     // Bounding boxes of static objects (the mesh, bodies that never move) do not change:
     // Bullet need not recompute them every step (it still does for the robot and the
@@ -414,8 +419,8 @@ struct World::Impl {
   map::DistanceField field{grid};
 };
 
-World::World(const map::OccupancyGrid& grid, const WorldConfig& config, const RobotSpec& robot)
-    : impl_(std::make_unique<Impl>(grid, config, robot)) {
+World::World(map::OccupancyGrid grid, const WorldConfig& config, const RobotSpec& robot)
+    : impl_(std::make_unique<Impl>(std::move(grid), config, robot)) {
   NAVBED_CHECK(config.physics_hz > 0 && config.obstacle_height_m > 0 && robot.radius_m > 0 &&
                    robot.height_m > 0,
                config.physics_hz, config.obstacle_height_m, robot.radius_m, robot.height_m);

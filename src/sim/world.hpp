@@ -102,7 +102,8 @@ struct WorldSnapshot {
 
 class World {
  public:
-  World(const map::OccupancyGrid& grid, const WorldConfig& config, const RobotSpec& robot);
+  /// `grid`: the true static world, kept by the World (pass an rvalue to move it in).
+  World(map::OccupancyGrid grid, const WorldConfig& config, const RobotSpec& robot);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
