@@ -5,10 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "core/text.hpp"
 #include "map/npy.hpp"
 #include "map/sdf_world.hpp"
@@ -40,33 +39,14 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& fla
   return values;
 }
 
-void WriteWhole(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".partial";
-  bool written = false;
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    written = static_cast<bool>(out << text) && static_cast<bool>(out.flush());
-  }
-  std::error_code error;
-  if (written) fs::rename(temporary, path, error);
-  if (!written || error) {
-    fs::remove(temporary, error);
-    throw InputError(
-        Problem{SourceLocation{"navbed import", 0, 0}, "--out", path, "cannot be written"});
-  }
-}
-
-scenario::ImportSettings SdfSettings(const ImportOptions& o, const std::string& name) {
-  if (o.start.empty() || o.goal.empty()) {
-    throw InputError(Problem{SourceLocation{"navbed import", 0, 0},
-                             o.start.empty() ? "--start" : "--goal", "",
-                             "is required for import sdf (a Gazebo world has no start or goal)"});
-  }
+/// --start and --goal are required by the command line.
+scenario::ImportSettings SdfSettings(const ImportOptions& o, const std::string& name,
+                                     const std::string& source) {
   const std::vector<double> start = ParseNumbers(o.start, "--start", true);
   const std::vector<double> goal = ParseNumbers(o.goal, "--goal", false);
   scenario::ImportSettings s;
   s.name = name;
-  s.source = fs::path(o.world_file).filename().string();
+  s.source = source;
   s.resolution_m = o.resolution_m;
   s.margin_m = o.margin_m;
   s.start = Pose2{Vec2(start[0], start[1]), start.size() == 3 ? start[2] : 0.0};
@@ -78,7 +58,9 @@ scenario::ImportSettings SdfSettings(const ImportOptions& o, const std::string& 
 }  // namespace
 
 int RunImport(const ImportOptions& o) {
+  CheckCanWriteOrThrow(o.out, "--out");
   const std::string name = o.name.empty() ? fs::path(o.world_file).stem().string() : o.name;
+  const std::string source = fs::path(o.world_file).filename().string();
   const map::SdfWorld world = map::LoadSdfWorld(o.world_file);
   scenario::ImportSettings settings;
   if (o.kind == "barn") {
@@ -88,11 +70,10 @@ int RunImport(const ImportOptions& o) {
                                std::to_string(path.rows) + " x " + std::to_string(path.cols),
                                "a reference path must be n x 2 cells, n >= 1"});
     }
-    settings =
-        scenario::barn::Settings(name, fs::path(o.world_file).filename().string(), o.resolution_m,
-                                 o.prior, scenario::barn::ReferenceLengthM(path));
+    settings = scenario::barn::Settings(name, source, o.resolution_m, o.prior,
+                                        scenario::barn::ReferenceLengthM(path));
   } else {
-    settings = SdfSettings(o, name);
+    settings = SdfSettings(o, name, source);
   }
   const std::string yaml = scenario::ImportedScenarioYaml(world, settings);
   // Read back as navbed run would: a scenario that does not load is not written.
@@ -104,7 +85,7 @@ int RunImport(const ImportOptions& o) {
     for (Problem& p : problems) p.rule += " (in the scenario it would write; nothing written)";
     throw InputError(problems);
   }
-  WriteWhole(o.out, yaml);
+  WriteFileAtomically(o.out, yaml);
   std::fprintf(stderr, "navbed import: %s: %zu cylinders, %zu boxes -> %s\n", o.world_file.c_str(),
                world.cylinders.size(), world.boxes.size(), o.out.c_str());
   return 0;

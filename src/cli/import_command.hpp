@@ -4,7 +4,8 @@
 /// path_N.npy --out SCENARIO.yaml [--prior full|none] [--resolution M]`: a Gazebo world's
 /// static cylinders and boxes as a scenario (scenario/world_import.hpp). The scenario is
 /// validated by the same reader `navbed run` uses before anything is written, and written
-/// whole (to a temporary file renamed into place), so bad input leaves no output.
+/// whole (WriteFileAtomically), so bad input leaves no output; an --out that cannot be
+/// written is refused first.
 
 #include <string>
 
