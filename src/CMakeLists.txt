@@ -24,10 +24,15 @@ navbed_module(control
           control/path_tracker.cpp control/progress.cpp control/recovery.cpp
           control/rolling_window.cpp control/rollout.cpp control/rpp_planner.cpp
   DEPS navbed_planning)
+# Pedestrians (no Bullet): the agents, their models and the static world they see.
+navbed_module(crowd
+  SOURCES crowd/crowd.cpp crowd/linear_program.cpp crowd/model_registry.cpp crowd/orca.cpp
+          crowd/social_force.cpp crowd/static_obstacles.cpp
+  DEPS navbed_map)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp
           sim/sensor.cpp sim/unknown_obstacles.cpp sim/wheel_motors.cpp sim/world.cpp
-  DEPS navbed_map
+  DEPS navbed_crowd navbed_map
   PRIVATE_DEPS PkgConfig::BULLET)
 
 # The only module that includes GL: OSMesa alone (never -lGL beside it), libpng, and the

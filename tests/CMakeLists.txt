@@ -41,6 +41,10 @@ navbed_test(planning_test
   SOURCES planning/planners_test.cpp planning/smoothing_test.cpp
   DEPS navbed_planning
   LABELS planning)
+navbed_test(crowd_test
+  SOURCES crowd/crowd_test.cpp
+  DEPS navbed_crowd
+  LABELS crowd)
 navbed_test(sim_test
   SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/sensor_test.cpp sim/unknown_obstacles_test.cpp
           sim/wheel_motors_test.cpp sim/world_test.cpp

@@ -86,6 +86,21 @@ class StillMotion {
   Vec2 position_;
 };
 
+/// Where a pedestrian of a crowd is (crowd/crowd.hpp): the World sets it from the crowd
+/// every step; it does not move by itself.
+class AgentMotion {
+ public:
+  AgentMotion(Vec2 position_m, Vec2 velocity_mps)
+      : position_(position_m), velocity_(velocity_mps) {}
+  void Advance(double, const MotionContext&) {}
+  Vec2 position_m() const { return position_; }
+  Vec2 velocity_mps() const { return velocity_; }
+
+ private:
+  Vec2 position_;
+  Vec2 velocity_;
+};
+
 /// Any of the models, by value.
 class Motion {
  public:
@@ -102,7 +117,7 @@ class Motion {
   bool still() const { return std::holds_alternative<StillMotion>(model_); }
 
  private:
-  std::variant<WaypointMotion, LinearMotion, RandomWalkMotion, StillMotion> model_;
+  std::variant<WaypointMotion, LinearMotion, RandomWalkMotion, StillMotion, AgentMotion> model_;
 };
 
 /// The loop mode named in a scenario ("cycle", "pingpong", "once").

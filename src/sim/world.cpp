@@ -86,12 +86,15 @@ struct World::Impl {
 
   struct MovingBody {
     MovingBodySpec spec;
+    int agent = -1;       // the crowd agent it follows, or -1
     bool present = true;  // false until an `appear` obstacle appears
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btDefaultMotionState> motion_state;
     std::unique_ptr<btRigidBody> body;
   };
   std::vector<std::unique_ptr<MovingBody>> moving;
+  std::unique_ptr<crowd::Crowd> crowd;
+  bool robot_visible = false;
 
   double left_angle_rad = 0.0, right_angle_rad = 0.0;  // encoders
   std::optional<LidarScan> last_scan;
@@ -220,7 +223,7 @@ struct World::Impl {
   }
 
   int AddMovingBody(const MovingBodySpec& spec) {
-    auto m = std::make_unique<MovingBody>(MovingBody{spec, true, nullptr, nullptr, nullptr});
+    auto m = std::make_unique<MovingBody>(MovingBody{spec, -1, true, nullptr, nullptr, nullptr});
     m->present = !spec.appear_at_s && !spec.appear_within_m;
     const double half_height = spec.height_m / 2;
     if (spec.box) {
@@ -253,10 +256,38 @@ struct World::Impl {
     return t;
   }
 
+  void SetCrowd(std::unique_ptr<crowd::Crowd> new_crowd, bool visible, double height_m) {
+    NAVBED_CHECK(!crowd && steps == 0);
+    crowd = std::move(new_crowd);
+    robot_visible = visible;
+    for (std::size_t k = 0; k < crowd->agents().size(); ++k) {
+      const crowd::Disc& disc = crowd->agents()[k].disc;
+      AddMovingBody(MovingBodySpec{
+          false, disc.radius_m, height_m, AgentMotion(disc.p_m, disc.v_mps), {}, {}});
+      moving.back()->agent = static_cast<int>(k);
+    }
+  }
+
+  /// The crowd's step, then its agents' motions.
+  void StepCrowd() {
+    std::optional<crowd::Disc> robot;
+    if (robot_visible) {
+      const btVector3 v = robot_body->getLinearVelocity();
+      robot = crowd::Disc{Pose().p_m, Vec2(v.x(), v.y()), robot_spec.radius_m};
+    }
+    crowd->Step(dt_s, robot);
+    for (const auto& m : moving) {
+      if (m->agent < 0) continue;
+      const crowd::Disc& disc = crowd->agents()[static_cast<std::size_t>(m->agent)].disc;
+      m->spec.motion = AgentMotion(disc.p_m, disc.v_mps);
+    }
+  }
+
   void Step() {
     ++steps;
     const double now = steps * dt_s;
     const Vec2 robot_at = Pose().p_m;
+    if (crowd) StepCrowd();
     for (const auto& m : moving) {
       if (!m->present) {
         const bool time_up = m->spec.appear_at_s && now >= *m->spec.appear_at_s;
@@ -455,6 +486,12 @@ std::pair<double, double> World::wheel_angles_rad() const {
 Pose2 World::odometry_pose() const { return impl_->odometry; }
 const std::vector<CollisionEvent>& World::collisions() const { return impl_->collisions; }
 
+void World::SetCrowd(std::unique_ptr<crowd::Crowd> crowd, bool robot_visible, double height_m) {
+  impl_->SetCrowd(std::move(crowd), robot_visible, height_m);
+}
+
+const crowd::Crowd* World::crowd() const { return impl_->crowd.get(); }
+
 int World::AddMovingBody(const MovingBodySpec& spec) {
   NAVBED_CHECK(impl_->steps == 0 && spec.radius_m > 0 && spec.height_m > 0, impl_->steps,
                spec.radius_m, spec.height_m);
@@ -465,7 +502,8 @@ std::vector<MovingBodyState> World::moving_bodies() const {
   std::vector<MovingBodyState> states;
   for (const auto& m : impl_->moving) {
     states.push_back(MovingBodyState{m->present, m->spec.motion.position_m(),
-                                     m->spec.motion.velocity_mps(), m->spec.radius_m, m->spec.box});
+                                     m->spec.motion.velocity_mps(), m->spec.radius_m, m->spec.box,
+                                     m->agent});
   }
   return states;
 }

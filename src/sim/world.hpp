@@ -19,6 +19,7 @@
 #include "core/defaults.hpp"
 #include "core/geometry.hpp"
 #include "core/rng.hpp"
+#include "crowd/crowd.hpp"
 #include "map/occupancy_grid.hpp"
 #include "map/rectangles.hpp"
 #include "sim/lidar.hpp"
@@ -81,6 +82,7 @@ struct MovingBodyState {
   Vec2 velocity_mps = Vec2::Zero();
   double radius_m = 0.0;
   bool box = false;
+  int agent = -1;  ///< the crowd agent it is (World::SetCrowd), -1 for a scripted body
 };
 
 /// A plain-data view of the world at one time, for the renderer and the episode log: they
@@ -111,6 +113,13 @@ class World {
   /// Adds a moving obstacle (before the first Step); returns its index.
   int AddMovingBody(const MovingBodySpec& spec);
   std::vector<MovingBodyState> moving_bodies() const;
+  /// Pedestrians (before the first Step): each agent of `crowd` becomes a kinematic cylinder
+  /// of its radius and `height_m`, after the moving bodies added so far. Every physics step the
+  /// crowd steps first (seeing the robot as the disc of its circumscribed radius when
+  /// `robot_visible`; never the scripted bodies), and its agents' bodies then follow it.
+  void SetCrowd(std::unique_ptr<crowd::Crowd> crowd, bool robot_visible, double height_m = 1.7);
+  /// The crowd, or null.
+  const crowd::Crowd* crowd() const;
 
   /// A lidar scan from the robot's pose with the `grid` backend: the known grid and every
   /// moving body, never the robot. Noise and dropouts from `rng` (the lidar's own stream).

@@ -1,0 +1,84 @@
+#include "crowd/static_obstacles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "map/rectangles.hpp"
+
+namespace navbed::crowd {
+
+StaticObstacles::StaticObstacles(const map::OccupancyGrid& grid) {
+  const double res = grid.resolution_m();
+  const Vec2 o = grid.origin_m();
+  for (const map::CellRect& r : map::MergeBlockedCells(grid)) {
+    boxes_.push_back({o + res * Vec2(r.i0, r.j0), o + res * Vec2(r.i1, r.j1)});
+  }
+  // The closed border, one metre thick (agents never go beyond it).
+  const Vec2 size(grid.width() * res, grid.height() * res);
+  const double t = 1.0;
+  boxes_.push_back({o + Vec2(-t, -t), o + Vec2(size.x() + t, 0.0)});
+  boxes_.push_back({o + Vec2(-t, size.y()), o + Vec2(size.x() + t, size.y() + t)});
+  boxes_.push_back({o + Vec2(-t, 0.0), o + Vec2(0.0, size.y())});
+  boxes_.push_back({o + Vec2(size.x(), 0.0), o + Vec2(size.x() + t, size.y())});
+  origin_ = o - Vec2(t, t);
+  columns_ = static_cast<int>(std::ceil((size.x() + 2 * t) / kBucketM));
+  rows_ = static_cast<int>(std::ceil((size.y() + 2 * t) / kBucketM));
+  buckets_.assign(static_cast<std::size_t>(columns_) * rows_, {});
+  for (int k = 0; k < static_cast<int>(boxes_.size()); ++k) {
+    const Box& b = boxes_[k];
+    const int i0 =
+        std::clamp(static_cast<int>((b.lo.x() - origin_.x()) / kBucketM), 0, columns_ - 1);
+    const int i1 =
+        std::clamp(static_cast<int>((b.hi.x() - origin_.x()) / kBucketM), 0, columns_ - 1);
+    const int j0 = std::clamp(static_cast<int>((b.lo.y() - origin_.y()) / kBucketM), 0, rows_ - 1);
+    const int j1 = std::clamp(static_cast<int>((b.hi.y() - origin_.y()) / kBucketM), 0, rows_ - 1);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i)
+        buckets_[static_cast<std::size_t>(j) * columns_ + i].push_back(k);
+    }
+  }
+}
+
+std::vector<NearObstacle> StaticObstacles::Near(const Vec2& p, double range_m) const {
+  struct Found {
+    NearObstacle near;
+    int box;
+  };
+  std::vector<Found> found;
+  if (buckets_.empty()) return {};
+  const auto bucket = [&](double v, double lo, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - lo) / kBucketM)), 0, n - 1);
+  };
+  const int i0 = bucket(p.x() - range_m, origin_.x(), columns_),
+            i1 = bucket(p.x() + range_m, origin_.x(), columns_);
+  const int j0 = bucket(p.y() - range_m, origin_.y(), rows_),
+            j1 = bucket(p.y() + range_m, origin_.y(), rows_);
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      for (int k : buckets_[static_cast<std::size_t>(j) * columns_ + i]) {
+        const Box& b = boxes_[k];
+        const Vec2 nearest = p.cwiseMax(b.lo).cwiseMin(b.hi);
+        const double d = (nearest - p).norm();
+        if (d > range_m) continue;
+        const bool seen =
+            std::any_of(found.begin(), found.end(), [k](const Found& f) { return f.box == k; });
+        if (!seen) found.push_back({{nearest, d}, k});
+      }
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+    return a.near.distance_m != b.near.distance_m ? a.near.distance_m < b.near.distance_m
+                                                  : a.box < b.box;
+  });
+  std::vector<NearObstacle> out;
+  out.reserve(found.size());
+  for (const Found& f : found) out.push_back(f.near);
+  return out;
+}
+
+double StaticObstacles::Distance(const Vec2& p, double range_m) const {
+  const std::vector<NearObstacle> near = Near(p, range_m);
+  return near.empty() ? range_m : near.front().distance_m;
+}
+
+}  // namespace navbed::crowd
