@@ -9,7 +9,7 @@ navbed_module(map
   PRIVATE_DEPS yaml-cpp PkgConfig::TINYXML2)
 navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp scenario/world_import.cpp
-  DEPS navbed_map navbed_control
+  DEPS navbed_map navbed_control navbed_crowd
   PRIVATE_DEPS yaml-cpp)
 navbed_module(planning
   SOURCES planning/grid_search.cpp planning/jump_point.cpp planning/line_of_sight.cpp
@@ -18,7 +18,7 @@ navbed_module(planning
   DEPS navbed_map)
 navbed_module(control
   SOURCES control/critic_registry.cpp control/critics/clearance_critic.cpp
-          control/critics/heading_critic.cpp control/critics/obstacle_distance_critic.cpp control/critics/path_critic.cpp
+          control/critics/heading_critic.cpp control/critics/obstacle_distance_critic.cpp control/critics/path_critic.cpp control/critics/time_to_collision_critic.cpp
           control/critics/velocity_critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
           control/fusion_planner.cpp control/local_planner.cpp control/local_planner_registry.cpp
           control/path_tracker.cpp control/progress.cpp control/recovery.cpp
@@ -27,7 +27,7 @@ navbed_module(control
 # Pedestrians (no Bullet): the agents, their models and the static world they see.
 navbed_module(crowd
   SOURCES crowd/crowd.cpp crowd/linear_program.cpp crowd/model_registry.cpp crowd/orca.cpp
-          crowd/social_force.cpp crowd/static_obstacles.cpp
+          crowd/social_force.cpp crowd/spawn.cpp crowd/static_obstacles.cpp
   DEPS navbed_map)
 navbed_module(sim
   SOURCES sim/bullet_info.cpp sim/grid_lidar.cpp sim/lidar.cpp sim/motion.cpp
@@ -44,7 +44,7 @@ navbed_module(render
 
 navbed_module(episode
   SOURCES episode/batch.cpp episode/components.cpp episode/episode_io.cpp episode/episode_runner.cpp
-          episode/metrics.cpp episode/replay.cpp episode/report.cpp
+          episode/metrics.cpp episode/replay.cpp episode/report.cpp episode/social_metrics.cpp
           episode/statistics.cpp episode/step_env.cpp episode/world_builder.cpp
   DEPS navbed_scenario navbed_sim navbed_control navbed_render nlohmann_json::nlohmann_json Threads::Threads)
 

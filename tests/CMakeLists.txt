@@ -46,12 +46,12 @@ navbed_test(crowd_test
   DEPS navbed_crowd
   LABELS crowd)
 navbed_test(sim_test
-  SOURCES sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/sensor_test.cpp sim/unknown_obstacles_test.cpp
+  SOURCES sim/crowd_world_test.cpp sim/grid_lidar_test.cpp sim/lidar_test.cpp sim/sensor_test.cpp sim/unknown_obstacles_test.cpp
           sim/wheel_motors_test.cpp sim/world_test.cpp
   DEPS navbed_sim navbed_scenario Threads::Threads
   LABELS sim)
 navbed_test(episode_test
-  SOURCES episode/episode_runner_test.cpp episode/world_builder_test.cpp
+  SOURCES episode/episode_runner_test.cpp episode/social_metrics_test.cpp episode/world_builder_test.cpp
   DEPS navbed_episode
   LABELS episode)
 navbed_test(regression_test
@@ -60,7 +60,7 @@ navbed_test(regression_test
   LABELS "episode;regression")
 navbed_test(control_test
   SOURCES control/critics_test.cpp control/dwa_test.cpp control/fusion_parts_test.cpp
-          control/fusion_planner_test.cpp
+          control/fusion_planner_test.cpp control/prediction_test.cpp
           control/local_planners_test.cpp control/rolling_window_test.cpp
   DEPS navbed_control
   LABELS control)

@@ -5,6 +5,7 @@
 #include "control/critics/heading_critic.hpp"
 #include "control/critics/obstacle_distance_critic.hpp"
 #include "control/critics/path_critic.hpp"
+#include "control/critics/time_to_collision_critic.hpp"
 #include "control/critics/velocity_critic.hpp"
 #include "core/registry.hpp"
 
@@ -26,6 +27,7 @@ const std::vector<CriticInfo>& CriticTable() {
       {"path", 0.3, 0.1, VetoRule::kNever, Make<PathCritic>},                           // m
       {"clearance", 0.2, 0.1, VetoRule::kOnContact, Make<ClearanceCritic>},             // m
       {"obstacle_distance", 0.0, 0.1, VetoRule::kNever, Make<ObstacleDistanceCritic>},  // m
+      {"time_to_collision", 0.0, 0.1, VetoRule::kNever, Make<TimeToCollisionCritic>},   // 1/(1+s)
   };
   return table;
 }

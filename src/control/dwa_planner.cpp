@@ -60,6 +60,32 @@ std::vector<double> WeightedTotals(const std::vector<double>& costs, const std::
   return totals;
 }
 
+/// The moving obstacles' Vd. Stopping in time does not help when the obstacle comes to the
+/// robot: of the candidates alive only those that meet no predicted disc within the
+/// prediction's horizon stay; when none is free of them, those that meet one latest (within one
+/// step), putting the contact off as far as the robot can, unless even that comes sooner than
+/// the robot could stop (`brake_s`): then none stays and the robot brakes, so that it is at rest,
+/// not at fault, when it is hit (passive safety). (Judging a candidate's contact by the later of
+/// holding and of braking after one period did worse: 4 % arrivals against 31 % on 40 circle
+/// crossings, the braking robot being walked into.) Returns how many it dropped.
+int KeepLatestMovingContact(const std::vector<Rollout>& candidates, std::vector<bool>& alive,
+                            double step_s, double brake_s) {
+  double latest = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (alive[k]) latest = std::max(latest, candidates[k].time_to_moving_contact_s);
+  }
+  const bool brake = latest < brake_s;
+  const double keep_from = std::isinf(latest) ? latest : latest - step_s;
+  int dropped = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (alive[k] && (brake || candidates[k].time_to_moving_contact_s < keep_from)) {
+      alive[k] = false;
+      ++dropped;
+    }
+  }
+  return dropped;
+}
+
 }  // namespace
 
 DwaPlanner::DwaPlanner(DwaConfig config, std::string name)
@@ -72,7 +98,8 @@ DwaPlanner::DwaPlanner(DwaConfig config, std::string name)
 }
 
 DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
-                           const ClearanceFunction& clearance, double footprint_radius_m) {
+                           const ClearanceFunction& clearance, double footprint_radius_m,
+                           const Prediction* prediction) {
   RolloutConfig rollout_config = config_.rollout;
   if (footprint_radius_m > 0.0) rollout_config.radius_m = footprint_radius_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -105,7 +132,8 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
       step_trig[column] = {std::cos(sample.w_radps * config_.rollout.step_s), std::sin(sample.w_radps * config_.rollout.step_s)};
     }
     const RolloutTrig trig{cos_yaw, sin_yaw, step_trig[column].first, step_trig[column].second};
-    result.candidates.push_back(Simulate(pose, sample, rollout_config, clearance, trig));
+    result.candidates.push_back(
+        Simulate(pose, sample, rollout_config, clearance, trig, prediction));
     const Rollout& rollout = result.candidates.back();
     // A polygon sweeps when it turns: its admissibility is in time as well.
     bool ok =
@@ -124,6 +152,13 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
       }
     }
     alive[k] = ok;
+  }
+  if (prediction && !prediction->empty()) {
+    // The time to stop from the current twist, and the period before braking starts.
+    const double brake_s =
+        std::abs(current.v_mps) / config_.limits.max_brake_mps2 + config_.window.period_s;
+    result.dropped.emplace_back("moving", KeepLatestMovingContact(result.candidates, alive,
+                                                                  rollout_config.step_s, brake_s));
   }
   result.totals = WeightedTotals(result.costs, alive, config_.critics);
   double best = kInf;
@@ -154,9 +189,10 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   context.max_speed_mps = config_.limits.max_speed_mps;
   context.clearance_horizon_m = config_.clearance_horizon_m;
   const RollingWindow& window = *input.window;
+  const Prediction prediction(input.obstacles, config_.prediction);
   DwaResult r = Plan(
       input.pose, input.twist, context, [&window](const Vec2& p) { return window.Clearance(p); },
-      input.footprint_radius_m);
+      input.footprint_radius_m, &prediction);
   LocalPlan plan;
   plan.command = r.command;
   plan.chosen = r.chosen;

@@ -19,6 +19,7 @@
 #include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
 #include "control/local_planner.hpp"
+#include "control/prediction.hpp"
 #include "control/rollout.hpp"
 
 namespace navbed::control {
@@ -39,6 +40,8 @@ struct DwaConfig {
   /// The robot's own radius, for `stoppable` (can the robot itself stop before the obstacle?);
   /// rollout.radius_m may add a margin to it. 0: rollout.radius_m.
   double robot_radius_m = 0.0;
+  /// How the tracked obstacles (LocalPlanInput::obstacles) are predicted along the rollouts.
+  PredictionConfig prediction;
 };
 
 /// One critic's costs normalised over the candidates still alive: (c - lo) / max(hi - lo,
@@ -61,10 +64,13 @@ struct DwaResult {
   /// DwaConfig::critics; 0 where dropped).
   std::vector<double> costs;
   /// Candidates dropped per reason: "wheels" (WheelFeasible; such candidates have no poses),
-  /// "admissible" (Vd) or a critic's name.
+  /// "admissible" (Vd), a critic's name, and with tracked obstacles "moving" (last: the
+  /// moving obstacles' Vd, KeepLatestMovingContact in dwa_planner.cpp).
   std::vector<std::pair<std::string, int>> dropped;
   /// The raw cost of candidate `k` under critic `c`.
-  double Cost(std::size_t k, std::size_t c) const { return costs[k * (dropped.size() - 2) + c]; }
+  double Cost(std::size_t k, std::size_t c) const {
+    return costs[k * (costs.size() / candidates.size()) + c];
+  }
 };
 
 class DwaPlanner : public LocalPlanner {
@@ -73,7 +79,8 @@ class DwaPlanner : public LocalPlanner {
   /// One control cycle from the robot's pose and twist; `footprint_radius_m` > 0 replaces the
   /// rollouts' radius for this cycle.
   DwaResult Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
-                 const ClearanceFunction& clearance, double footprint_radius_m = 0.0);
+                 const ClearanceFunction& clearance, double footprint_radius_m = 0.0,
+                 const Prediction* prediction = nullptr);
   const DwaConfig& config() const { return config_; }
 
   std::string_view name() const override { return name_; }

@@ -247,7 +247,46 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
   }
 }
 
-void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
+void FusionPlanner::OnTracks(const std::vector<TrackedObstacle>& tracks, double t_s) {
+  tracks_ = tracks;
+  tracks_t_s_ = t_s;
+}
+
+std::vector<TrackedObstacle> FusionPlanner::TracksAt(double t_s) const {
+  std::vector<TrackedObstacle> moved;
+  for (TrackedObstacle track : tracks_) {
+    if (track.v_mps.norm() < config_.track_mask_min_speed_mps) continue;
+    track.p_m += (t_s - tracks_t_s_) * track.v_mps;
+    moved.push_back(track);
+  }
+  return moved;
+}
+
+std::vector<double> FusionPlanner::MaskTracks(const ScanView& scan, double t_s) const {
+  std::vector<double> ranges = *scan.ranges_m;
+  const std::vector<TrackedObstacle> tracks = TracksAt(t_s);
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    if (!(ranges[k] < scan.max_range_m)) continue;
+    const double a = scan.pose.yaw_rad + (*scan.angles_rad)[k];
+    const Vec2 hit = scan.pose.p_m + ranges[k] * Vec2(std::cos(a), std::sin(a));
+    for (const TrackedObstacle& track : tracks) {
+      if ((hit - track.p_m).norm() <= track.radius_m + config_.track_mask_margin_m) {
+        ranges[k] = scan.max_range_m;
+        break;
+      }
+    }
+  }
+  return ranges;
+}
+
+void FusionPlanner::OnScan(const ScanView& scan_in, double t_s) {
+  // Returns of tracked bodies are theirs, not the map's: left out (the view then reads a copy).
+  std::vector<double> masked;
+  ScanView scan = scan_in;
+  if (!tracks_.empty()) {  // (MaskTracks masks the moving ones)
+    masked = MaskTracks(scan_in, t_s);
+    scan.ranges_m = &masked;
+  }
   window_.Update(scan);
   if (config_.global_planner == "none") return;
   ClearBeams(scan);
@@ -346,7 +385,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   input.path_m = tracker_.PathAhead();
   input.path_spacing_m = config_.tracking.spacing_m;
   input.goal_m = goal_m_;
-  input.obstacles = obstacles;
+  input.obstacles = obstacles.empty() ? TracksAt(t_s) : obstacles;
   PlanLocally(input, twist);
   if (!last_local_.stoppable) ++non_stoppable_cycles_;
   for (const auto& [reason, count] : last_local_.rejected) rejections_[reason] += count;

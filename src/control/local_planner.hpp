@@ -21,6 +21,7 @@
 
 #include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
+#include "control/prediction.hpp"
 #include "control/rollout.hpp"
 #include "core/geometry.hpp"
 #include "core/tracked_obstacle.hpp"
@@ -95,6 +96,8 @@ struct LocalPlannerSettings {
   double clearance_horizon_m = 0.05;
   /// The DWA's evaluation (ignored by planners without critics).
   std::vector<CriticEntry> critics = PaperCritics();
+  /// How tracked obstacles are predicted (control/prediction.hpp).
+  PredictionConfig prediction;
 };
 
 /// One registered local planner.

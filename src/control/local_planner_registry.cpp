@@ -17,6 +17,7 @@ DwaConfig DwaConfigFrom(const LocalPlannerSettings& s, std::vector<CriticEntry> 
   config.critics = std::move(critics);
   config.clearance_horizon_m = s.clearance_horizon_m;
   config.robot_radius_m = s.robot_radius_m;
+  config.prediction = s.prediction;
   return config;
 }
 

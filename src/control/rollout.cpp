@@ -1,6 +1,7 @@
 #include "control/rollout.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/check.hpp"
 
@@ -17,6 +18,21 @@ double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, doubl
                                                           clearance, enough));
 }
 
+namespace {
+
+/// The moving obstacles at a rollout's pose `t_s` ahead.
+void Predict(const Prediction& prediction, const Vec2& p, double t_s, double radius_m,
+             Rollout& rollout) {
+  const double gap = prediction.Surface(p, t_s, radius_m);
+  rollout.moving_clearance_m = std::min(rollout.moving_clearance_m, gap);
+  if (gap <= 0.0 && !(rollout.time_to_moving_contact_s < t_s))
+    rollout.time_to_moving_contact_s = t_s;
+  if (gap < prediction.config().comfort_m && !(rollout.time_to_conflict_s < t_s))
+    rollout.time_to_conflict_s = t_s;
+}
+
+}  // namespace
+
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
                  const ClearanceFunction& clearance) {
   return Simulate(start, command, config, clearance,
@@ -25,7 +41,8 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
 }
 
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
-                 const ClearanceFunction& clearance, const RolloutTrig& trig) {
+                 const ClearanceFunction& clearance, const RolloutTrig& trig,
+                 const Prediction* prediction) {
   NAVBED_CHECK(config.horizon_s > 0.0 && config.step_s > 0.0, config.horizon_s, config.step_s);
   Rollout rollout;
   rollout.command = command;
@@ -43,9 +60,14 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   // How fast the footprint's farthest point can move: a polygon turns its corners too.
   const double sweep_mps = std::abs(v) + (config.polygon ? config.radius_m * std::abs(w) : 0.0);
   const double enough = config.saturation_m;
+  const bool moving = prediction != nullptr && !prediction->empty();
+  // The moving obstacles are checked on along the same arc to the prediction's horizon.
+  const int moving_steps =
+      moving ? static_cast<int>(std::ceil(prediction->config().horizon_s / config.step_s - 1e-9))
+             : 0;
   double c = c0, s = s0;
   double skip_until_m = -1.0;
-  for (int k = 1; k <= steps; ++k) {
+  for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
     const double t = k * config.step_s;
     const double c_next = c * cd - s * sd;
     s = s * cd + c * sd;
@@ -58,6 +80,8 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
     const double travelled = sweep_mps * t;
+    if (moving) Predict(*prediction, pose.p_m, t, config.radius_m, rollout);
+    if (k > steps) continue;         // beyond the rollout's own horizon: the moving obstacles only
     if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
       rollout.poses.push_back(pose);
       continue;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "control/prediction.hpp"
 #include "core/footprint.hpp"
 #include "core/geometry.hpp"
 
@@ -45,6 +46,14 @@ struct Rollout {
   /// The time of that, s (infinity if never): what a turning polygon's admissibility needs.
   double time_to_collision_s = std::numeric_limits<double>::infinity();
   double min_clearance_m = std::numeric_limits<double>::infinity();  ///< footprint surface, m
+  /// With a prediction (the moving obstacles; the fields above are the static world's): the
+  /// smallest gap between the footprint's disc and a predicted disc over the rollout, m; the
+  /// first time they touch, s; the first time the gap falls below the prediction's comfort
+  /// distance, s. Infinity when never within the horizon, or without tracks. A moving contact
+  /// does not end the rollout.
+  double moving_clearance_m = std::numeric_limits<double>::infinity();
+  double time_to_moving_contact_s = std::numeric_limits<double>::infinity();
+  double time_to_conflict_s = std::numeric_limits<double>::infinity();
 };
 
 /// The footprint's surface clearance at `pose` under `config` (the disc, or the padded polygon,
@@ -67,8 +76,10 @@ struct RolloutTrig {
   double cos_step = 1.0, sin_step = 0.0;
 };
 /// As above with precomputed trigonometry (`trig` must match start.yaw_rad and command.w_radps
-/// * config.step_s).
+/// * config.step_s). With `prediction`, each pose at time t is also checked against the
+/// predicted discs at t (the footprint as the disc of config.radius_m): the moving_* fields.
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
-                 const ClearanceFunction& clearance, const RolloutTrig& trig);
+                 const ClearanceFunction& clearance, const RolloutTrig& trig,
+                 const Prediction* prediction = nullptr);
 
 }  // namespace navbed::control

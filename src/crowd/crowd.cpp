@@ -57,7 +57,14 @@ Vec2 Crowd::Preferred(std::size_t k) {
   const bool final_stop = spec.route_end == RouteEnd::kStop && target_[k] == last;
   const double speed =
       final_stop ? std::min(spec.preferred_speed_mps, distance) : spec.preferred_speed_mps;
-  return to * (speed / distance);
+  // Keep right: an agent held below half its preferred speed turns its wish to the right, by up
+  // to kKeepRightRad when it stands: a symmetric standoff (head-on with a body that does not
+  // give way, which ORCA's reciprocity expects to) is left as people leave it.
+  const double held = 1.0 - std::min(1.0, 2.0 * state.disc.v_mps.norm() / spec.preferred_speed_mps);
+  const double turn = -kKeepRightRad * held;
+  const Vec2 wish = to * (speed / distance);
+  return Vec2(std::cos(turn) * wish.x() - std::sin(turn) * wish.y(),
+              std::sin(turn) * wish.x() + std::cos(turn) * wish.y());
 }
 
 void Crowd::Step(double dt_s, const std::optional<Disc>& robot) {

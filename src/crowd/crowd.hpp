@@ -15,6 +15,9 @@
 
 namespace navbed::crowd {
 
+/// How far an agent held still turns its preferred direction to the right, rad (Crowd).
+inline constexpr double kKeepRightRad = 0.5;
+
 /// At the last waypoint: stop there, start again from the first, or walk the route back.
 enum class RouteEnd { kStop, kCycle, kPingPong };
 

@@ -52,6 +52,18 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
                          {"collision_events", collisions},
                          {"events", events}};
   if (r.barn_score) json["barn_score"] = *r.barn_score;
+  if (r.social) {
+    const SocialResult& c = *r.social;
+    json["person_collisions"] = c.person_collisions;
+    json["person_collisions_at_fault"] = c.person_collisions_at_fault;
+    json["min_person_distance_m"] = c.min_person_distance_m;
+    json["personal_space_s"] = c.personal_space_s;
+    json["personal_space_intrusions"] = c.personal_space_intrusions;
+    json["discomfort_s"] = c.discomfort_s;
+    json["discomfort_intrusions"] = c.discomfort_intrusions;
+    json["path_irregularity_rad"] = c.path_irregularity_rad;
+    json["agent_delay_s"] = c.agent_delay_s;
+  }
   return json.dump(indent);
 }
 

@@ -153,6 +153,7 @@ class Episode::Impl {
   std::optional<Twist2> planned_;
   std::optional<sim::LidarScan> last_scan_;  ///< the last scan delivered to the planner
   std::optional<MetricsAccumulator> metrics_;
+  std::optional<SocialMetrics> social_;
   NanInjector nan_;
   double sense_ms_ = 0.0;  ///< the sensors' planner updates, counted into the next control cycle
   // For an observer.
@@ -215,7 +216,14 @@ bool Episode::Impl::Start() {
     result_.events = fusion_.events();
     return false;
   }
-  world_ = BuildWorld(loaded_, PlaceUnknownObstacles(), seed_);
+  map::OccupancyGrid truth = PlaceUnknownObstacles();
+  // The agents' delay needs the crowd without the robot beside it (only when they see it).
+  std::unique_ptr<crowd::Crowd> shadow =
+      s_.crowd.robot_visible ? BuildCrowd(loaded_, truth, seed_) : nullptr;
+  world_ = BuildWorld(loaded_, std::move(truth), seed_);
+  if (world_->crowd()) {
+    social_.emplace(s_.robot.radius_m, goal_m_, 1.0 / s_.sim.physics_hz, std::move(shadow));
+  }
   if (drawing_) map_rects_ = map::MergeBlockedCells(loaded_.grid);
   sensors_ = SensorsFor(s_, seed_);
   for (const auto& sensor : sensors_) {
@@ -270,7 +278,11 @@ bool Episode::Impl::Sense(std::int64_t step) {
   for (std::size_t k = 0; k < sensors_.size(); ++k) {
     if (step % steps_per_reading_[k] != 0) continue;
     sim::SensorReading reading = sensors_[k]->Read(*world_);
-    if (!reading.scan) continue;
+    if (!reading.scan) {
+      if (reading.delivered && reading.sensor == "tracker")
+        fusion_.OnTracks(reading.tracks, world_->time_s());
+      continue;
+    }
     sim::LidarScan& scan = *reading.scan;
     if (nan_.Due("scan", world_->time_s()) && !scan.ranges_m.empty()) {
       scan.ranges_m[0] = std::numeric_limits<double>::quiet_NaN();
@@ -359,6 +371,7 @@ bool Episode::Impl::PhysicsStep() {
   }
   FramesDue();
   metrics_->OnPhysicsStep(pose, twist, world_->robot_clearance_m());
+  if (social_) social_->OnPhysicsStep(world_->time_s(), pose, *world_->crowd());
   if (!world_->collisions().empty()) {
     result_.outcome = Outcome::kCollision;
     return false;
@@ -406,6 +419,16 @@ void Episode::Impl::Finish() {
   result_.escapes = fusion_.escapes();
   result_.local_rejections = fusion_.rejections();
   metrics_->Finish(result_);
+  if (social_) {
+    const std::vector<sim::MovingBodyState> bodies = world_->moving_bodies();
+    std::vector<std::pair<int, bool>> hits;
+    for (const sim::CollisionEvent& e : result_.collision_events) {
+      const int agent =
+          e.static_obstacle ? -1 : bodies[static_cast<std::size_t>(e.other_index)].agent;
+      hits.emplace_back(agent, e.robot_at_fault);
+    }
+    result_.social = social_->Finish(world_->time_s(), hits);
+  }
   Score();
 }
 

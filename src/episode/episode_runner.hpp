@@ -21,6 +21,7 @@
 #include "control/fusion_planner.hpp"
 #include "episode/components.hpp"
 #include "episode/outcome.hpp"
+#include "episode/social_metrics.hpp"
 #include "render/scene.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/world.hpp"
@@ -61,6 +62,9 @@ struct EpisodeResult {
   /// With benchmark.reference_length_m: the BARN Challenge's score of this episode,
   /// BarnScore(arrived, time_s, ...) (metrics.hpp); absent without a reference (and from the JSON).
   std::optional<double> barn_score;
+  /// With pedestrians (scenario `crowd`): the crowd-navigation metrics (social_metrics.hpp);
+  /// absent without (and from the JSON).
+  std::optional<SocialResult> social;
   double min_clearance_m = 0.0;   ///< robot surface to the nearest obstacle, every physics step
   double p5_clearance_m = 0.0;    ///< 5th percentile of it over the control cycles
   double time_in_danger_s = 0.0;  ///< time with clearance below kDangerDistanceM

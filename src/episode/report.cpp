@@ -228,6 +228,8 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
       overruns = 0;
   std::vector<double> times, lengths, efficiencies, clearances, sct, jerk, scores;
   double replans = 0, worst_p99 = 0;
+  int with_people = 0, person_at_fault = 0;  // episodes with a crowd
+  std::vector<double> person_distance;
   for (const Json* r : members) {
     const bool ok = Success(*r);
     successes += ok;
@@ -251,6 +253,11 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
     jerk.push_back(Number(*r, "linear_jerk_sq_integral"));
     replans += Number(*r, "replans");
     if (r->contains("barn_score")) scores.push_back(Number(*r, "barn_score"));
+    if (r->contains("person_collisions")) {
+      ++with_people;
+      person_at_fault += Number(*r, "person_collisions_at_fault") > 0;
+      person_distance.push_back(Number(*r, "min_person_distance_m"));
+    }
     worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
   }
   // Summed in sorted order: the same records in any order (a merged sweep's shards, say)
@@ -296,6 +303,11 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
   if (!scores.empty()) {
     const Interval score = BootstrapMean(scores);
     row.values["barn_score"] = {score.estimate, score.lo, score.hi};
+  }
+  if (with_people > 0) {  // (tools/crowd/social.py tabulates the other crowd metrics)
+    const Interval person = Wilson(person_at_fault, with_people);
+    row.values["person_at_fault"] = {person.estimate, person.lo, person.hi};
+    row.values["min_person_distance_m"] = mean(person_distance);
   }
   return row;
 }
@@ -375,7 +387,9 @@ const std::vector<std::string>& TableHeaders() {
                                                 "non-stoppable",
                                                 "sim invalid",
                                                 "overruns",
-                                                "BARN score (95% CI)"};
+                                                "BARN score (95% CI)",
+                                                "person hit at fault",
+                                                "min person distance m"};
   return headers;
 }
 
@@ -407,7 +421,9 @@ std::vector<std::string> TableCells(const Json& v) {
       v.contains("barn_score") ? Fixed(v["barn_score"][0].get<double>(), 3) + " [" +
                                      Fixed(v["barn_score"][1].get<double>(), 3) + ", " +
                                      Fixed(v["barn_score"][2].get<double>(), 3) + "]"
-                               : "-"};
+                               : "-",
+      v.contains("person_at_fault") ? Rate(triple(v["person_at_fault"])) : "-",
+      v.contains("min_person_distance_m") ? Fixed(number(v["min_person_distance_m"]), 3) : "-"};
 }
 
 /// The paired comparison as one sentence (the Markdown report's last line).

@@ -3,7 +3,10 @@
 #include <string>
 #include <utility>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/text.hpp"
+#include "crowd/spawn.hpp"
 
 namespace navbed::episode {
 
@@ -38,6 +41,54 @@ sim::Motion MotionFor(const scenario::MotionSpec& m, std::uint64_t seed, std::si
 
 }  // namespace
 
+std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
+                                         const map::OccupancyGrid& truth, std::uint64_t seed) {
+  const scenario::Scenario& s = loaded.scenario;
+  const scenario::CrowdSpec& c = s.crowd;
+  if (c.agents.empty() && c.circle.count == 0 && c.square.count == 0) return nullptr;
+  crowd::AgentSpec prototype;
+  prototype.radius_m = c.radius_m;
+  prototype.preferred_speed_mps = c.preferred_speed_mps;
+  prototype.route_end = crowd::ParseRouteEnd(c.spawned_route_end);
+  std::vector<crowd::AgentSpec> agents;
+  for (const scenario::CrowdAgentSpec& a : c.agents) {
+    crowd::AgentSpec agent = prototype;
+    agent.route_m = a.route_m;
+    agent.route_end = crowd::ParseRouteEnd(a.route_end);
+    agent.radius_m = a.radius_m.value_or(c.radius_m);
+    agent.preferred_speed_mps = a.preferred_speed_mps.value_or(c.preferred_speed_mps);
+    agents.push_back(agent);
+  }
+  auto obstacles = std::make_shared<const crowd::StaticObstacles>(truth);
+  const auto spawn = [&](const char* field, int count, double discomfort_m, auto draw) {
+    const crowd::SpawnClearance clear{Vec2(s.start.x_m, s.start.y_m), Vec2(s.goal.x_m, s.goal.y_m),
+                                      s.robot.radius_m, discomfort_m, obstacles.get()};
+    for (int k = 0; k < count; ++k) {
+      Rng rng = Rng::ForStream(seed, "crowd/" + std::to_string(agents.size()));
+      std::optional<crowd::AgentSpec> agent = draw(agents, clear, rng);
+      if (!agent) {
+        throw InputError(Problem{SourceLocation{loaded.path, 0, 0}, field, std::to_string(count),
+                                 "no room for agent " + std::to_string(k) +
+                                     " in 1000 draws for seed " + std::to_string(seed) +
+                                     "; fewer agents or more room"});
+      }
+      agents.push_back(*agent);
+    }
+  };
+  spawn("crowd.circle.count", c.circle.count, c.circle.discomfort_m,
+        [&](const auto& placed, const auto& clear, Rng& rng) {
+          return crowd::CircleCrossingAgent(prototype, c.circle.center_m, c.circle.radius_m,
+                                            c.circle.noise_m, placed, clear, rng);
+        });
+  spawn("crowd.square.count", c.square.count, c.square.discomfort_m,
+        [&](const auto& placed, const auto& clear, Rng& rng) {
+          return crowd::SquareCrossingAgent(prototype, c.square.center_m, c.square.width_m, placed,
+                                            clear, rng);
+        });
+  return std::make_unique<crowd::Crowd>(std::move(agents), crowd::MakeCrowdModel(c.model),
+                                        std::move(obstacles));
+}
+
 map::OccupancyGrid TrueMap(const scenario::LoadedScenario& loaded, const std::vector<Cell>& unknown) {
   map::OccupancyGrid truth = loaded.grid;
   for (const Cell& c : unknown) truth.SetBlocked(c, true);
@@ -53,6 +104,7 @@ std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded,
   const scenario::Scenario& s = loaded.scenario;
   sim::RobotSpec robot = RobotSpecFor(s);
   robot.slip_rng = Rng::ForStream(seed, "wheel_slip");
+  std::unique_ptr<crowd::Crowd> crowd = BuildCrowd(loaded, truth, seed);  // before truth moves
   auto world = std::make_unique<sim::World>(std::move(truth),
                                             sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
@@ -64,6 +116,7 @@ std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded,
     }
     world->AddMovingBody(body);
   }
+  if (crowd) world->SetCrowd(std::move(crowd), s.crowd.robot_visible, s.crowd.height_m);
   return world;
 }
 

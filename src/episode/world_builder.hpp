@@ -27,6 +27,12 @@ std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded, s
 /// The map of `loaded` with `unknown` cells blocked: the true static world.
 map::OccupancyGrid TrueMap(const scenario::LoadedScenario& loaded, const std::vector<Cell>& unknown);
 
+/// The pedestrians of `crowd` for seed `seed` (the given agents, then the circle's and the
+/// square's, agent k drawn from stream "crowd/<k>"), walking on `truth`; null when there are
+/// none. Throws InputError (field crowd.circle or crowd.square) when a spawn rule finds no room.
+std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
+                                         const map::OccupancyGrid& truth, std::uint64_t seed);
+
 /// The robot and motor settings the world gets from a scenario.
 sim::RobotSpec RobotSpecFor(const scenario::Scenario& scenario);
 

@@ -11,9 +11,11 @@
 
 #include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
+#include "control/fusion_planner.hpp"
 #include "control/local_planner.hpp"
 #include "core/defaults.hpp"
 #include "core/geometry.hpp"
+#include "crowd/model.hpp"
 #include "map/occupancy_grid.hpp"
 #include "planning/planners.hpp"
 #include "scenario/field_rules.hpp"
@@ -295,6 +297,25 @@ struct CriticSpec {
   }
 };
 
+/// How the DWA predicts tracked obstacles (control/prediction.hpp; with a tracker only).
+struct PredictionSpec {
+  double growth = control::PredictionConfig{}.growth;
+  double margin_m = control::PredictionConfig{}.margin_m;
+  double comfort_m = control::PredictionConfig{}.comfort_m;
+  double horizon_s = control::PredictionConfig{}.horizon_s;
+  /// Lidar returns this near a track are the track's (control::FusionConfig).
+  double mask_margin_m = control::kTrackMaskMarginM;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("growth", growth, NumberRule::NonNegative());
+    v("margin_m", margin_m, NumberRule::NonNegative());
+    v("comfort_m", comfort_m, NumberRule::NonNegative());
+    v("horizon_s", horizon_s, NumberRule::Between(0.0, 30.0));
+    v("mask_margin_m", mask_margin_m, NumberRule::NonNegative());
+  }
+};
+
 struct PlannerConfig {
   /// Global planner by name (DESIGN.md "Planner names"); none gives pure DWA to the goal.
   std::string global = "improved";
@@ -306,6 +327,7 @@ struct PlannerConfig {
   DwaWeights dwa;
   std::vector<CriticSpec> critics;  ///< when not empty, the DWA's critics instead of `dwa`
   WindowSpec window;
+  PredictionSpec prediction;
   /// What the robot knows beforehand: full, the map as loaded less `unknown_obstacles` (the
   /// default); none, nothing but the map's extent, its own pose and the goal (mapless: every
   /// obstacle is sensed). The world itself is the same either way.
@@ -322,6 +344,7 @@ struct PlannerConfig {
     v("dwa", dwa);
     v("critics", critics);
     v("window", window);
+    v("prediction", prediction);
     v("prior", prior, ChoiceRule{"full", "none"});
     v("max_expansions", max_expansions, NumberRule::Between(0, 2000000000));
     v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));
@@ -394,6 +417,108 @@ struct DynamicObstacleSpec {
   }
 };
 
+/// One pedestrian of `crowd.agents`: where it starts and walks (route_m[0] is the start), what
+/// it does at the end, and its disc and speed (the crowd's when absent).
+struct CrowdAgentSpec {
+  std::vector<Vec2> route_m;
+  std::string route_end = "stop";
+  std::optional<double> radius_m;
+  std::optional<double> preferred_speed_mps;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("route_m", route_m);
+    v("route_end", route_end, ChoiceRule{"stop", "cycle", "pingpong"});
+    v("radius_m", radius_m, NumberRule::Positive());
+    v("preferred_speed_mps", preferred_speed_mps, NumberRule::Positive());
+  }
+};
+
+/// CrowdNav's circle crossing: `count` agents on the circle of `radius_m` around `center_m`, at
+/// angles drawn uniformly, each displaced by up to noise_m / 2 along each axis, each walking to
+/// the point opposite its start; a draw closer than the two radii plus discomfort_m to an agent
+/// already placed, to its goal, or to the robot's start or goal is drawn again.
+struct CircleCrossingSpec {
+  int count = 0;
+  double radius_m = 4.0;
+  Vec2 center_m = Vec2::Zero();
+  double noise_m = 1.0;  ///< CrowdNav: the preferred speed's worth of metres
+  double discomfort_m = 0.2;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("count", count, NumberRule::Between(0, 1000));
+    v("radius_m", radius_m, NumberRule::Positive());
+    v("center_m", center_m);
+    v("noise_m", noise_m, NumberRule::NonNegative());
+    v("discomfort_m", discomfort_m, NumberRule::NonNegative());
+  }
+};
+
+/// CrowdNav's square crossing: `count` agents starting on one side (x < 0 or > 0, drawn) of the
+/// square of `width_m` around `center_m` at a uniform point of that half, walking to a uniform
+/// point of the other half; starts (and goals) closer than the two radii plus discomfort_m to
+/// another agent's start (goal) or to the robot's start (goal) are drawn again.
+struct SquareCrossingSpec {
+  int count = 0;
+  double width_m = 10.0;
+  Vec2 center_m = Vec2::Zero();
+  double discomfort_m = 0.2;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("count", count, NumberRule::Between(0, 1000));
+    v("width_m", width_m, NumberRule::Positive());
+    v("center_m", center_m);
+    v("discomfort_m", discomfort_m, NumberRule::NonNegative());
+  }
+};
+
+/// Pedestrians (crowd/crowd.hpp) driven by a registered model, each a kinematic body the lidar
+/// sees: the given agents, then those of the spawn rules (drawn per seed, agent k from its own
+/// stream "crowd/<k>").
+struct CrowdSpec {
+  std::string model = "orca";  ///< crowd::CrowdModelNames()
+  /// Whether the agents see (and avoid) the robot; false is CrowdNav's invisible robot, which
+  /// leaves the robot alone responsible.
+  bool robot_visible = true;
+  double radius_m = 0.3;
+  double preferred_speed_mps = 1.0;
+  double height_m = 1.7;
+  /// At the end of a spawned agent's walk: stop (CrowdNav) or walk back and forth (pingpong).
+  std::string spawned_route_end = "stop";
+  std::vector<CrowdAgentSpec> agents;
+  CircleCrossingSpec circle;
+  SquareCrossingSpec square;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("model", model, ChoiceRule(crowd::CrowdModelNames()));
+    v("robot_visible", robot_visible);
+    v("radius_m", radius_m, NumberRule::Positive());
+    v("preferred_speed_mps", preferred_speed_mps, NumberRule{0.0, 10.0, true});
+    v("height_m", height_m, NumberRule::Positive());
+    v("spawned_route_end", spawned_route_end, ChoiceRule{"stop", "cycle", "pingpong"});
+    v("agents", agents);
+    v("circle", circle);
+    v("square", square);
+  }
+};
+
+/// A sensor that reports the moving bodies as tracks (position, velocity, radius): `truth` reads
+/// them from the world (for studying planning alone). With tracks, the DWA predicts each one
+/// along its velocity (planner.prediction); `none`: the planner sees movers only as lidar returns.
+struct TrackerSpec {
+  std::string source = "none";
+  double rate_hz = 10.0;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("source", source, ChoiceRule{"none", "truth"});
+    v("rate_hz", rate_hz, NumberRule::Positive());
+  }
+};
+
 /// Rates and limits of the episode loop, all on simulated time.
 struct SimConfig {
   double physics_hz =
@@ -448,6 +573,8 @@ struct Scenario {
   PlannerConfig planner;
   UnknownObstaclesSpec unknown_obstacles;
   std::vector<DynamicObstacleSpec> dynamic_obstacles;
+  CrowdSpec crowd;
+  TrackerSpec tracker;
   SimConfig sim;
   BenchmarkSpec benchmark;
   DebugSpec debug;
@@ -465,6 +592,8 @@ struct Scenario {
     v("planner", planner);
     v("unknown_obstacles", unknown_obstacles);
     v("dynamic_obstacles", dynamic_obstacles);
+    v("crowd", crowd);
+    v("tracker", tracker);
     v("sim", sim);
     v("benchmark", benchmark);
     v("debug", debug);

@@ -467,6 +467,12 @@ void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& prob
       obstacle_speed = std::max(obstacle_speed, m.speed_mps);
     }
   }
+  // A pedestrian walks at up to 1.3 times its preferred speed (the social force's cap).
+  double agent_speed = s.crowd.preferred_speed_mps;
+  for (const CrowdAgentSpec& a : s.crowd.agents)
+    agent_speed = std::max(agent_speed, a.preferred_speed_mps.value_or(0.0));
+  if (!s.crowd.agents.empty() || s.crowd.circle.count > 0 || s.crowd.square.count > 0)
+    obstacle_speed = std::max(obstacle_speed, 1.3 * agent_speed);
   const double step_travel = (MaxRobotSpeedMps(s) + obstacle_speed) / s.sim.physics_hz;
   if (step_travel > kMaxStepTravelRadii * s.robot.radius_m) {
     problems.Add(context.WhereField("sim.physics_hz"), "sim.physics_hz",
@@ -476,6 +482,12 @@ void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& prob
                      FormatNumber(kMaxStepTravelRadii) + " robot radii (" +
                      FormatNumber(kMaxStepTravelRadii * s.robot.radius_m) +
                      " m; contacts could be missed)");
+  }
+  if (s.tracker.source != "none" && !multiple(s.sim.physics_hz, s.tracker.rate_hz)) {
+    problems.Add(context.WhereField("tracker.rate_hz"), "tracker.rate_hz",
+                 FormatNumber(s.tracker.rate_hz),
+                 "sim.physics_hz (" + FormatNumber(s.sim.physics_hz) +
+                     ") must be an integer multiple of it");
   }
   const DwaWeights& w = s.planner.dwa;
   double critics_weight = 0.0;
@@ -593,6 +605,52 @@ void CheckMotion(const Scenario& s, std::size_t k, const map::OccupancyGrid& gri
   }
 }
 
+/// The crowd's given agents: routes on the map, each start clear of the walls by the agent's
+/// radius (the models keep an agent out of the walls only if it starts out of them); the
+/// spawn rules' areas on the map.
+void CheckCrowd(const Scenario& s, const map::OccupancyGrid& grid, const ReadContext& context,
+                ProblemList& problems) {
+  const CrowdSpec& c = s.crowd;
+  auto point_text = [](const Vec2& p) {
+    return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")";
+  };
+  for (std::size_t k = 0; k < c.agents.size(); ++k) {
+    const CrowdAgentSpec& a = c.agents[k];
+    const std::string field = "crowd.agents[" + std::to_string(k) + "].route_m";
+    const SourceLocation where = context.WhereField(field).line > 0
+                                     ? context.WhereField(field)
+                                     : context.WhereField("crowd.agents");
+    if (a.route_m.empty()) {
+      problems.Add(where, field, "", "needs at least one point (the start)");
+      continue;
+    }
+    for (const Vec2& p : a.route_m) {
+      if (!grid.CellContaining(p)) problems.Add(where, field, point_text(p), "is outside the map");
+    }
+    const double radius = a.radius_m.value_or(c.radius_m);
+    if (grid.CellContaining(a.route_m[0]) &&
+        map::PointClearance(grid, a.route_m[0], radius) < radius) {
+      problems.Add(
+          where, field, point_text(a.route_m[0]),
+          "an agent of radius " + FormatNumber(radius) + " m there would overlap an obstacle");
+    }
+  }
+  const auto inside = [&](const char* field, const Vec2& lo, const Vec2& hi) {
+    if (!grid.CellContaining(lo) || !grid.CellContaining(hi)) {
+      problems.Add(context.WhereField(field), field, point_text(lo) + " to " + point_text(hi),
+                   "the agents' area must lie on the map");
+    }
+  };
+  if (c.circle.count > 0) {
+    const Vec2 reach = Vec2::Constant(c.circle.radius_m + c.circle.noise_m / 2 + c.radius_m);
+    inside("crowd.circle", c.circle.center_m - reach, c.circle.center_m + reach);
+  }
+  if (c.square.count > 0) {
+    const Vec2 reach = Vec2::Constant(c.square.width_m / 2 + c.radius_m);
+    inside("crowd.square", c.square.center_m - reach, c.square.center_m + reach);
+  }
+}
+
 /// The goal reachable from the start for the robot's footprint: a flood fill over the map
 /// inflated by its radius.
 void CheckReachable(const Scenario& s, const map::OccupancyGrid& grid, const End (&ends)[2],
@@ -629,6 +687,7 @@ void CheckGeometry(const LoadedScenario& loaded, const ReadContext& context,
   CheckUnknownCells(s, grid, ends, context, problems);
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k)
     CheckMotion(s, k, grid, context, problems);
+  CheckCrowd(s, grid, context, problems);
   if (ends_ok) CheckReachable(s, grid, ends, radius, context, problems);
 }
 

@@ -4,8 +4,8 @@
 /// scenario's rates) and hands each reading to the planner; the world keeps the last reading
 /// of each (WorldSnapshot::readings). A sensor owns its noise streams, so adding one changes
 /// nothing else in a run. One exists today, the lidar; a second (a ground-truth tracker of
-/// moving bodies filling SensorReading::tracks) is one more class here and one line where
-/// the episode builds its sensors (docs/extending.md, "A sensor").
+/// moving bodies filling SensorReading::tracks, TruthTracker below) is one more class here and
+/// one line where the episode builds its sensors (docs/extending.md, "A sensor").
 
 #include <memory>
 #include <string>
@@ -45,6 +45,20 @@ class LidarSensor : public Sensor {
   double scan_dropout_probability_;
   Rng noise_;
   Rng scan_dropout_;
+};
+
+/// The ground-truth tracker: every present moving body (scripted or a pedestrian) as a track
+/// with its exact position, velocity and radius (a box's circumscribed), id its body index.
+/// For studying planning apart from perception: no noise, no misses, no draws.
+class TruthTracker : public Sensor {
+ public:
+  explicit TruthTracker(double rate_hz) : rate_hz_(rate_hz) {}
+  std::string_view name() const override { return "tracker"; }
+  double rate_hz() const override { return rate_hz_; }
+  SensorReading Read(World& world) override;
+
+ private:
+  double rate_hz_;
 };
 
 }  // namespace navbed::sim

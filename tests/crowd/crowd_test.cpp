@@ -15,6 +15,7 @@
 #include "crowd/linear_program.hpp"
 #include "crowd/orca.hpp"
 #include "crowd/social_force.hpp"
+#include "crowd/spawn.hpp"
 #include "map/occupancy_grid.hpp"
 
 namespace navbed::crowd {
@@ -284,6 +285,55 @@ TEST(Crowd, SameInputsGiveTheSameStatesBitForBit) {
     return out;
   };
   EXPECT_EQ(run(), run());
+}
+
+TEST(Spawn, CircleCrossingAgentsStartOnTheCircleWalkThroughItsCentreAndKeepClear) {
+  const SpawnClearance clear{Vec2(1.0, -3.0), Vec2(1.0, 5.0), 0.3, 0.2};
+  const Vec2 centre(1.0, 1.0);
+  std::vector<AgentSpec> placed;
+  AgentSpec prototype;
+  for (int k = 0; k < 8; ++k) {
+    Rng rng = Rng::ForStream(5, "crowd/" + std::to_string(k));
+    const std::optional<AgentSpec> agent =
+        CircleCrossingAgent(prototype, centre, 4.0, 1.0, placed, clear, rng);
+    ASSERT_TRUE(agent.has_value());
+    const Vec2 start = agent->route_m.front(), goal = agent->route_m.back();
+    // On the circle within the noise (up to 0.5 m along each axis), the goal opposite.
+    EXPECT_LE(std::abs((start - centre).norm() - 4.0), std::sqrt(0.5) + 1e-12);
+    EXPECT_LT((start + goal - 2.0 * centre).norm(), 1e-12);
+    const double keep = 0.3 + 0.3 + 0.2;
+    EXPECT_GE((start - clear.robot_start_m).norm(), keep);
+    EXPECT_GE((goal - clear.robot_goal_m).norm(), keep);
+    for (const AgentSpec& other : placed) {
+      EXPECT_GE((start - other.route_m.front()).norm(), keep);
+      EXPECT_GE((goal - other.route_m.back()).norm(), keep);
+    }
+    placed.push_back(*agent);
+  }
+}
+
+TEST(Spawn, SquareCrossingAgentsCrossFromOneHalfToTheOther) {
+  const SpawnClearance clear{Vec2(0.0, -6.0), Vec2(0.0, 6.0), 0.3, 0.2};
+  std::vector<AgentSpec> placed;
+  for (int k = 0; k < 10; ++k) {
+    Rng rng = Rng::ForStream(9, "crowd/" + std::to_string(k));
+    const std::optional<AgentSpec> agent =
+        SquareCrossingAgent(AgentSpec{}, Vec2::Zero(), 10.0, placed, clear, rng);
+    ASSERT_TRUE(agent.has_value());
+    const Vec2 start = agent->route_m.front(), goal = agent->route_m.back();
+    EXPECT_LE(start.x() * goal.x(), 0.0);  // opposite halves
+    EXPECT_LE(start.cwiseAbs().maxCoeff(), 5.0);
+    EXPECT_LE(goal.cwiseAbs().maxCoeff(), 5.0);
+    placed.push_back(*agent);
+  }
+}
+
+TEST(Spawn, NoRoomIsReportedNotLoopedOn) {
+  // A circle of 0.5 m has room for no agent of 0.3 m beside the robot's start at its centre.
+  const SpawnClearance clear{Vec2::Zero(), Vec2::Zero(), 0.3, 0.2};
+  Rng rng(1);
+  EXPECT_FALSE(
+      CircleCrossingAgent(AgentSpec{}, Vec2::Zero(), 0.5, 0.0, {}, clear, rng).has_value());
 }
 
 }  // namespace

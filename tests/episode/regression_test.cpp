@@ -88,13 +88,15 @@ TEST_P(EveryScenario, ArrivesSafelyOnSeeds1To20) {
   }
 }
 
-/// Every shipped scenario but the BARN worlds: those are a benchmark (tools/barn measures
-/// success, collisions and score over all of them), not cases that must each arrive.
+/// Every shipped scenario but the BARN worlds and the crowds: those are benchmarks (tools/barn
+/// and tools/crowd measure success, collisions and more over many seeds; CrowdFamily below
+/// holds the circle crossing to its rate), not cases that must each arrive.
 std::vector<std::string> ScenarioFiles() {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
     const std::string file = std::filesystem::relative(entry.path(), kScenarios).string();
-    if (entry.path().extension() == ".yaml" && file.rfind("barn/", 0) != 0) files.push_back(file);
+    const bool benchmark = file.rfind("barn/", 0) == 0 || file.rfind("crowd/", 0) == 0;
+    if (entry.path().extension() == ".yaml" && !benchmark) files.push_back(file);
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -143,6 +145,24 @@ TEST(PaperFamily, AtLeast99PercentCollisionFreeArrivalsOver200Seeds) {
   std::printf("paper family: %d of %llu collision-free arrivals;%s\n", good,
               static_cast<unsigned long long>(n), failures.str().c_str());
   EXPECT_GE(good, static_cast<int>(n - n / 100)) << "failures:" << failures.str();  // 99 %
+}
+
+/// CrowdNav's circle crossing with the invisible robot (the robot alone responsible), ground
+/// truth tracks and prediction: at least 90 % of 40 seeds arrive, and the robot drives into a
+/// person in at most two (tools/crowd measures 500 seeds; docs/results.md).
+TEST(CrowdFamily, CircleCrossingArrivesWithPrediction) {
+  const scenario::LoadedScenario loaded =
+      scenario::LoadScenario(kScenarios + "crowd/circle_crossing.yaml");
+  const std::vector<EpisodeResult> results = RunSeeds(loaded, 1, 40);
+  int arrived = 0, at_fault = 0;
+  for (const EpisodeResult& r : results) {
+    ASSERT_TRUE(r.social.has_value());
+    arrived += r.outcome == "arrived";
+    at_fault += r.social->person_collisions_at_fault > 0;
+  }
+  std::printf("circle crossing: %d of 40 arrived, %d at fault\n", arrived, at_fault);
+  EXPECT_GE(arrived, 36);
+  EXPECT_LE(at_fault, 2);
 }
 
 }  // namespace

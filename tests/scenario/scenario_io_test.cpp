@@ -71,7 +71,8 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        With("colour: red\n"),
        {},
        "t.yaml:10:1: colour: unknown key (known here: name, seed, map, start, goal, robot, "
-       "motors, lidar, planner, unknown_obstacles, dynamic_obstacles, sim, benchmark, debug)"},
+       "motors, lidar, planner, unknown_obstacles, dynamic_obstacles, crowd, tracker, sim, "
+       "benchmark, debug)"},
       {"number expected",
        With("robot: {max_speed_mps: fast}\n"),
        {},

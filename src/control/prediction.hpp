@@ -1,0 +1,65 @@
+#pragma once
+/// The moving obstacles a local planner predicts over its horizon: each track (position,
+/// velocity, radius, as of the control cycle) moves at constant velocity, its disc grown by
+/// `growth` times the distance it is predicted to walk (what constant velocity does not know:
+/// a pedestrian turns, slows) plus a fixed `margin_m`. A standing track does not grow: a disc
+/// that grew by the second would reach a robot standing beside it, and freeze it there. The DWA checks each rollout pose at
+/// time t against the discs at t (control/rollout.hpp), so Vd's braking distance and every
+/// critic that reads the rollout's clearance see the predicted obstacles. Pure; SI units.
+
+#include <limits>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/tracked_obstacle.hpp"
+
+namespace navbed::control {
+
+struct PredictionConfig {
+  double growth = 0.1;  ///< growth of each predicted disc's radius per metre it walks
+  double margin_m = 0.05;   ///< added to each track's radius
+  /// A gap below this to a predicted disc is a conflict (Rollout::time_to_conflict_s, the
+  /// time_to_collision critic): CrowdNav's discomfort distance.
+  double comfort_m = 0.2;
+  /// How far ahead the moving obstacles are checked, s: each rollout's arc is continued (the
+  /// same command) beyond its own horizon to this, for them alone. A pedestrian closing at 2 m/s
+  /// needs seconds of warning that a robot whose window widens by tenths per cycle can act on;
+  /// 5 s is the time horizon pedestrians plan with in ORCA and CrowdNav. (On 100 circle
+  /// crossings with the time_to_collision critic: 2 s 59 % arrivals, 3 s 78 %, 4 s 85 %, 5 s 96 %,
+  /// 6 s 98 %, 8 s 96 %.)
+  double horizon_s = 5.0;
+};
+
+class Prediction {
+ public:
+  Prediction() = default;
+  Prediction(std::vector<TrackedObstacle> tracks, PredictionConfig config)
+      : tracks_(std::move(tracks)), config_(config) {
+    for (const TrackedObstacle& track : tracks_) speed_.push_back(track.v_mps.norm());
+  }
+
+  bool empty() const { return tracks_.empty(); }
+  const std::vector<TrackedObstacle>& tracks() const { return tracks_; }
+  const PredictionConfig& config() const { return config_; }
+  /// The radius of track `k`'s predicted disc `t_s` ahead.
+  double RadiusAt(std::size_t k, double t_s) const {
+    return tracks_[k].radius_m + config_.margin_m + config_.growth * speed_[k] * t_s;
+  }
+  /// The gap between a disc of `radius_m` at `p` and the nearest predicted disc `t_s` ahead
+  /// (negative: they overlap); +inf without tracks.
+  double Surface(const Vec2& p, double t_s, double radius_m) const {
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+      const Vec2 at = tracks_[k].p_m + t_s * tracks_[k].v_mps;
+      gap = std::min(gap, (p - at).norm() - RadiusAt(k, t_s) - radius_m);
+    }
+    return gap;
+  }
+
+ private:
+  std::vector<TrackedObstacle> tracks_;
+  std::vector<double> speed_;  ///< each track's
+  PredictionConfig config_;
+};
+
+}  // namespace navbed::control

@@ -1,0 +1,71 @@
+#include "crowd/spawn.hpp"
+
+#include <cmath>
+
+namespace navbed::crowd {
+namespace {
+
+/// Whether `p` keeps clear of every placed agent's point (`goal`: their goals, else their
+/// starts) and of the robot's, for an agent of `radius_m`.
+bool Clear(const Vec2& p, double radius_m, bool goal, const std::vector<AgentSpec>& placed,
+           const SpawnClearance& clear) {
+  if (clear.obstacles && clear.obstacles->Distance(p, radius_m) < radius_m) return false;
+  const Vec2 robot = goal ? clear.robot_goal_m : clear.robot_start_m;
+  if ((p - robot).norm() < radius_m + clear.robot_radius_m + clear.discomfort_m) return false;
+  for (const AgentSpec& other : placed) {
+    const Vec2 q = goal ? other.route_m.back() : other.route_m.front();
+    if ((p - q).norm() < radius_m + other.radius_m + clear.discomfort_m) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<AgentSpec> CircleCrossingAgent(const AgentSpec& prototype, Vec2 center_m,
+                                             double radius_m, double noise_m,
+                                             const std::vector<AgentSpec>& placed,
+                                             const SpawnClearance& clear, Rng& rng,
+                                             int max_draws) {
+  constexpr double kTwoPi = 6.283185307179586;
+  for (int draw = 0; draw < max_draws; ++draw) {
+    const double angle = kTwoPi * rng.Uniform01();
+    const double dx = (rng.Uniform01() - 0.5) * noise_m, dy = (rng.Uniform01() - 0.5) * noise_m;
+    const Vec2 offset = radius_m * Vec2(std::cos(angle), std::sin(angle)) + Vec2(dx, dy);
+    const Vec2 start = center_m + offset, goal = center_m - offset;
+    // CrowdNav checks the draw against the others' starts and goals alike.
+    if (Clear(start, prototype.radius_m, false, placed, clear) &&
+        Clear(start, prototype.radius_m, true, placed, clear) &&
+        Clear(goal, prototype.radius_m, true, placed, clear)) {
+      AgentSpec agent = prototype;
+      agent.route_m = {start, goal};
+      return agent;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<AgentSpec> SquareCrossingAgent(const AgentSpec& prototype, Vec2 center_m,
+                                             double width_m, const std::vector<AgentSpec>& placed,
+                                             const SpawnClearance& clear, Rng& rng,
+                                             int max_draws) {
+  const double sign = rng.Uniform01() > 0.5 ? -1.0 : 1.0;
+  std::optional<Vec2> start, goal;
+  for (int draw = 0; draw < max_draws && !start; ++draw) {
+    const double x = rng.Uniform01() * width_m * 0.5 * sign;  // two statements: draws in order
+    const double y = (rng.Uniform01() - 0.5) * width_m;
+    const Vec2 p = center_m + Vec2(x, y);
+    if (Clear(p, prototype.radius_m, false, placed, clear)) start = p;
+  }
+  for (int draw = 0; draw < max_draws && start && !goal; ++draw) {
+    const double x = -rng.Uniform01() * width_m * 0.5 * sign;
+    const double y = (rng.Uniform01() - 0.5) * width_m;
+    const Vec2 p = center_m + Vec2(x, y);
+    if (Clear(p, prototype.radius_m, true, placed, clear)) goal = p;
+  }
+  if (!goal) return std::nullopt;
+  AgentSpec agent = prototype;
+  agent.route_m = {*start, *goal};
+  return agent;
+}
+
+}  // namespace navbed::crowd
