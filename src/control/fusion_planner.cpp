@@ -255,38 +255,14 @@ void FusionPlanner::OnTracks(const std::vector<TrackedObstacle>& tracks, double 
 std::vector<TrackedObstacle> FusionPlanner::TracksAt(double t_s) const {
   std::vector<TrackedObstacle> moved;
   for (TrackedObstacle track : tracks_) {
-    if (track.v_mps.norm() < config_.track_mask_min_speed_mps) continue;
+    if (track.v_mps.norm() < config_.moving_track_min_speed_mps) continue;
     track.p_m += (t_s - tracks_t_s_) * track.v_mps;
     moved.push_back(track);
   }
   return moved;
 }
 
-std::vector<double> FusionPlanner::MaskTracks(const ScanView& scan, double t_s) const {
-  std::vector<double> ranges = *scan.ranges_m;
-  const std::vector<TrackedObstacle> tracks = TracksAt(t_s);
-  for (std::size_t k = 0; k < ranges.size(); ++k) {
-    if (!(ranges[k] < scan.max_range_m)) continue;
-    const double a = scan.pose.yaw_rad + (*scan.angles_rad)[k];
-    const Vec2 hit = scan.pose.p_m + ranges[k] * Vec2(std::cos(a), std::sin(a));
-    for (const TrackedObstacle& track : tracks) {
-      if ((hit - track.p_m).norm() <= track.radius_m + config_.track_mask_margin_m) {
-        ranges[k] = scan.max_range_m;
-        break;
-      }
-    }
-  }
-  return ranges;
-}
-
-void FusionPlanner::OnScan(const ScanView& scan_in, double t_s) {
-  // Returns of tracked bodies are theirs, not the map's: left out (the view then reads a copy).
-  std::vector<double> masked;
-  ScanView scan = scan_in;
-  if (!tracks_.empty()) {  // (MaskTracks masks the moving ones)
-    masked = MaskTracks(scan_in, t_s);
-    scan.ranges_m = &masked;
-  }
+void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
   window_.Update(scan);
   if (config_.global_planner == "none") return;
   ClearBeams(scan);

@@ -45,9 +45,6 @@
 
 namespace navbed::control {
 
-/// FusionConfig::track_mask_margin_m's default, m.
-inline constexpr double kTrackMaskMarginM = 0.15;
-
 /// A global path as the fusion planner follows it.
 struct GlobalPath {
   std::vector<Vec2> points_m;                   ///< sampled every spacing_m; ends at the goal
@@ -96,14 +93,11 @@ struct FusionConfig {
   /// not only the latest scan's: what a limited field of view saw before stays an obstacle
   /// to the local planner and the recoveries until a beam passes through it.
   bool window_memory = false;
-  /// With tracks (OnTracks): lidar returns within a track's radius plus this of where the
-  /// track is at the scan's time are the track's, left out of the rolling window (the local
-  /// planner predicts the track instead of seeing it as a wall where it stood). A track slower
-  /// than track_mask_min_speed_mps is a static obstacle instead: it stays in the window, and is
-  /// not passed on for prediction (a person standing is an obstacle the global path must go
-  /// round, which a prediction alone cannot make it do; one obstacle, one representation).
-  double track_mask_margin_m = kTrackMaskMarginM;
-  double track_mask_min_speed_mps = 0.1;
+  /// Tracks slower than this are not passed on for prediction: a person standing is in the
+  /// window as the lidar sees it, an obstacle the global path goes round, and predicting its
+  /// disc with a margin as well only closes the gaps beside it (61 % arrivals against 79 % on
+  /// 100 square crossings).
+  double moving_track_min_speed_mps = 0.1;
   double progress_timeout_s = 6.0;           ///< no progress for this long starts a recovery
   double progress_step_m = 0.1;              ///< progress is counted in steps of this
   double oscillation_window_s = 4.0;         ///< the oscillation detector looks back this far
@@ -141,10 +135,15 @@ class FusionPlanner {
   /// Plans from `pose`. False (and a "no_path" event) when the goal cannot be reached on the
   /// known map.
   bool Start(const Pose2& pose, double t_s);
-  /// A new scan (see ScanView); with tracks, their returns masked (track_mask_margin_m).
+  /// A new scan (see ScanView).
   void OnScan(const ScanView& scan, double t_s);
-  /// A tracker's tracks as of `t_s` (replacing the last): predicted at constant velocity to
-  /// each scan's and each cycle's time.
+  /// A tracker's tracks as of `t_s` (replacing the last), predicted at constant velocity to
+  /// each cycle's time for the local planner. The lidar's returns of tracked bodies stay in the
+  /// window: the local planner meets a body both where it is and where it is predicted to be;
+  /// those of moving tracks do not enter the planning map (OnScan).
+  /// (Masking the returns of moving tracks out of the window did worse: 81 % arrivals against
+  /// 95 % on the paper's 500 worlds with three moving bodies, whose bounces constant velocity
+  /// does not foresee; 98 against 100 of 100 circle crossings.)
   void OnTracks(const std::vector<TrackedObstacle>& tracks, double t_s);
   /// One control cycle: the command for the wheels. `obstacles`: the tracked moving
   /// obstacles for the local planner; empty: the last OnTracks' tracks, predicted to t_s.
@@ -202,10 +201,8 @@ class FusionPlanner {
   void StartRecovery(const Pose2& pose, double t_s, const std::string& reason);
   /// The local planner's cycle, with the escape (see Control()).
   void PlanLocally(LocalPlanInput& input, const Twist2& twist);
-  /// The last tracks that move (track_mask_min_speed_mps), moved at constant velocity to `t_s`.
+  /// The last tracks that move (moving_track_min_speed_mps), at constant velocity to `t_s`.
   std::vector<TrackedObstacle> TracksAt(double t_s) const;
-  /// `scan`'s ranges with the returns of the tracks (at the scan's time) set to no return.
-  std::vector<double> MaskTracks(const ScanView& scan, double t_s) const;
 
   map::OccupancyGrid known_;
   Vec2 goal_m_;

@@ -45,6 +45,15 @@ class Prediction {
   double RadiusAt(std::size_t k, double t_s) const {
     return tracks_[k].radius_m + config_.margin_m + config_.growth * speed_[k] * t_s;
   }
+  /// Whether a disc of `radius_m` at `p` comes within `gap_m` (0: touches) of a predicted disc
+  /// `t_s` ahead. No square root.
+  bool Within(const Vec2& p, double t_s, double radius_m, double gap_m) const {
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+      const double reach = RadiusAt(k, t_s) + radius_m + gap_m;
+      if ((p - tracks_[k].p_m - t_s * tracks_[k].v_mps).squaredNorm() <= reach * reach) return true;
+    }
+    return false;
+  }
   /// The gap between a disc of `radius_m` at `p` and the nearest predicted disc `t_s` ahead
   /// (negative: they overlap); +inf without tracks.
   double Surface(const Vec2& p, double t_s, double radius_m) const {

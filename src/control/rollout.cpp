@@ -23,12 +23,14 @@ namespace {
 /// The moving obstacles at a rollout's pose `t_s` ahead.
 void Predict(const Prediction& prediction, const Vec2& p, double t_s, double radius_m,
              Rollout& rollout) {
-  const double gap = prediction.Surface(p, t_s, radius_m);
-  rollout.moving_clearance_m = std::min(rollout.moving_clearance_m, gap);
-  if (gap <= 0.0 && !(rollout.time_to_moving_contact_s < t_s))
-    rollout.time_to_moving_contact_s = t_s;
-  if (gap < prediction.config().comfort_m && !(rollout.time_to_conflict_s < t_s))
+  if (std::isinf(rollout.time_to_conflict_s) &&
+      prediction.Within(p, t_s, radius_m, prediction.config().comfort_m)) {
     rollout.time_to_conflict_s = t_s;
+  }
+  if (std::isfinite(rollout.time_to_conflict_s) && std::isinf(rollout.time_to_moving_contact_s) &&
+      prediction.Within(p, t_s, radius_m, 0.0)) {
+    rollout.time_to_moving_contact_s = t_s;
+  }
 }
 
 }  // namespace

@@ -47,11 +47,9 @@ struct Rollout {
   double time_to_collision_s = std::numeric_limits<double>::infinity();
   double min_clearance_m = std::numeric_limits<double>::infinity();  ///< footprint surface, m
   /// With a prediction (the moving obstacles; the fields above are the static world's): the
-  /// smallest gap between the footprint's disc and a predicted disc over the rollout, m; the
-  /// first time they touch, s; the first time the gap falls below the prediction's comfort
-  /// distance, s. Infinity when never within the horizon, or without tracks. A moving contact
-  /// does not end the rollout.
-  double moving_clearance_m = std::numeric_limits<double>::infinity();
+  /// first time the footprint's disc touches a predicted disc, s; the first time the gap between
+  /// them falls below the prediction's comfort distance, s. Infinity when never within the
+  /// prediction's horizon, or without tracks. A moving contact does not end the rollout.
   double time_to_moving_contact_s = std::numeric_limits<double>::infinity();
   double time_to_conflict_s = std::numeric_limits<double>::infinity();
 };

@@ -15,8 +15,11 @@ RouteEnd ParseRouteEnd(const std::string& name) {
 }
 
 Crowd::Crowd(std::vector<AgentSpec> agents, std::unique_ptr<CrowdModel> model,
-             std::shared_ptr<const StaticObstacles> obstacles)
-    : specs_(std::move(agents)), model_(std::move(model)), obstacles_(std::move(obstacles)) {
+             std::shared_ptr<const StaticObstacles> obstacles, double decision_period_s)
+    : specs_(std::move(agents)),
+      model_(std::move(model)),
+      obstacles_(std::move(obstacles)),
+      decision_period_s_(decision_period_s) {
   NAVBED_CHECK(model_ != nullptr && obstacles_ != nullptr);
   for (const AgentSpec& spec : specs_) {
     NAVBED_CHECK(!spec.route_m.empty() && spec.radius_m > 0.0 && spec.preferred_speed_mps > 0.0,
@@ -68,14 +71,21 @@ Vec2 Crowd::Preferred(std::size_t k) {
 }
 
 void Crowd::Step(double dt_s, const std::optional<Disc>& robot) {
-  for (std::size_t k = 0; k < specs_.size(); ++k) {
-    views_[k] = AgentView{states_[k].disc, Preferred(k), specs_[k].preferred_speed_mps,
-                          specs_[k].preferred_speed_mps};
+  // A decision is due when less than half a step of the period is left (steps that divide the
+  // period then decide exactly every period, whatever the rounding).
+  if (until_decision_s_ < 0.5 * dt_s) {
+    const double period = std::max(decision_period_s_, dt_s);
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      views_[k] = AgentView{states_[k].disc, Preferred(k), specs_[k].preferred_speed_mps,
+                            specs_[k].preferred_speed_mps};
+    }
+    const CrowdView view{&views_, robot, obstacles_.get()};
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      states_[k].disc.v_mps = model_->Velocity(k, view, period);
+    }
+    until_decision_s_ += period;
   }
-  const CrowdView view{&views_, robot, obstacles_.get()};
-  for (std::size_t k = 0; k < specs_.size(); ++k) {
-    states_[k].disc.v_mps = model_->Velocity(k, view, dt_s);
-  }
+  until_decision_s_ -= dt_s;
   for (AgentState& state : states_) state.disc.p_m += dt_s * state.disc.v_mps;
 }
 

@@ -39,11 +39,14 @@ struct AgentState {
 
 class Crowd {
  public:
-  /// `obstacles` is shared read-only (one per map).
+  /// `obstacles` is shared read-only (one per map). `decision_period_s`: how often the model
+  /// chooses new velocities (held in between; 0: every step), as pedestrians, RVO2 and CrowdNav
+  /// (0.25 s) decide a few times a second while they move continuously.
   Crowd(std::vector<AgentSpec> agents, std::unique_ptr<CrowdModel> model,
-        std::shared_ptr<const StaticObstacles> obstacles);
+        std::shared_ptr<const StaticObstacles> obstacles, double decision_period_s = 0.0);
 
-  /// Advances every agent by `dt_s`; `robot`: the robot's disc when the agents see it.
+  /// Advances every agent by `dt_s` (the models decide when a decision period has passed, for
+  /// that period); `robot`: the robot's disc when the agents see it.
   void Step(double dt_s, const std::optional<Disc>& robot);
   const std::vector<AgentState>& agents() const { return states_; }
   const std::vector<AgentSpec>& specs() const { return specs_; }
@@ -58,6 +61,8 @@ class Crowd {
   std::vector<std::size_t> target_;  ///< next waypoint of each agent
   std::vector<int> direction_;       ///< +1 forwards along the route, -1 back (ping-pong)
   std::vector<AgentView> views_;     ///< scratch, one per agent
+  double decision_period_s_;
+  double until_decision_s_ = 0.0;  ///< time left of the current decision period
 };
 
 /// The route end named in a scenario ("stop", "cycle", "pingpong").

@@ -17,6 +17,10 @@ struct OrcaConfig {
   int max_neighbours = 10;
   double time_horizon_s = 5.0;
   double obstacle_time_horizon_s = 5.0;
+  /// Walls are looked for within obstacle_time_horizon_s x the top speed plus the radius (RVO2's
+  /// range), but no farther than this: a raster map's walls are many small rectangles, and one
+  /// 2 m away allows 0.34 m/s towards it under a 5 s horizon, hardly a constraint.
+  double max_wall_range_m = 2.0;
   double responsibility = 0.5;  ///< each agent's share of a pairwise avoidance
   /// Added to each pair's combined radius in the half-planes: where the program is infeasible
   /// (dense crowds: the 3-D fallback) or a neighbour is beyond max_neighbours, the pair may

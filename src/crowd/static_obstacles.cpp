@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "map/rectangles.hpp"
 
@@ -40,39 +41,48 @@ StaticObstacles::StaticObstacles(const map::OccupancyGrid& grid) {
 }
 
 std::vector<NearObstacle> StaticObstacles::Near(const Vec2& p, double range_m) const {
-  struct Found {
-    NearObstacle near;
-    int box;
-  };
-  std::vector<Found> found;
-  if (buckets_.empty()) return {};
-  const auto bucket = [&](double v, double lo, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - lo) / kBucketM)), 0, n - 1);
-  };
-  const int i0 = bucket(p.x() - range_m, origin_.x(), columns_),
-            i1 = bucket(p.x() + range_m, origin_.x(), columns_);
-  const int j0 = bucket(p.y() - range_m, origin_.y(), rows_),
-            j1 = bucket(p.y() + range_m, origin_.y(), rows_);
-  for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) {
-      for (int k : buckets_[static_cast<std::size_t>(j) * columns_ + i]) {
-        const Box& b = boxes_[k];
-        const Vec2 nearest = p.cwiseMax(b.lo).cwiseMin(b.hi);
-        const double d = (nearest - p).norm();
-        if (d > range_m) continue;
-        const bool seen =
-            std::any_of(found.begin(), found.end(), [k](const Found& f) { return f.box == k; });
-        if (!seen) found.push_back({{nearest, d}, k});
+  // The candidates: every box when there are few (an open floor has its four walls), else
+  // those of the buckets the range meets, each once (a stamp per box, per thread: the
+  // obstacles are shared read-only).
+  std::vector<int> candidates;
+  if (boxes_.size() <= kFewBoxes) {
+    for (int k = 0; k < static_cast<int>(boxes_.size()); ++k) candidates.push_back(k);
+  } else {
+    thread_local std::vector<std::uint32_t> stamps;
+    thread_local std::uint32_t query = 0;
+    if (stamps.size() < boxes_.size()) stamps.assign(boxes_.size(), 0);
+    if (++query == 0) std::fill(stamps.begin(), stamps.end(), query++);  // wrapped: reset
+    const auto bucket = [&](double v, double lo, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - lo) / kBucketM)), 0, n - 1);
+    };
+    const int i0 = bucket(p.x() - range_m, origin_.x(), columns_),
+              i1 = bucket(p.x() + range_m, origin_.x(), columns_);
+    const int j0 = bucket(p.y() - range_m, origin_.y(), rows_),
+              j1 = bucket(p.y() + range_m, origin_.y(), rows_);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        for (int k : buckets_[static_cast<std::size_t>(j) * columns_ + i]) {
+          if (stamps[static_cast<std::size_t>(k)] == query) continue;
+          stamps[static_cast<std::size_t>(k)] = query;
+          candidates.push_back(k);
+        }
       }
     }
   }
-  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
-    return a.near.distance_m != b.near.distance_m ? a.near.distance_m < b.near.distance_m
-                                                  : a.box < b.box;
+  std::vector<std::pair<NearObstacle, int>> found;
+  for (int k : candidates) {
+    const Box& b = boxes_[k];
+    const Vec2 nearest = p.cwiseMax(b.lo).cwiseMin(b.hi);
+    const double d = (nearest - p).norm();
+    if (d <= range_m) found.push_back({{nearest, d}, k});
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return a.first.distance_m != b.first.distance_m ? a.first.distance_m < b.first.distance_m
+                                                    : a.second < b.second;
   });
   std::vector<NearObstacle> out;
   out.reserve(found.size());
-  for (const Found& f : found) out.push_back(f.near);
+  for (const auto& f : found) out.push_back(f.first);
   return out;
 }
 

@@ -39,6 +39,7 @@ class StaticObstacles {
   // Buckets of kBucketM x kBucketM metres over the map and a margin; each lists the boxes that
   // meet it.
   static constexpr double kBucketM = 1.0;
+  static constexpr std::size_t kFewBoxes = 32;  ///< up to this many, no buckets are read
   Vec2 origin_ = Vec2::Zero();
   int columns_ = 0, rows_ = 0;
   std::vector<std::vector<int>> buckets_;

@@ -74,7 +74,6 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window_memory = s.planner.window.memory;
-  config.track_mask_margin_m = s.planner.prediction.mask_margin_m;
   local.prediction =
       control::PredictionConfig{s.planner.prediction.growth, s.planner.prediction.margin_m,
                                 s.planner.prediction.comfort_m, s.planner.prediction.horizon_s};
@@ -101,7 +100,7 @@ sim::LidarConfig LidarConfigFor(const scenario::Scenario& s) {
 std::vector<std::unique_ptr<sim::Sensor>> SensorsFor(const scenario::Scenario& s,
                                                      std::uint64_t seed) {
   std::vector<std::unique_ptr<sim::Sensor>> sensors;
-  // The tracker first: a scan at the same step is masked with the tracks of that step.
+  // The tracker first: at a step where both read, the planner has the tracks of that step.
   if (s.tracker.source == "truth")
     sensors.push_back(std::make_unique<sim::TruthTracker>(s.tracker.rate_hz));
   sensors.push_back(std::make_unique<sim::LidarSensor>(LidarConfigFor(s),

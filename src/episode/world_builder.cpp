@@ -86,7 +86,7 @@ std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
                                             clear, rng);
         });
   return std::make_unique<crowd::Crowd>(std::move(agents), crowd::MakeCrowdModel(c.model),
-                                        std::move(obstacles));
+                                        std::move(obstacles), 1.0 / c.decision_hz);
 }
 
 map::OccupancyGrid TrueMap(const scenario::LoadedScenario& loaded, const std::vector<Cell>& unknown) {

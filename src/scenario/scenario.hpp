@@ -11,7 +11,6 @@
 
 #include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
-#include "control/fusion_planner.hpp"
 #include "control/local_planner.hpp"
 #include "core/defaults.hpp"
 #include "core/geometry.hpp"
@@ -303,8 +302,6 @@ struct PredictionSpec {
   double margin_m = control::PredictionConfig{}.margin_m;
   double comfort_m = control::PredictionConfig{}.comfort_m;
   double horizon_s = control::PredictionConfig{}.horizon_s;
-  /// Lidar returns this near a track are the track's (control::FusionConfig).
-  double mask_margin_m = control::kTrackMaskMarginM;
 
   template <typename V>
   void Visit(V& v) {
@@ -312,7 +309,6 @@ struct PredictionSpec {
     v("margin_m", margin_m, NumberRule::NonNegative());
     v("comfort_m", comfort_m, NumberRule::NonNegative());
     v("horizon_s", horizon_s, NumberRule::Between(0.0, 30.0));
-    v("mask_margin_m", mask_margin_m, NumberRule::NonNegative());
   }
 };
 
@@ -485,6 +481,9 @@ struct CrowdSpec {
   double radius_m = 0.3;
   double preferred_speed_mps = 1.0;
   double height_m = 1.7;
+  /// How often the model chooses the agents' velocities (they move at the physics rate in
+  /// between): a divisor of sim.physics_hz. CrowdNav decides at 4 Hz.
+  double decision_hz = 10.0;
   /// At the end of a spawned agent's walk: stop (CrowdNav) or walk back and forth (pingpong).
   std::string spawned_route_end = "stop";
   std::vector<CrowdAgentSpec> agents;
@@ -498,6 +497,7 @@ struct CrowdSpec {
     v("radius_m", radius_m, NumberRule::Positive());
     v("preferred_speed_mps", preferred_speed_mps, NumberRule{0.0, 10.0, true});
     v("height_m", height_m, NumberRule::Positive());
+    v("decision_hz", decision_hz, NumberRule::Positive());
     v("spawned_route_end", spawned_route_end, ChoiceRule{"stop", "cycle", "pingpong"});
     v("agents", agents);
     v("circle", circle);

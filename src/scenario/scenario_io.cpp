@@ -483,6 +483,12 @@ void CheckRates(const Scenario& s, const ReadContext& context, ProblemList& prob
                      FormatNumber(kMaxStepTravelRadii * s.robot.radius_m) +
                      " m; contacts could be missed)");
   }
+  if (!multiple(s.sim.physics_hz, s.crowd.decision_hz)) {
+    problems.Add(context.WhereField("crowd.decision_hz"), "crowd.decision_hz",
+                 FormatNumber(s.crowd.decision_hz),
+                 "sim.physics_hz (" + FormatNumber(s.sim.physics_hz) +
+                     ") must be an integer multiple of it");
+  }
   if (s.tracker.source != "none" && !multiple(s.sim.physics_hz, s.tracker.rate_hz)) {
     problems.Add(context.WhereField("tracker.rate_hz"), "tracker.rate_hz",
                  FormatNumber(s.tracker.rate_hz),

@@ -32,7 +32,6 @@ TEST(Prediction, HeadOnContactComesWhenTheGrownDiscsMeet) {
   EXPECT_NEAR(r.time_to_moving_contact_s, std::ceil(contact / 0.05 - 1e-9) * 0.05, 1e-9);
   // The conflict (gap under 0.2 m) comes 0.2 / 2.1 s before.
   EXPECT_NEAR(r.time_to_conflict_s, std::ceil((contact - 0.2 / 2.1) / 0.05 - 1e-9) * 0.05, 1e-9);
-  EXPECT_LT(r.moving_clearance_m, 0.0);
   EXPECT_EQ(r.poses.size(), 20u);  // the rollout's own horizon; the walker's check goes on
   EXPECT_TRUE(std::isinf(r.time_to_collision_s));  // nothing static
 }

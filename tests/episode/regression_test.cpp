@@ -165,5 +165,18 @@ TEST(CrowdFamily, CircleCrossingArrivesWithPrediction) {
   EXPECT_LE(at_fault, 2);
 }
 
+/// The reactive DWA's known failures with moving bodies, as regression cases with tracks and
+/// prediction: a walker met head-on 0.2 m off the robot's line in a corridor (every seed a
+/// collision without prediction), and the walker that pinned the robot against the east wall.
+TEST(CrowdFamily, KnownFailuresOfTheReactiveDwaArrive) {
+  for (const char* file : {"crowd/corridor_head_on.yaml", "crowd/pinned_walker.yaml"}) {
+    const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenarios + file);
+    for (const EpisodeResult& r : RunSeeds(loaded, 1, 20)) {
+      EXPECT_EQ(r.outcome, "arrived") << file << " seed " << r.seed;
+      EXPECT_EQ(r.collisions, 0) << file << " seed " << r.seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navbed::episode
