@@ -51,7 +51,8 @@ navbed_test(sim_test
   DEPS navbed_sim navbed_scenario Threads::Threads
   LABELS sim)
 navbed_test(episode_test
-  SOURCES episode/episode_runner_test.cpp episode/social_metrics_test.cpp episode/world_builder_test.cpp
+  SOURCES episode/episode_runner_test.cpp episode/scan_tracker_test.cpp episode/social_metrics_test.cpp
+          episode/world_builder_test.cpp
   DEPS navbed_episode
   LABELS episode)
 navbed_test(regression_test

@@ -44,6 +44,7 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
       window_(known, WindowFor(config_.window, local_.get(), config_.local.rollout.radius_m)),
       planning_map_(known),
       tracker_(config_.tracking),
+      scan_tracker_(config_.scan_tracker),
       progress_(config_.progress_step_m, config_.progress_timeout_s),
       oscillation_(config_.oscillation_window_s, config_.oscillation_flips,
                    config_.oscillation_radius_m),
@@ -263,6 +264,10 @@ std::vector<TrackedObstacle> FusionPlanner::TracksAt(double t_s) const {
 }
 
 void FusionPlanner::OnScan(const ScanView& scan, double t_s) {
+  if (config_.scan_tracking) {
+    scan_tracker_.Update(scan, known_, t_s);
+    OnTracks(scan_tracker_.tracks(), t_s);
+  }
   window_.Update(scan);
   if (config_.global_planner == "none") return;
   ClearBeams(scan);

@@ -38,6 +38,7 @@
 #include "control/progress.hpp"
 #include "control/recovery.hpp"
 #include "control/rolling_window.hpp"
+#include "control/scan_tracker.hpp"
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
 #include "planning/global_planner.hpp"
@@ -98,6 +99,10 @@ struct FusionConfig {
   /// disc with a margin as well only closes the gaps beside it (61 % arrivals against 79 % on
   /// 100 square crossings).
   double moving_track_min_speed_mps = 0.1;
+  /// Track moving bodies from the scans themselves (control/scan_tracker.hpp) against the known
+  /// map: the tracks OnTracks would otherwise be given.
+  bool scan_tracking = false;
+  ScanTrackerConfig scan_tracker;
   double progress_timeout_s = 6.0;           ///< no progress for this long starts a recovery
   double progress_step_m = 0.1;              ///< progress is counted in steps of this
   double oscillation_window_s = 4.0;         ///< the oscillation detector looks back this far
@@ -213,6 +218,7 @@ class FusionPlanner {
   /// The cells blocked on planning_map_ and free on known_: the sensed ones (no duplicates).
   std::vector<Cell> sensed_blocked_;
   PathTracker tracker_;
+  ScanTracker scan_tracker_;  ///< with config_.scan_tracking
   ProgressChecker progress_;
   OscillationDetector oscillation_;
   RecoveryMotion recovery_;

@@ -41,9 +41,12 @@ class Prediction {
   bool empty() const { return tracks_.empty(); }
   const std::vector<TrackedObstacle>& tracks() const { return tracks_; }
   const PredictionConfig& config() const { return config_; }
-  /// The radius of track `k`'s predicted disc `t_s` ahead.
+  /// The radius of track `k`'s predicted disc `t_s` ahead: grown as it walks, and by two
+  /// standard deviations of its position and of where its velocity takes it.
   double RadiusAt(std::size_t k, double t_s) const {
-    return tracks_[k].radius_m + config_.margin_m + config_.growth * speed_[k] * t_s;
+    const TrackedObstacle& track = tracks_[k];
+    return track.radius_m + config_.margin_m + config_.growth * speed_[k] * t_s +
+           2.0 * (track.position_std_m + track.velocity_std_mps * t_s);
   }
   /// Whether a disc of `radius_m` at `p` comes within `gap_m` (0: touches) of a predicted disc
   /// `t_s` ahead. No square root.

@@ -12,6 +12,10 @@ struct TrackedObstacle {
   Vec2 p_m = Vec2::Zero();
   Vec2 v_mps = Vec2::Zero();
   double radius_m = 0.0;
+  /// One standard deviation of the position and of the velocity (a tracker's covariance,
+  /// its trace's root over the two axes); 0 for the ground truth.
+  double position_std_m = 0.0;
+  double velocity_std_mps = 0.0;
 };
 
 }  // namespace navbed

@@ -74,6 +74,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window_memory = s.planner.window.memory;
+  config.scan_tracking = s.tracker.source == "lidar";
   local.prediction =
       control::PredictionConfig{s.planner.prediction.growth, s.planner.prediction.margin_m,
                                 s.planner.prediction.comfort_m, s.planner.prediction.horizon_s};

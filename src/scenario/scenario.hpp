@@ -505,16 +505,18 @@ struct CrowdSpec {
   }
 };
 
-/// A sensor that reports the moving bodies as tracks (position, velocity, radius): `truth` reads
-/// them from the world (for studying planning alone). With tracks, the DWA predicts each one
-/// along its velocity (planner.prediction); `none`: the planner sees movers only as lidar returns.
+/// Tracks of the moving bodies (position, velocity, radius): `truth`, a sensor that reads them
+/// from the world (for studying planning alone); `lidar`, the planner's own tracker on its
+/// scans against the known map (control/scan_tracker.hpp; with planner.prior full). With tracks,
+/// the DWA predicts each one along its velocity (planner.prediction); `none`: the planner sees
+/// movers only as lidar returns.
 struct TrackerSpec {
   std::string source = "none";
   double rate_hz = 10.0;
 
   template <typename V>
   void Visit(V& v) {
-    v("source", source, ChoiceRule{"none", "truth"});
+    v("source", source, ChoiceRule{"none", "truth", "lidar"});
     v("rate_hz", rate_hz, NumberRule::Positive());
   }
 };

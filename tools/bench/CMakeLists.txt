@@ -26,3 +26,6 @@ target_compile_definitions(step_env_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_S
 
 add_executable(parallel_ceiling parallel_ceiling.cpp)
 target_link_libraries(parallel_ceiling PRIVATE Threads::Threads navbed_options)
+
+add_executable(scan_tracker_bench scan_tracker_bench.cpp)
+target_link_libraries(scan_tracker_bench PRIVATE navbed_sim navbed_control navbed_options)

@@ -1,0 +1,69 @@
+#pragma once
+/// Tracks of moving bodies from lidar scans alone (`tracker.source: lidar`): the returns the
+/// known map does not explain (farther than `explained_m` from its blocked cells) are clustered
+/// along the scan (neighbouring beams within `cluster_gap_m`), each cluster a disc whose centre
+/// lies behind the returns' centroid (a disc seen from one side shows its near half: the mean
+/// depth of that half is pi/4 of the radius), associated greedily to the tracks' predictions
+/// within `gate_m`, and filtered by a constant-velocity Kalman filter (white acceleration of
+/// `accel_std_mps2`, position measurements of `measurement_std_m`). A cluster no track takes
+/// starts a tentative track, confirmed after `confirm_hits` updates; a track is dropped after
+/// `max_misses` scans without a cluster (a tentative one after its first miss). Ids count up
+/// from 1 and are never reused. Deterministic; no Bullet, no clock: it can run on a robot.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/rolling_window.hpp"
+#include "core/tracked_obstacle.hpp"
+#include "map/occupancy_grid.hpp"
+
+namespace navbed::control {
+
+struct ScanTrackerConfig {
+  double explained_m = 0.15;
+  double cluster_gap_m = 0.3;
+  int min_points = 2;
+  double max_extent_m = 1.5;  ///< wider clusters are not bodies (a wall the map lacks)
+  double min_radius_m = 0.1, max_radius_m = 0.6;
+  double gate_m = 0.8;
+  int confirm_hits = 3;
+  int max_misses = 5;
+  double accel_std_mps2 = 2.0;
+  double measurement_std_m = 0.05;
+};
+
+class ScanTracker {
+ public:
+  explicit ScanTracker(ScanTrackerConfig config = {}) : config_(config) {}
+  /// One scan taken at `t_s`; `known`: the map that explains the static returns.
+  void Update(const ScanView& scan, const map::OccupancyGrid& known, double t_s);
+  /// The confirmed tracks as of the last scan.
+  std::vector<TrackedObstacle> tracks() const;
+
+  /// A cluster's disc: centre and radius (exposed for tests).
+  struct Detection {
+    Vec2 centre_m = Vec2::Zero();
+    double radius_m = 0.0;
+  };
+  std::vector<Detection> Detect(const ScanView& scan, const map::OccupancyGrid& known) const;
+
+ private:
+  struct Track {
+    int id = 0;
+    Eigen::Vector4d x;  ///< position, velocity
+    Eigen::Matrix4d p;
+    double radius_m = 0.0;
+    int hits = 0, misses = 0;
+  };
+  void Predict(Track& track, double dt_s) const;
+  void Correct(Track& track, const Detection& d) const;
+
+  ScanTrackerConfig config_;
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+  double last_t_s_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace navbed::control

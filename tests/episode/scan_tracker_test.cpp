@@ -1,0 +1,102 @@
+// The lidar tracker against the ground truth on a recorded scene: pedestrians walking past a
+// standing robot, scanned at 10 Hz with 1 cm of range noise; position and velocity errors of
+// the confirmed tracks, identity switches, false tracks. (Measured: 134 of 136 walker-scans
+// matched, 5.7 cm and 0.10 m/s mean errors, no switch, 2 false reports.)
+
+#include "control/scan_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "crowd/orca.hpp"
+#include "sim/world.hpp"
+
+namespace navbed::control {
+namespace {
+
+TEST(ScanTracker, FollowsWalkersPastAStandingRobot) {
+  const map::OccupancyGrid grid(120, 120, 0.1, Vec2(-6.0, -6.0));
+  sim::RobotSpec robot;
+  robot.radius_m = 0.3;
+  sim::World world(grid, sim::WorldConfig{}, robot);
+  std::vector<crowd::AgentSpec> agents(3);
+  agents[0].route_m = {Vec2(-4.0, 2.0), Vec2(4.0, 2.0)};
+  agents[1].route_m = {Vec2(3.0, -4.0), Vec2(3.0, 4.0)};
+  agents[1].preferred_speed_mps = 0.7;
+  agents[2].route_m = {Vec2(-2.0, -4.5), Vec2(2.0, -1.5)};
+  agents[2].preferred_speed_mps = 1.2;
+  world.SetCrowd(std::make_unique<crowd::Crowd>(agents, std::make_unique<crowd::OrcaModel>(),
+                                                std::make_shared<const crowd::StaticObstacles>(grid)),
+                 false);
+  sim::LidarConfig lidar;
+  lidar.beams = 360;
+  lidar.max_range_m = 6.0;
+  lidar.noise_std_m = 0.01;
+  Rng noise(3);
+  ScanTracker tracker;
+  double position_error = 0.0, velocity_error = 0.0;
+  int matched = 0, expected = 0, switches = 0, false_tracks = 0;
+  std::map<int, int> last_id;  // agent -> its track's id
+  for (int cycle = 0; cycle < 60; ++cycle) {
+    for (int k = 0; k < 24; ++k) world.Step();
+    const sim::LidarScan scan = world.ScanGrid(lidar, noise);
+    tracker.Update(ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m}, grid,
+                   world.time_s());
+    if (world.time_s() < 1.0) continue;  // confirmation and the velocity's first estimates
+    const std::vector<TrackedObstacle> tracks = tracker.tracks();
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+      const crowd::Disc& truth = world.crowd()->agents()[a].disc;
+      if (world.crowd()->agents()[a].arrived) continue;
+      ++expected;
+      for (std::size_t t = 0; t < tracks.size(); ++t) {
+        if ((tracks[t].p_m - truth.p_m).norm() > 0.4) continue;
+        ++matched;
+        position_error += (tracks[t].p_m - truth.p_m).norm();
+        velocity_error += (tracks[t].v_mps - truth.v_mps).norm();
+        if (last_id.count(static_cast<int>(a)) && last_id[static_cast<int>(a)] != tracks[t].id) ++switches;
+        last_id[static_cast<int>(a)] = tracks[t].id;
+        break;
+      }
+    }
+    // A track near no walker, arrived or not, is false.
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+      bool near = false;
+      for (const crowd::AgentState& a : world.crowd()->agents())
+        near = near || (tracks[t].p_m - a.disc.p_m).norm() <= 0.4;
+      false_tracks += !near;
+    }
+  }
+  std::printf("matched %d of %d, position error %.3f m, velocity error %.3f m/s, %d switches, %d false\n",
+              matched, expected, position_error / matched, velocity_error / matched, switches,
+              false_tracks);
+  ASSERT_GT(matched, 0);
+  EXPECT_GE(matched, expected * 9 / 10);
+  EXPECT_LT(position_error / matched, 0.1);    // a third of the walker's radius
+  EXPECT_LT(velocity_error / matched, 0.25);   // a quarter of its speed
+  EXPECT_EQ(switches, 0);
+  // A track near no walker (a cluster split by an occlusion, say): at most one report in 20.
+  EXPECT_LE(false_tracks, matched / 20);
+}
+
+TEST(ScanTracker, TheKnownMapExplainsItsWalls) {
+  map::OccupancyGrid grid(60, 60, 0.1);
+  for (int i = 0; i < 60; ++i) grid.SetBlocked(Cell{i, 40}, true);  // a wall at y = 4
+  sim::RobotSpec robot;
+  robot.start = Pose2{Vec2(3.0, 2.0), 0.0};
+  sim::World world(grid, sim::WorldConfig{}, robot);
+  sim::LidarConfig lidar;
+  Rng noise(1);
+  ScanTracker tracker;
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    const sim::LidarScan scan = world.ScanGrid(lidar, noise);
+    tracker.Update(ScanView{scan.pose, &scan.angles_rad, &scan.ranges_m, scan.max_range_m}, grid,
+                   0.1 * cycle);
+  }
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+}  // namespace
+}  // namespace navbed::control
