@@ -23,7 +23,8 @@ std::vector<ScanTracker::Detection> ScanTracker::Detect(const ScanView& scan,
     hit[k] = scan.pose.p_m + r * Vec2(std::cos(a), std::sin(a));
     unexplained[k] = map::PointClearance(known, hit[k], config_.explained_m) >= config_.explained_m;
   }
-  // Runs of neighbouring unexplained returns (a full circle's first and last beams are neighbours).
+  // Runs of neighbouring unexplained returns (a full circle's first and last beams are
+  // neighbours too).
   std::vector<std::vector<Vec2>> clusters;
   std::vector<Vec2> run;
   for (std::size_t k = 0; k <= n; ++k) {
@@ -35,7 +36,11 @@ std::vector<ScanTracker::Detection> ScanTracker::Detect(const ScanView& scan,
     }
     if (k < n && unexplained[k]) run.push_back(hit[k]);
   }
-  if (clusters.size() >= 2 && unexplained[0] && unexplained[n - 1] &&
+  // (Only a scan all round: a 270-degree lidar's first and last beams are not neighbours.)
+  const std::vector<double>& angles = *scan.angles_rad;
+  const bool all_round = n >= 2 && angles.back() - angles.front() + (angles[1] - angles[0]) >=
+                                       2.0 * 3.14159265358979323846 - 1e-9;
+  if (all_round && clusters.size() >= 2 && unexplained[0] && unexplained[n - 1] &&
       (clusters.front().front() - clusters.back().back()).norm() <= config_.cluster_gap_m) {
     clusters.front().insert(clusters.front().begin(), clusters.back().begin(), clusters.back().end());
     clusters.pop_back();

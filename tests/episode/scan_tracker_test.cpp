@@ -98,5 +98,29 @@ TEST(ScanTracker, TheKnownMapExplainsItsWalls) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+TEST(ScanTracker, APartialScanHasNoSeam) {
+  // A 270-degree scan with returns 0.2 m away on its first two and last two beams, behind the
+  // robot on either side: 0.28 m apart across the blind sector, yet two bodies, not one.
+  const map::OccupancyGrid grid(40, 40, 0.1, Vec2(-2.0, -2.0));
+  sim::LidarConfig lidar;
+  lidar.beams = 271;
+  lidar.fov_rad = 1.5 * 3.14159265358979323846;
+  const std::vector<double> angles = sim::BeamAngles(lidar);
+  std::vector<double> ranges(angles.size(), lidar.max_range_m);
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, angles.size() - 2, angles.size() - 1})
+    ranges[k] = 0.2;
+  const ScanTracker tracker;
+  EXPECT_EQ(tracker.Detect(ScanView{Pose2{}, &angles, &ranges, lidar.max_range_m}, grid).size(),
+            2u);
+  // All round, the same two runs are one body seen across the seam.
+  lidar.fov_rad = 2.0 * 3.14159265358979323846;
+  lidar.beams = 360;
+  const std::vector<double> round = sim::BeamAngles(lidar);
+  std::vector<double> seam(round.size(), lidar.max_range_m);
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, round.size() - 2, round.size() - 1})
+    seam[k] = 0.5;
+  EXPECT_EQ(tracker.Detect(ScanView{Pose2{}, &round, &seam, lidar.max_range_m}, grid).size(), 1u);
+}
+
 }  // namespace
 }  // namespace navbed::control
