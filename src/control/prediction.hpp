@@ -7,7 +7,6 @@
 /// time t against the discs at t (control/rollout.hpp), so Vd's braking distance and every
 /// critic that reads the rollout's clearance see the predicted obstacles. Pure; SI units.
 
-#include <limits>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -56,16 +55,6 @@ class Prediction {
       if ((p - tracks_[k].p_m - t_s * tracks_[k].v_mps).squaredNorm() <= reach * reach) return true;
     }
     return false;
-  }
-  /// The gap between a disc of `radius_m` at `p` and the nearest predicted disc `t_s` ahead
-  /// (negative: they overlap); +inf without tracks.
-  double Surface(const Vec2& p, double t_s, double radius_m) const {
-    double gap = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < tracks_.size(); ++k) {
-      const Vec2 at = tracks_[k].p_m + t_s * tracks_[k].v_mps;
-      gap = std::min(gap, (p - at).norm() - RadiusAt(k, t_s) - radius_m);
-    }
-    return gap;
   }
 
  private:

@@ -222,14 +222,39 @@ std::string ObstacleChart(const std::vector<Row>& rows) {
 }
 
 /// One row of the table: the statistics of one group's records.
+/// The mean of `v` summed in sorted order: the same records in any order (a merged sweep's
+/// shards, say) give the same report, to the bit. NaN when empty.
+double SortedMean(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+/// The crowd columns of a group whose records have a crowd's fields (tools/crowd/social.py
+/// tabulates the other crowd metrics); nothing for a group without.
+void AddCrowdColumns(const std::vector<const Json*>& members, Row& row) {
+  int with_people = 0, person_at_fault = 0;
+  std::vector<double> person_distance;
+  for (const Json* r : members) {
+    if (!r->contains("person_collisions")) continue;
+    ++with_people;
+    person_at_fault += Number(*r, "person_collisions_at_fault") > 0;
+    person_distance.push_back(Number(*r, "min_person_distance_m"));
+  }
+  if (with_people == 0) return;
+  const Interval person = Wilson(person_at_fault, with_people);
+  row.values["person_at_fault"] = {person.estimate, person.lo, person.hi};
+  row.values["min_person_distance_m"] = SortedMean(person_distance);
+}
+
 Row SummariseGroup(const std::vector<std::string>& group, const std::vector<const Json*>& members) {
   const int n = static_cast<int>(members.size());
   int successes = 0, collisions = 0, at_fault = 0, timeouts = 0, non_stoppable = 0, invalid = 0,
       overruns = 0;
   std::vector<double> times, lengths, efficiencies, clearances, sct, jerk, scores;
   double replans = 0, worst_p99 = 0;
-  int with_people = 0, person_at_fault = 0;  // episodes with a crowd
-  std::vector<double> person_distance;
   for (const Json* r : members) {
     const bool ok = Success(*r);
     successes += ok;
@@ -253,22 +278,8 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
     jerk.push_back(Number(*r, "linear_jerk_sq_integral"));
     replans += Number(*r, "replans");
     if (r->contains("barn_score")) scores.push_back(Number(*r, "barn_score"));
-    if (r->contains("person_collisions")) {
-      ++with_people;
-      person_at_fault += Number(*r, "person_collisions_at_fault") > 0;
-      person_distance.push_back(Number(*r, "min_person_distance_m"));
-    }
     worst_p99 = std::max(worst_p99, Number(*r, "control_ms_p99"));
   }
-  // Summed in sorted order: the same records in any order (a merged sweep's shards, say)
-  // give the same report, to the bit.
-  const auto mean = [](std::vector<double> v) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    double s = 0;
-    for (double x : v) s += x;
-    return s / static_cast<double>(v.size());
-  };
   std::sort(clearances.begin(), clearances.end());
   const Interval success = Wilson(successes, n), collision = Wilson(collisions, n),
                  timeout = Wilson(timeouts, n);
@@ -289,12 +300,12 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
     ++total;
   }
   row.values["time_s"] = {time.estimate, time.lo, time.hi};
-  row.values["sct"] = mean(sct);
-  row.values["path_length_m"] = mean(lengths);
-  row.values["path_efficiency"] = mean(efficiencies);
+  row.values["sct"] = SortedMean(sct);
+  row.values["path_length_m"] = SortedMean(lengths);
+  row.values["path_efficiency"] = SortedMean(efficiencies);
   row.values["min_clearance_p5_m"] =
       clearances.empty() ? std::nan("") : Percentile(clearances, 0.05);
-  row.values["linear_jerk_sq_integral"] = mean(jerk);
+  row.values["linear_jerk_sq_integral"] = SortedMean(jerk);
   row.values["control_ms_p99_worst"] = worst_p99;
   row.values["replans_mean"] = n ? replans / n : 0.0;
   row.values["non_stoppable_cycles"] = non_stoppable;
@@ -304,11 +315,7 @@ Row SummariseGroup(const std::vector<std::string>& group, const std::vector<cons
     const Interval score = BootstrapMean(scores);
     row.values["barn_score"] = {score.estimate, score.lo, score.hi};
   }
-  if (with_people > 0) {  // (tools/crowd/social.py tabulates the other crowd metrics)
-    const Interval person = Wilson(person_at_fault, with_people);
-    row.values["person_at_fault"] = {person.estimate, person.lo, person.hi};
-    row.values["min_person_distance_m"] = mean(person_distance);
-  }
+  AddCrowdColumns(members, row);
   return row;
 }
 
