@@ -16,8 +16,7 @@ Vec2 SocialForceModel::Repulsion(const AgentView& self, const Disc& other) const
   // preferred direction when it stands still).
   const Vec2 heading = self.disc.v_mps.squaredNorm() > 1e-12 ? self.disc.v_mps : self.preferred_mps;
   double weight = 1.0;
-  if (heading.squaredNorm() > 1e-12 &&
-      (-n).dot(heading.normalized()) < std::cos(config_.sight_half_angle_rad)) {
+  if (heading.squaredNorm() > 1e-12 && (-n).dot(heading.normalized()) < cos_sight_) {
     weight = config_.out_of_sight_weight;
   }
   return weight * magnitude * n;

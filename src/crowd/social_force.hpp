@@ -11,6 +11,8 @@
 /// a fast agent overshoot; walls are therefore also hard: the velocity is projected onto the
 /// wall half-planes of model.hpp (WallPlanes) after the forces, so an agent never enters a wall.
 
+#include <cmath>
+
 #include "crowd/model.hpp"
 
 namespace navbed::crowd {
@@ -29,7 +31,8 @@ struct SocialForceConfig {
 
 class SocialForceModel : public CrowdModel {
  public:
-  explicit SocialForceModel(SocialForceConfig config = {}) : config_(config) {}
+  explicit SocialForceModel(SocialForceConfig config = {})
+      : config_(config), cos_sight_(std::cos(config.sight_half_angle_rad)) {}
   std::string_view name() const override { return "social_force"; }
   Vec2 Velocity(std::size_t k, const CrowdView& crowd, double dt_s) override;
   /// The acceleration on agent `k` (exposed for tests).
@@ -38,6 +41,7 @@ class SocialForceModel : public CrowdModel {
  private:
   Vec2 Repulsion(const AgentView& self, const Disc& other) const;
   SocialForceConfig config_;
+  double cos_sight_;  ///< of config_.sight_half_angle_rad, once
 };
 
 }  // namespace navbed::crowd
