@@ -341,6 +341,7 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
 Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s,
                               const std::vector<TrackedObstacle>& obstacles) {
   last_local_ = LocalPlan{};
+  last_obstacles_.clear();
   if (stuck_ || path_m().empty()) return Twist2{0.0, 0.0};
   tracker_.Update(pose, [&](std::size_t key) {
     Log(t_s, "key_point", "reached key point " + std::to_string(key));
@@ -368,6 +369,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   input.goal_m = goal_m_;
   input.obstacles = obstacles.empty() ? TracksAt(t_s) : obstacles;
   PlanLocally(input, twist);
+  last_obstacles_ = std::move(input.obstacles);
   if (!last_local_.stoppable) ++non_stoppable_cycles_;
   for (const auto& [reason, count] : last_local_.rejected) rejections_[reason] += count;
   oscillation_.Record(t_s, pose.p_m, last_local_.command.w_radps);

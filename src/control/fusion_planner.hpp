@@ -169,6 +169,9 @@ class FusionPlanner {
   const LocalPlanner& local_planner() const { return *local_; }
   /// The latest local planner cycle (no arcs while a recovery drives).
   const LocalPlan& last_local() const { return last_local_; }
+  /// The moving obstacles the latest local planner cycle was given (none while a recovery
+  /// drives).
+  const std::vector<TrackedObstacle>& last_obstacles() const { return last_obstacles_; }
   /// The known map plus the cells sensed as blocked and not cleared since.
   const map::OccupancyGrid& planning_map() const { return planning_map_; }
   const std::vector<Event>& events() const { return events_; }
@@ -224,6 +227,7 @@ class FusionPlanner {
   RecoveryMotion recovery_;
   std::vector<Cell> first_path_cells_;
   LocalPlan last_local_;
+  std::vector<TrackedObstacle> last_obstacles_;
   planning::PlanStatus last_plan_status_ = planning::PlanStatus::kSuccess;
   std::vector<Event> events_;
   std::vector<TrackedObstacle> tracks_;

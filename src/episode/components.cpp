@@ -75,13 +75,16 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window_memory = s.planner.window.memory;
   config.scan_tracking = s.tracker.source == "lidar";
-  local.prediction =
-      control::PredictionConfig{s.planner.prediction.growth, s.planner.prediction.margin_m,
-                                s.planner.prediction.comfort_m, s.planner.prediction.horizon_s};
+  local.prediction = PredictionConfigFor(s);
   config.window.known_tolerance_m =
       std::max(config.window.known_tolerance_m, 3.0 * s.lidar.noise_std_m);
   config.window.behind_return_m = 3.0 * s.lidar.noise_std_m;
   return config;
+}
+
+control::PredictionConfig PredictionConfigFor(const scenario::Scenario& s) {
+  const scenario::PredictionSpec& p = s.planner.prediction;
+  return control::PredictionConfig{p.growth, p.margin_m, p.comfort_m, p.horizon_s};
 }
 
 sim::LidarConfig LidarConfigFor(const scenario::Scenario& s) {

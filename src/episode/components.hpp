@@ -27,6 +27,9 @@ std::vector<control::CriticEntry> CriticsFor(const scenario::PlannerConfig& plan
 /// and critics, wheels and rolling window.
 control::FusionConfig FusionConfigFor(const scenario::Scenario& scenario);
 
+/// How the local planner predicts tracked obstacles (`planner.prediction`).
+control::PredictionConfig PredictionConfigFor(const scenario::Scenario& scenario);
+
 /// The lidar as the scenario describes it.
 sim::LidarConfig LidarConfigFor(const scenario::Scenario& scenario);
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "control/prediction.hpp"
 #include "core/rng.hpp"
 #include "core/shared_cache.hpp"
 #include "core/text.hpp"
@@ -452,6 +453,24 @@ void Episode::Impl::FramesDue() {
   }
 }
 
+namespace {
+
+/// The tracks as drawn: each with its predicted disc every second over the horizon.
+std::vector<render::TrackView> TrackViews(const std::vector<TrackedObstacle>& tracks,
+                                          const control::PredictionConfig& config) {
+  const control::Prediction prediction(tracks, config);
+  std::vector<render::TrackView> views;
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    render::TrackView view{tracks[k].p_m, tracks[k].v_mps, tracks[k].radius_m, {}};
+    for (double t = 1.0; t <= config.horizon_s + 1e-9; t += 1.0)
+      view.predicted.push_back({t, tracks[k].p_m + t * tracks[k].v_mps, prediction.RadiusAt(k, t)});
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+}  // namespace
+
 render::SceneInput Episode::Impl::SceneInputNow(const std::string& outcome) const {
   const map::OccupancyGrid& known = loaded_.grid;
   const sim::WorldSnapshot snap = world_->Snapshot();
@@ -468,11 +487,13 @@ render::SceneInput Episode::Impl::SceneInputNow(const std::string& outcome) cons
   in.robot_radius_m = s_.robot.radius_m;
   in.robot_footprint_m = s_.robot.footprint_m;
   in.speed_mps = snap.robot_twist.v_mps;
-  for (std::size_t k = 0; k < snap.moving_bodies.size() && k < s_.dynamic_obstacles.size(); ++k) {
+  for (std::size_t k = 0; k < snap.moving_bodies.size(); ++k) {
     const sim::MovingBodyState& b = snap.moving_bodies[k];
     if (b.present)
-      in.bodies.push_back({b.position_m, b.velocity_mps, b.radius_m, b.box, static_cast<int>(k)});
+      in.bodies.push_back(
+          {b.position_m, b.velocity_mps, b.radius_m, b.box, static_cast<int>(k), b.agent >= 0});
   }
+  in.tracks = TrackViews(fusion_.last_obstacles(), PredictionConfigFor(s_));
   if (snap.last_scan) {
     in.scan_pose = snap.last_scan->pose;
     in.beam_angles_rad = snap.last_scan->angles_rad;

@@ -29,17 +29,32 @@ int LayerOf(Kind kind) {
     case Kind::kCandidate: return 6;
     case Kind::kExecuted: return 7;
     case Kind::kChosen: return 8;
-    case Kind::kMoving: return 9;
-    case Kind::kVelocity: return 10;
-    case Kind::kHit: return 11;
-    case Kind::kKeyPoint: return 12;
-    case Kind::kStart: return 13;
-    case Kind::kGoal: return 13;
-    case Kind::kRobot: return 14;
-    case Kind::kRobotHeading: return 15;
+    case Kind::kPredicted:
+      return 9;
+    case Kind::kMoving:
+      return 10;
+    case Kind::kAgent:
+      return 10;
+    case Kind::kVelocity:
+      return 11;
+    case Kind::kTrack:
+      return 12;
+    case Kind::kHit:
+      return 13;
+    case Kind::kKeyPoint:
+      return 14;
+    case Kind::kStart:
+      return 15;
+    case Kind::kGoal:
+      return 15;
+    case Kind::kRobot:
+      return 16;
+    case Kind::kRobotHeading:
+      return 17;
   }
   return 0;
 }
+constexpr int kLayers = 18;
 
 void Colour(const Rgba& c, double shade = 1.0) {
   glColor4ub(static_cast<GLubyte>(std::lround(c.r * shade)), static_cast<GLubyte>(std::lround(c.g * shade)),
@@ -213,7 +228,7 @@ void DrawLayer(const Scene& scene, int layer, bool chase, double metres_per_pixe
     const int segments = std::clamp(static_cast<int>(d.radius_m / metres_per_pixel), 8, 48);
     const std::vector<Vec2> rim = CircleRim(d.centre_m, d.radius_m, segments);
     if (d.outline) {
-      Strip(rim, d.colour, 3.0, ground(d.kind));
+      Strip(rim, d.colour, d.kind == Kind::kPredicted ? 1.5 : 3.0, ground(d.kind));
     } else if (chase && d.height_m > 0) {
       Prism(rim, d.height_m, d.colour);
     } else {
@@ -316,7 +331,7 @@ const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode vie
   glLoadIdentity();
   const double metres_per_pixel =
       chase ? SetUpChaseView(scene, width_, height_) : SetUpTopView(scene, width_, height_);
-  for (int layer = 0; layer <= 15; ++layer) DrawLayer(scene, layer, chase, metres_per_pixel);
+  for (int layer = 0; layer < kLayers; ++layer) DrawLayer(scene, layer, chase, metres_per_pixel);
   DrawOverlay(scene.overlay, width_, height_);
   glFinish();
   return pixels_;

@@ -23,17 +23,26 @@ Rgba ScoreColour(double t) {
   return Rgba{channel(2.0 * t), channel(2.0 * (1.0 - t)) , 0, 110};
 }
 
+/// Cells between grid lines (SceneOptions): 1, a metre's worth, or 0 for none.
+int GridLineStep(const SceneInput& in) {
+  const int cells = std::max(in.width, in.height);
+  if (cells <= SceneOptions::kMaxGridLines) return 1;
+  const int metre = std::max(1, static_cast<int>(std::lround(1.0 / in.resolution_m)));
+  return cells / metre <= SceneOptions::kMaxGridLines ? metre : 0;
+}
+
 /// The map: grid lines, the closed border, static obstacles, the unknown ones, the window.
 void AddMap(const SceneInput& in, const SceneOptions& options, Scene& scene) {
   const double res = in.resolution_m;
-  // Grid lines: one per cell edge, inside the map.
-  if (options.grid_lines) {
-    for (int i = 0; i <= in.width; ++i) {
+  // Grid lines: one per cell edge (or per metre, see SceneOptions), inside the map.
+  const int step = GridLineStep(in);
+  if (options.grid_lines && step > 0) {
+    for (int i = 0; i <= in.width; i += step) {
       const double x = in.origin_m.x() + i * res;
       scene.lines.push_back({Kind::kGridLine, {Vec2(x, scene.world_lo_m.y()), Vec2(x, scene.world_hi_m.y())},
                              colours::kGridLine, 1.0, false});
     }
-    for (int j = 0; j <= in.height; ++j) {
+    for (int j = 0; j <= in.height; j += step) {
       const double y = in.origin_m.y() + j * res;
       scene.lines.push_back({Kind::kGridLine, {Vec2(scene.world_lo_m.x(), y), Vec2(scene.world_hi_m.x(), y)},
                              colours::kGridLine, 1.0, false});
@@ -111,21 +120,48 @@ void AddPlan(const SceneInput& in, const SceneOptions& options, Scene& scene) {
   if (in.executed_m.size() > 1) scene.lines.push_back({Kind::kExecuted, in.executed_m, colours::kExecuted, 2.5, false});
 }
 
+/// An arrow from `from` along `velocity` (a second's travel, and the body's radius beyond it).
+void AddArrow(Kind kind, const Vec2& from, const Vec2& velocity, double radius_m, Rgba colour,
+              Scene& scene) {
+  const double speed = velocity.norm();
+  if (speed <= 1e-6) return;
+  const Vec2 tip = from + velocity * (1.0 + radius_m / speed);
+  const Vec2 dir = velocity / speed, side(-dir.y(), dir.x());
+  scene.lines.push_back({kind, {from, tip}, colour, 2.0, false});
+  scene.fans.push_back({kind,
+                        tip,
+                        {tip + 0.15 * dir, tip - 0.1 * dir + 0.1 * side,
+                         tip - 0.1 * dir - 0.1 * side, tip + 0.15 * dir},
+                        colour});
+}
+
 void AddBodies(const SceneInput& in, Scene& scene) {
-  // Moving bodies with their velocity arrows.
+  // Moving bodies (pedestrians teal) with their velocity arrows.
   for (const BodyView& b : in.bodies) {
+    const Kind kind = b.agent ? Kind::kAgent : Kind::kMoving;
+    const Rgba colour = b.agent ? colours::kAgent : colours::kMoving;
     if (b.box) {
-      scene.boxes.push_back({Kind::kMoving, b.position_m, Vec2(b.radius_m, b.radius_m), 0.0, 0.5, colours::kMoving, false});
+      scene.boxes.push_back(
+          {kind, b.position_m, Vec2(b.radius_m, b.radius_m), 0.0, 0.5, colour, false});
     } else {
-      scene.discs.push_back({Kind::kMoving, b.position_m, b.radius_m, 0.5, colours::kMoving, false});
+      scene.discs.push_back({kind, b.position_m, b.radius_m, 0.5, colour, false});
     }
-    const double speed = b.velocity_mps.norm();
-    if (speed > 1e-6) {
-      const Vec2 tip = b.position_m + b.velocity_mps * (1.0 + b.radius_m / speed);
-      const Vec2 dir = b.velocity_mps / speed, side(-dir.y(), dir.x());
-      scene.lines.push_back({Kind::kVelocity, {b.position_m, tip}, colours::kVelocity, 2.0, false});
-      scene.fans.push_back({Kind::kVelocity, tip, {tip + 0.15 * dir, tip - 0.1 * dir + 0.1 * side, tip - 0.1 * dir - 0.1 * side, tip + 0.15 * dir}, colours::kVelocity});
+    AddArrow(Kind::kVelocity, b.position_m, b.velocity_mps, b.radius_m, colour, scene);
+  }
+}
+
+/// The planner's tracks: each an outlined disc where the planner has it (its velocity is the
+/// string of its predicted discs), and its predicted discs outlined, fainter the further ahead.
+void AddTracks(const SceneInput& in, Scene& scene) {
+  for (const TrackView& track : in.tracks) {
+    for (const TrackView::Ahead& ahead : track.predicted) {
+      const double horizon = track.predicted.back().t_s;
+      Rgba colour = colours::kPredicted;
+      colour.a = static_cast<std::uint8_t>(std::lround(40.0 + 140.0 * (1.0 - ahead.t_s / horizon)));
+      scene.discs.push_back({Kind::kPredicted, ahead.centre_m, ahead.radius_m, 0.0, colour, true});
     }
+    scene.discs.push_back(
+        {Kind::kTrack, track.position_m, track.radius_m, 0.0, colours::kTrack, true});
   }
 }
 
@@ -190,6 +226,7 @@ Scene BuildScene(const SceneInput& in, const SceneOptions& options) {
   AddBeams(in, options, scene);
   AddPlan(in, options, scene);
   AddBodies(in, scene);
+  AddTracks(in, scene);
   AddEndsAndRobot(in, scene);
   // The text overlay.
   scene.overlay.push_back("t " + Format("%.1f", in.time_s) + " s   v " + Format("%.2f", in.speed_mps) + " m/s");

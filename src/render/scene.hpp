@@ -6,7 +6,9 @@
 ///
 /// The style is the paper's (Figures 4 and 5): white floor with grid lines, static obstacles
 /// black, unknown obstacles grey once sensed and only outlined before, moving bodies coloured
-/// with a velocity arrow, the global path blue and dashed, key points as stars, the DWA's
+/// with a velocity arrow (pedestrians of a crowd teal), the planner's tracks of moving bodies
+/// magenta with their predicted discs outlined over the prediction horizon, fading with time
+/// ahead, the global path blue and dashed, key points as stars, the DWA's
 /// candidate rollouts thin and coloured by score (green best, red worst), the chosen one thick
 /// green, the executed path orange, lidar beams faint and hits red, the rolling window's
 /// outline, a start triangle and a goal circle.
@@ -51,13 +53,35 @@ inline constexpr Rgba kRobotHeading{60, 40, 0, 255};
 inline constexpr Rgba kText{0, 0, 0, 255};
 inline constexpr Rgba kBorder{20, 20, 20, 255};
 inline constexpr Rgba kStaticChase{95, 98, 110, 255};  ///< black boxes show no shading
+inline constexpr Rgba kAgent{0, 150, 150, 255};        ///< a pedestrian of the crowd
+inline constexpr Rgba kTrack{210, 0, 210, 255};        ///< a track, where the planner has it
+inline constexpr Rgba kPredicted{210, 0, 210, 255};    ///< its predicted discs (alpha fades)
 }  // namespace colours
 
 /// What an item shows (scene-building tests count these).
 enum class Kind {
-  kGridLine, kStatic, kUnknownSensed, kUnknownHidden, kMoving, kVelocity, kGlobalPath,
-  kKeyPoint, kCandidate, kChosen, kExecuted, kBeam, kHit, kWindow, kStart, kGoal, kRobot,
-  kRobotHeading, kBorder,
+  kGridLine,
+  kStatic,
+  kUnknownSensed,
+  kUnknownHidden,
+  kMoving,
+  kVelocity,
+  kGlobalPath,
+  kKeyPoint,
+  kCandidate,
+  kChosen,
+  kExecuted,
+  kBeam,
+  kHit,
+  kWindow,
+  kStart,
+  kGoal,
+  kRobot,
+  kRobotHeading,
+  kBorder,
+  kAgent,
+  kTrack,
+  kPredicted,
 };
 
 /// A box: a rectangle of the ground, rotated by yaw about its centre, `height_m` tall in the
@@ -119,6 +143,21 @@ struct BodyView {
   double radius_m = 0.3;  ///< radius, or half the side of a box
   bool box = false;
   int id = 0;  ///< the body's index among the world's moving bodies (stable over time)
+  bool agent = false;  ///< a pedestrian of the crowd, not a scripted body
+};
+
+/// A moving obstacle as the local planner was given it (core/tracked_obstacle.hpp) and where
+/// the planner predicts it: discs at a few times ahead (control/prediction.hpp).
+struct TrackView {
+  struct Ahead {
+    double t_s;
+    Vec2 centre_m;
+    double radius_m;
+  };
+  Vec2 position_m;
+  Vec2 velocity_mps;
+  double radius_m = 0.3;
+  std::vector<Ahead> predicted;  ///< ascending t_s
 };
 
 /// One DWA candidate as the planner scored it.
@@ -144,6 +183,7 @@ struct SceneInput {
   std::vector<Vec2> robot_footprint_m;  ///< a convex footprint (robot frame), else the disc
   double speed_mps = 0.0;
   std::vector<BodyView> bodies;
+  std::vector<TrackView> tracks;  ///< the local planner's, this cycle
   Pose2 scan_pose;
   std::vector<double> beam_angles_rad, beam_ranges_m;
   double max_range_m = 0.0;
@@ -158,9 +198,12 @@ struct SceneInput {
   std::string outcome;  ///< shown when not empty
 };
 
-/// What to draw, and how much of it: grid lines, beams and candidates can be left out (a large
-/// map's grid lines are noise).
+/// What to draw, and how much of it: grid lines, beams and candidates can be left out. Grid
+/// lines are drawn at every cell on maps of up to kMaxGridLines cells a side; on larger maps
+/// every metre when that makes at most kMaxGridLines lines a side, else not at all (a 0.05 m
+/// grid is noise).
 struct SceneOptions {
+  static constexpr int kMaxGridLines = 100;
   bool grid_lines = true;
   bool beams = true;
   bool candidates = true;

@@ -49,7 +49,13 @@ TEST(BuildScene, CountsEveryKindOfItem) {
   SceneInput& in = f.input;
   in.unknown_cells = {Cell{6, 3}, Cell{8, 3}};
   in.unknown_sensed = {true, false};
-  in.bodies = {{Vec2(3.5, 3.5), Vec2(0.4, 0.0), 0.3, false}, {Vec2(8.5, 0.5), Vec2::Zero(), 0.2, true}};
+  in.bodies = {{Vec2(3.5, 3.5), Vec2(0.4, 0.0), 0.3, false},
+               {Vec2(8.5, 0.5), Vec2::Zero(), 0.2, true},
+               {Vec2(5.5, 3.5), Vec2(0.0, -1.0), 0.3, false, 2, true}};
+  in.tracks = {{Vec2(5.5, 3.4),
+                Vec2(0.0, -1.0),
+                0.3,
+                {{1.0, Vec2(5.5, 2.4), 0.4}, {2.0, Vec2(5.5, 1.4), 0.5}}}};
   in.scan_pose = in.robot;
   for (int b = 0; b < 8; ++b) {
     in.beam_angles_rad.push_back(b * 0.785);
@@ -73,7 +79,10 @@ TEST(BuildScene, CountsEveryKindOfItem) {
   EXPECT_EQ(scene.Count(Kind::kUnknownSensed), 1u);
   EXPECT_EQ(scene.Count(Kind::kUnknownHidden), 1u);
   EXPECT_EQ(scene.Count(Kind::kMoving), 2u);
-  EXPECT_EQ(scene.Count(Kind::kVelocity), 2u);  // the moving one's shaft and head
+  EXPECT_EQ(scene.Count(Kind::kAgent), 1u);
+  EXPECT_EQ(scene.Count(Kind::kVelocity), 4u);  // the moving ones' shafts and heads
+  EXPECT_EQ(scene.Count(Kind::kTrack), 1u);
+  EXPECT_EQ(scene.Count(Kind::kPredicted), 2u);
   EXPECT_EQ(scene.Count(Kind::kBeam), 2u);      // every fourth beam is drawn
   EXPECT_EQ(scene.Count(Kind::kHit), 3u);
   EXPECT_EQ(scene.Count(Kind::kGlobalPath), 1u);
@@ -87,6 +96,20 @@ TEST(BuildScene, CountsEveryKindOfItem) {
   EXPECT_EQ(scene.Count(Kind::kRobot), 1u);
   const Scene lean = BuildScene(in, SceneOptions{false, false, false});
   EXPECT_EQ(lean.Count(Kind::kGridLine) + lean.Count(Kind::kBeam) + lean.Count(Kind::kCandidate), 0u);
+}
+
+TEST(BuildScene, DrawsGridLinesAtEveryCellEveryMetreOrNotAtAll) {
+  const std::vector<map::CellRect> none;
+  SceneInput in;
+  in.static_rects = &none;
+  const auto lines = [&](int cells, double resolution_m) {
+    in.width = in.height = cells;
+    in.resolution_m = resolution_m;
+    return BuildScene(in).Count(Kind::kGridLine);
+  };
+  EXPECT_EQ(lines(100, 0.1), 2u * 101u);  // at most 100 cells a side: every cell
+  EXPECT_EQ(lines(120, 0.1), 2u * 13u);   // 12 m at 0.1 m: every metre
+  EXPECT_EQ(lines(2400, 0.05), 0u);       // 120 m: neither
 }
 
 // The pixel of a world point in a top view of `size` over the fixture's 10 x 5 map: the map is
