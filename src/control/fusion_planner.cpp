@@ -43,6 +43,7 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
       local_(std::move(local)),
       window_(known, WindowFor(config_.window, local_.get(), config_.local.rollout.radius_m)),
       planning_map_(known),
+      inflation_(known, inflation_radii_m()),
       tracker_(config_.tracking),
       scan_tracker_(config_.scan_tracker),
       progress_(config_.progress_step_m, config_.progress_timeout_s),
@@ -65,17 +66,32 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m, const planning::PlanBudget& budget,
                                          planning::PlanStatus* status) {
+  std::optional<map::DistanceField> field;  // computed when a search needs it
+  const auto inflated = [&](double radius_m) {
+    if (!field) field.emplace(map);
+    return map::Inflate(map, *field, radius_m);
+  };
+  return PlanGlobalPath(map, inflated, from_m, goal_m, planner, inflation_radii_m, smoothing,
+                        spacing_m, budget, status);
+}
+
+std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const InflatedMap& inflated,
+                                         const Vec2& from_m, const Vec2& goal_m,
+                                         const std::string& planner,
+                                         const std::vector<double>& inflation_radii_m,
+                                         const planning::SmoothingConfig& smoothing,
+                                         double spacing_m, const planning::PlanBudget& budget,
+                                         planning::PlanStatus* status) {
   const auto start = map.CellContaining(from_m);
   const auto goal = map.CellContaining(goal_m);
   if (!start || !goal) {
     if (status) *status = start ? planning::PlanStatus::kGoalBlocked : planning::PlanStatus::kStartBlocked;
     return std::nullopt;
   }
-  const map::DistanceField field(map);
   const auto search = planning::MakeGridPlanner(planner);
   planning::PlanResult result;
   for (const double radius : inflation_radii_m) {
-    result = planning::PlanForDisc(*search, map, field, *start, *goal, radius, budget);
+    result = planning::PlanOnInflated(*search, map, inflated(radius), *start, *goal, budget);
     if (result.status == planning::PlanStatus::kSuccess) break;
   }
   if (status) *status = result.status;
@@ -162,10 +178,12 @@ bool FusionPlanner::Plan(const Pose2& pose) {
   } else {
     const bool first = first_path_cells_.empty();
     std::optional<GlobalPath> path =
-        first ? FirstPlan(pose.p_m)
-              : PlanGlobalPath(planning_map_, pose.p_m, goal_m_, config_.global_planner,
-                               inflation_radii_m(), config_.smoothing, config_.tracking.spacing_m,
-                               config_.plan_budget, &last_plan_status_);
+        first
+            ? FirstPlan(pose.p_m)
+            : PlanGlobalPath(
+                  planning_map_, [&](double r) { return inflation_.Inflated(sensed_blocked_, r); },
+                  pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(), config_.smoothing,
+                  config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
     if (!path) return false;
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);

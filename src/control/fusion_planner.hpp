@@ -27,6 +27,7 @@
 /// No Bullet and no clock: it takes poses, twists, scans and times, so it can drive a real
 /// robot. Deterministic.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -40,6 +41,7 @@
 #include "control/rolling_window.hpp"
 #include "control/scan_tracker.hpp"
 #include "core/geometry.hpp"
+#include "map/incremental_inflation.hpp"
 #include "map/occupancy_grid.hpp"
 #include "planning/global_planner.hpp"
 #include "planning/smoothing.hpp"
@@ -61,6 +63,16 @@ struct GlobalPath {
 /// kGoalBlocked for an end off the map.
 std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Vec2& from_m,
                                          const Vec2& goal_m, const std::string& planner,
+                                         const std::vector<double>& inflation_radii_m,
+                                         const planning::SmoothingConfig& smoothing,
+                                         double spacing_m, const planning::PlanBudget& budget = {},
+                                         planning::PlanStatus* status = nullptr);
+/// `map` inflated by a radius (one of the radii the caller plans with).
+using InflatedMap = std::function<map::OccupancyGrid(double radius_m)>;
+/// The same with the inflation given: `inflated(r)` must be map::Inflate(map, r).
+std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const InflatedMap& inflated,
+                                         const Vec2& from_m, const Vec2& goal_m,
+                                         const std::string& planner,
                                          const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m, const planning::PlanBudget& budget = {},
@@ -144,11 +156,14 @@ class FusionPlanner {
   void OnScan(const ScanView& scan, double t_s);
   /// A tracker's tracks as of `t_s` (replacing the last), predicted at constant velocity to
   /// each cycle's time for the local planner. The lidar's returns of tracked bodies stay in the
-  /// window: the local planner meets a body both where it is and where it is predicted to be;
-  /// those of moving tracks do not enter the planning map (OnScan).
+  /// window and, like any return the known map does not explain, enter the planning map: the
+  /// local planner meets a body both where it is and where it is predicted to be, and the
+  /// global path goes round where the lidar saw it.
   /// (Masking the returns of moving tracks out of the window did worse: 81 % arrivals against
   /// 95 % on the paper's 500 worlds with three moving bodies, whose bounces constant velocity
-  /// does not foresee; 98 against 100 of 100 circle crossings.)
+  /// does not foresee; 98 against 100 of 100 circle crossings. Keeping them out of the planning
+  /// map alone did worse too, on 200 seeds each: circle crossing 93.5 % against 99.5 %, the
+  /// moving paper worlds 87.0 % against 94.5 %, the dense lobby 17 % against 50 % of 30.)
   void OnTracks(const std::vector<TrackedObstacle>& tracks, double t_s);
   /// One control cycle: the command for the wheels. `obstacles`: the tracked moving
   /// obstacles for the local planner; empty: the last OnTracks' tracks, predicted to t_s.
@@ -218,6 +233,9 @@ class FusionPlanner {
   std::unique_ptr<LocalPlanner> local_;
   RollingWindow window_;
   map::OccupancyGrid planning_map_;
+  /// Replans inflate planning_map_, which is known_ and sensed_blocked_, from known_'s
+  /// inflations (computed at the first replan) and the sensed cells' discs.
+  map::IncrementalInflation inflation_;
   /// The cells blocked on planning_map_ and free on known_: the sensed ones (no duplicates).
   std::vector<Cell> sensed_blocked_;
   PathTracker tracker_;

@@ -7,6 +7,7 @@
 /// time t against the discs at t (control/rollout.hpp), so Vd's braking distance and every
 /// critic that reads the rollout's clearance see the predicted obstacles. Pure; SI units.
 
+#include <algorithm>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -51,13 +52,43 @@ class Prediction {
   /// `t_s` ahead. No square root.
   bool Within(const Vec2& p, double t_s, double radius_m, double gap_m) const {
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
-      const double reach = RadiusAt(k, t_s) + radius_m + gap_m;
-      if ((p - tracks_[k].p_m - t_s * tracks_[k].v_mps).squaredNorm() <= reach * reach) return true;
+      if (TrackWithin(k, p, t_s, radius_m, gap_m)) return true;
     }
     return false;
   }
+  /// The first of `n` positions (position i at (i + 1) * step_s ahead, moving at most
+  /// `speed_mps` between them, as along a rollout's arc) that is Within() `gap_m`, searching
+  /// from `from`; n when none is. Exactly Within() at each position in turn: a block of steps
+  /// is skipped for a track only when even the farthest the two could come towards each other
+  /// within it leaves them apart.
+  int FirstWithin(const Vec2* positions, int n, int from, double step_s, double speed_mps,
+                  double radius_m, double gap_m) const {
+    constexpr int kBlock = 8;
+    int first = n;
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+      for (int a = from; a < first; a += kBlock) {
+        const int b = std::min(a + kBlock, first) - 1;  // the block's last position
+        const double ta = (a + 1) * step_s, span = (b - a) * step_s;
+        const double apart = (positions[a] - tracks_[k].p_m - ta * tracks_[k].v_mps).norm();
+        const double reach = RadiusAt(k, (b + 1) * step_s) + radius_m + gap_m;
+        if (apart > reach + span * (speed_mps + speed_[k]) + 1e-9) continue;
+        for (int i = a; i <= b; ++i) {
+          if (TrackWithin(k, positions[i], (i + 1) * step_s, radius_m, gap_m)) {
+            first = i;
+            break;
+          }
+        }
+      }
+    }
+    return first;
+  }
 
  private:
+  bool TrackWithin(std::size_t k, const Vec2& p, double t_s, double radius_m, double gap_m) const {
+    const double reach = RadiusAt(k, t_s) + radius_m + gap_m;
+    return (p - tracks_[k].p_m - t_s * tracks_[k].v_mps).squaredNorm() <= reach * reach;
+  }
+
   std::vector<TrackedObstacle> tracks_;
   std::vector<double> speed_;  ///< each track's
   PredictionConfig config_;

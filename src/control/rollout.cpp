@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/check.hpp"
 
@@ -20,17 +21,19 @@ double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, doubl
 
 namespace {
 
-/// The moving obstacles at a rollout's pose `t_s` ahead.
-void Predict(const Prediction& prediction, const Vec2& p, double t_s, double radius_m,
-             Rollout& rollout) {
-  if (std::isinf(rollout.time_to_conflict_s) &&
-      prediction.Within(p, t_s, radius_m, prediction.config().comfort_m)) {
-    rollout.time_to_conflict_s = t_s;
-  }
-  if (std::isfinite(rollout.time_to_conflict_s) && std::isinf(rollout.time_to_moving_contact_s) &&
-      prediction.Within(p, t_s, radius_m, 0.0)) {
-    rollout.time_to_moving_contact_s = t_s;
-  }
+/// The moving obstacles along a rollout: `centres[i]` is its footprint's centre (i + 1) steps
+/// ahead. The first conflict (within the comfort gap of a predicted disc) and the first contact
+/// (touching one), which cannot come before it.
+void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, double step_s,
+             double speed_mps, double radius_m, Rollout& rollout) {
+  const int n = static_cast<int>(centres.size());
+  const int conflict = prediction.FirstWithin(centres.data(), n, 0, step_s, speed_mps, radius_m,
+                                              prediction.config().comfort_m);
+  if (conflict == n) return;
+  rollout.time_to_conflict_s = (conflict + 1) * step_s;
+  const int contact =
+      prediction.FirstWithin(centres.data(), n, conflict, step_s, speed_mps, radius_m, 0.0);
+  if (contact < n) rollout.time_to_moving_contact_s = (contact + 1) * step_s;
 }
 
 }  // namespace
@@ -67,6 +70,9 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   const int moving_steps =
       moving ? static_cast<int>(std::ceil(prediction->config().horizon_s / config.step_s - 1e-9))
              : 0;
+  // The centres to check against them (every rollout of a cycle reuses the buffer).
+  thread_local std::vector<Vec2> centres;
+  centres.clear();
   double c = c0, s = s0;
   double skip_until_m = -1.0;
   for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
@@ -82,7 +88,7 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
     const double travelled = sweep_mps * t;
-    if (moving) Predict(*prediction, pose.p_m, t, config.radius_m, rollout);
+    if (moving) centres.push_back(pose.p_m);
     if (k > steps) continue;         // beyond the rollout's own horizon: the moving obstacles only
     if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
       rollout.poses.push_back(pose);
@@ -101,6 +107,7 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
       break;
     }
   }
+  if (moving) Predict(*prediction, centres, config.step_s, std::abs(v), config.radius_m, rollout);
   return rollout;
 }
 

@@ -93,7 +93,12 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name, Connectivi
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
                        const map::DistanceField& field, Cell start, Cell goal, double radius_m,
                        const PlanBudget& budget) {
-  map::OccupancyGrid inflated = map::Inflate(map, field, radius_m);
+  return PlanOnInflated(planner, map, map::Inflate(map, field, radius_m), start, goal, budget);
+}
+
+PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
+                          map::OccupancyGrid inflated, Cell start, Cell goal,
+                          const PlanBudget& budget) {
   inflated.SetBlocked(start, false);
   if (map.IsFree(goal)) inflated.SetBlocked(goal, false);
   return planner.Plan(inflated, PlanRequest{start, goal, budget});

@@ -82,5 +82,9 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
                        const map::DistanceField& field, Cell start, Cell goal, double radius_m,
                        const PlanBudget& budget = {});
+/// The same on `inflated`, map inflated already (map::Inflate, map::IncrementalInflation).
+PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
+                          map::OccupancyGrid inflated, Cell start, Cell goal,
+                          const PlanBudget& budget = {});
 
 }  // namespace navbed::planning
