@@ -39,10 +39,12 @@ void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, dou
 }  // namespace
 
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
-                 const ClearanceFunction& clearance) {
+                 const ClearanceFunction& clearance, const Prediction* prediction) {
   return Simulate(start, command, config, clearance,
                   RolloutTrig{std::cos(start.yaw_rad), std::sin(start.yaw_rad),
-                              std::cos(command.w_radps * config.step_s), std::sin(command.w_radps * config.step_s)});
+                              std::cos(command.w_radps * config.step_s),
+                              std::sin(command.w_radps * config.step_s)},
+                  prediction);
 }
 
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,

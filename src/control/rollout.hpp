@@ -63,9 +63,9 @@ double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, doubl
                         const RolloutConfig& config, const ClearanceFunction& clearance,
                         double enough, double between_m = 0.0);
 
-/// Simulates `command` from `start` (exact arcs, not Euler steps).
+/// Simulates `command` from `start` (exact arcs, not Euler steps); with `prediction`, as below.
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
-                 const ClearanceFunction& clearance);
+                 const ClearanceFunction& clearance, const Prediction* prediction = nullptr);
 
 /// The trigonometry Simulate needs: cos and sin of the start heading and of the turn per step
 /// (w * step_s). A caller rolling out many commands from one pose computes them once.

@@ -103,17 +103,28 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
   ahead.horizon_s = std::max(config_.collision_time_s, dt);
   ahead.saturation_m = std::numeric_limits<double>::infinity();
   LocalPlan plan;
-  plan.arcs.push_back(Simulate(input.pose, command, ahead, clearance));
+  // With tracks, the same arc continued over the prediction's horizon against each track's
+  // predicted disc: a contact sooner than the robot could stop on it brakes as well.
+  const Prediction prediction(input.obstacles, settings_.prediction);
+  plan.arcs.push_back(
+      Simulate(input.pose, command, ahead, clearance, prediction.empty() ? nullptr : &prediction));
   const bool touches = std::isfinite(plan.arcs.back().distance_to_collision_m);
-  if (touches && command.v_mps != 0.0) {
+  const double stop_s = std::abs(command.v_mps) / limits.max_brake_mps2 + dt;
+  const bool meets_mover =
+      plan.arcs.back().time_to_moving_contact_s <= std::max(config_.collision_time_s, stop_s);
+  if ((touches || meets_mover) && command.v_mps != 0.0) {
     plan.braking = true;
-    plan.brake_reason = "the arc to the carrot touches an obstacle within " +
-                        FormatNumber(config_.collision_time_s) + " s";
+    plan.brake_reason =
+        (touches ? "the arc to the carrot touches an obstacle within "
+                 : "a predicted moving obstacle meets the arc to the carrot within ") +
+        FormatNumber(touches ? config_.collision_time_s
+                             : plan.arcs.back().time_to_moving_contact_s) +
+        " s";
     plan.command = BrakingCommand(input.twist, limits, dt);
     plan.stoppable = CanStop(input.pose, input.twist, plan.command, footprint,
                              settings_.robot_radius_m, limits, clearance);
     plan.arc_costs.push_back(std::numeric_limits<double>::infinity());
-    plan.rejected = {{"collision", 1}};
+    plan.rejected = {{touches ? "collision" : "moving", 1}};
     return plan;
   }
   plan.command = command;

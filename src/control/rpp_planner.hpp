@@ -14,14 +14,17 @@
 ///     distance / approach_distance_m, never below min_approach_speed_mps;
 ///   - the command keeps within the acceleration, yaw-rate and wheel limits (scaling v and w
 ///     together so the curvature stays), and the arc ahead is checked for collision over
-///     collision_time_s with the footprint: an arc that touches brakes instead.
+///     collision_time_s with the footprint: an arc that touches brakes instead;
+///   - with tracked moving obstacles (a tracker), the arc is continued over the prediction's
+///     horizon against each track's predicted disc (control/prediction.hpp, the DWA's): a
+///     contact within collision_time_s, or sooner than the robot could stop, brakes too.
 /// Nav2's defaults where it has them. Proximity uses the rolling window's clearance (Nav2
 /// uses the costmap's cost, a function of the same distance). Deterministic; no state.
 ///
 /// Where it is expected to work, and where not (docs/results.md measures it): a path tracker
 /// follows the global path and relies on replanning for what the lidar finds; it does not
-/// avoid moving bodies (it only stops for them), so scenarios with walkers crossing its path
-/// are the DWA's ground.
+/// avoid moving bodies (it only stops for them, earlier when it predicts them), so scenarios with
+/// walkers crossing its path are the DWA's ground.
 
 #include "control/local_planner.hpp"
 

@@ -19,6 +19,18 @@ bool Clear(const Vec2& p, double radius_m, bool goal, const std::vector<AgentSpe
   return true;
 }
 
+/// A point uniform in the rectangle [lo, hi] that keeps Clear(), or nullopt after `max_draws`.
+std::optional<Vec2> ClearPointIn(const Vec2& lo, const Vec2& hi, double radius_m, bool goal,
+                                 const std::vector<AgentSpec>& placed, const SpawnClearance& clear,
+                                 Rng& rng, int max_draws) {
+  for (int draw = 0; draw < max_draws; ++draw) {
+    const double x = lo.x() + rng.Uniform01() * (hi.x() - lo.x());  // two statements: in order
+    const double y = lo.y() + rng.Uniform01() * (hi.y() - lo.y());
+    if (Clear(Vec2(x, y), radius_m, goal, placed, clear)) return Vec2(x, y);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<AgentSpec> CircleCrossingAgent(const AgentSpec& prototype, Vec2 center_m,
@@ -65,6 +77,24 @@ std::optional<AgentSpec> SquareCrossingAgent(const AgentSpec& prototype, Vec2 ce
   if (!goal) return std::nullopt;
   AgentSpec agent = prototype;
   agent.route_m = {*start, *goal};
+  return agent;
+}
+
+std::optional<AgentSpec> FlowAgent(const AgentSpec& prototype, const FlowRule& flow,
+                                   const std::vector<AgentSpec>& placed,
+                                   const SpawnClearance& clear, Rng& rng, int max_draws) {
+  AgentSpec agent = prototype;
+  agent.preferred_speed_mps =
+      flow.min_speed_mps + rng.Uniform01() * (flow.max_speed_mps - flow.min_speed_mps);
+  const std::optional<Vec2> start = ClearPointIn(flow.from_lo_m, flow.from_hi_m, agent.radius_m,
+                                                 false, placed, clear, rng, max_draws);
+  if (!start) return std::nullopt;
+  const std::optional<Vec2> goal =
+      ClearPointIn(flow.to_lo_m, flow.to_hi_m, agent.radius_m, true, placed, clear, rng, max_draws);
+  if (!goal) return std::nullopt;
+  agent.route_m = {*start};
+  agent.route_m.insert(agent.route_m.end(), flow.via_m.begin(), flow.via_m.end());
+  agent.route_m.push_back(*goal);
   return agent;
 }
 

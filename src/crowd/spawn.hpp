@@ -43,4 +43,15 @@ std::optional<AgentSpec> SquareCrossingAgent(const AgentSpec& prototype, Vec2 ce
                                              const SpawnClearance& clear, Rng& rng,
                                              int max_draws = 1000);
 
+/// A flow: a preferred speed uniform in [min_speed_mps, max_speed_mps], a start uniform in the
+/// rectangle [from_lo, from_hi], then the points `via_m`, then a goal uniform in [to_lo, to_hi].
+struct FlowRule {
+  Vec2 from_lo_m, from_hi_m, to_lo_m, to_hi_m;
+  std::vector<Vec2> via_m;
+  double min_speed_mps = 1.0, max_speed_mps = 1.0;
+};
+std::optional<AgentSpec> FlowAgent(const AgentSpec& prototype, const FlowRule& flow,
+                                   const std::vector<AgentSpec>& placed,
+                                   const SpawnClearance& clear, Rng& rng, int max_draws = 1000);
+
 }  // namespace navbed::crowd

@@ -45,7 +45,8 @@ std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
                                          const map::OccupancyGrid& truth, std::uint64_t seed) {
   const scenario::Scenario& s = loaded.scenario;
   const scenario::CrowdSpec& c = s.crowd;
-  if (c.agents.empty() && c.circle.count == 0 && c.square.count == 0) return nullptr;
+  if (c.agents.empty() && c.circle.count == 0 && c.square.count == 0 && c.flows.empty())
+    return nullptr;
   crowd::AgentSpec prototype;
   prototype.radius_m = c.radius_m;
   prototype.preferred_speed_mps = c.preferred_speed_mps;
@@ -85,6 +86,23 @@ std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
           return crowd::SquareCrossingAgent(prototype, c.square.center_m, c.square.width_m, placed,
                                             clear, rng);
         });
+  for (std::size_t f = 0; f < c.flows.size(); ++f) {
+    const scenario::CrowdFlowSpec& flow = c.flows[f];
+    const double min_speed = flow.min_speed_mps.value_or(c.preferred_speed_mps);
+    const crowd::FlowRule rule{
+        flow.from_m[0].cwiseMin(flow.from_m[1]),
+        flow.from_m[0].cwiseMax(flow.from_m[1]),
+        flow.to_m[0].cwiseMin(flow.to_m[1]),
+        flow.to_m[0].cwiseMax(flow.to_m[1]),
+        flow.via_m,
+        min_speed,
+        flow.max_speed_mps.value_or(std::max(min_speed, c.preferred_speed_mps))};
+    const std::string field = "crowd.flows[" + std::to_string(f) + "].count";
+    spawn(field.c_str(), flow.count, flow.discomfort_m,
+          [&](const auto& placed, const auto& clear, Rng& rng) {
+            return crowd::FlowAgent(prototype, rule, placed, clear, rng);
+          });
+  }
   return std::make_unique<crowd::Crowd>(std::move(agents), crowd::MakeCrowdModel(c.model),
                                         std::move(obstacles), 1.0 / c.decision_hz);
 }

@@ -470,6 +470,32 @@ struct SquareCrossingSpec {
   }
 };
 
+/// A flow of pedestrians (corridors, doorways, overtaking): `count` agents, each starting at a
+/// uniform point of the rectangle `from_m` (two opposite corners) and walking through the
+/// points `via_m` (a doorway, a corner: the models steer straight at the next point) to a
+/// uniform point of `to_m`, at a preferred speed uniform in [min_speed_mps, max_speed_mps] (both
+/// default to the crowd's preferred speed); starts and goals keep clear as in the crossings.
+struct CrowdFlowSpec {
+  int count = 0;
+  std::vector<Vec2> from_m;
+  std::vector<Vec2> to_m;
+  std::vector<Vec2> via_m;
+  std::optional<double> min_speed_mps;
+  std::optional<double> max_speed_mps;
+  double discomfort_m = 0.2;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("count", count, NumberRule::Between(0, 1000));
+    v("from_m", from_m);
+    v("to_m", to_m);
+    v("via_m", via_m);
+    v("min_speed_mps", min_speed_mps, NumberRule::Positive());
+    v("max_speed_mps", max_speed_mps, NumberRule::Positive());
+    v("discomfort_m", discomfort_m, NumberRule::NonNegative());
+  }
+};
+
 /// Pedestrians (crowd/crowd.hpp) driven by a registered model, each a kinematic body the lidar
 /// sees: the given agents, then those of the spawn rules (drawn per seed, agent k from its own
 /// stream "crowd/<k>").
@@ -489,6 +515,7 @@ struct CrowdSpec {
   std::vector<CrowdAgentSpec> agents;
   CircleCrossingSpec circle;
   SquareCrossingSpec square;
+  std::vector<CrowdFlowSpec> flows;
 
   template <typename V>
   void Visit(V& v) {
@@ -502,6 +529,7 @@ struct CrowdSpec {
     v("agents", agents);
     v("circle", circle);
     v("square", square);
+    v("flows", flows);
   }
 };
 

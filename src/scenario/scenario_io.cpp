@@ -655,6 +655,37 @@ void CheckCrowd(const Scenario& s, const map::OccupancyGrid& grid, const ReadCon
     const Vec2 reach = Vec2::Constant(c.square.width_m / 2 + c.radius_m);
     inside("crowd.square", c.square.center_m - reach, c.square.center_m + reach);
   }
+  for (std::size_t k = 0; k < c.flows.size(); ++k) {
+    const CrowdFlowSpec& flow = c.flows[k];
+    const std::string at = "crowd.flows[" + std::to_string(k) + "]";
+    const auto where = [&](const std::string& field) {
+      for (const std::string& f : {field, at, std::string("crowd.flows")}) {
+        if (const SourceLocation w = context.WhereField(f); w.line > 0) return w;
+      }
+      return context.WhereField("crowd");
+    };
+    for (const auto& [name, area] : {std::pair{"from_m", &flow.from_m}, {"to_m", &flow.to_m}}) {
+      if (area->size() != 2) {
+        problems.Add(where(at + "." + name), at + "." + name,
+                     std::to_string(area->size()) + " points",
+                     "needs two points, opposite corners of a rectangle");
+      } else if (!grid.CellContaining((*area)[0]) || !grid.CellContaining((*area)[1])) {
+        problems.Add(where(at + "." + name), at + "." + name,
+                     point_text((*area)[0]) + " to " + point_text((*area)[1]),
+                     "the agents' area must lie on the map");
+      }
+    }
+    for (const Vec2& p : flow.via_m) {
+      if (!grid.CellContaining(p))
+        problems.Add(where(at + ".via_m"), at + ".via_m", point_text(p), "is outside the map");
+    }
+    const double lo = flow.min_speed_mps.value_or(c.preferred_speed_mps);
+    if (flow.max_speed_mps && *flow.max_speed_mps < lo) {
+      problems.Add(where(at + ".max_speed_mps"), at + ".max_speed_mps",
+                   FormatNumber(*flow.max_speed_mps),
+                   "must be at least min_speed_mps (" + FormatNumber(lo) + ")");
+    }
+  }
 }
 
 /// The goal reachable from the start for the robot's footprint: a flood fill over the map

@@ -208,6 +208,28 @@ TEST(RppPlanner, BrakesBeforeAWallOnItsArc) {
   EXPECT_FALSE(plan.can_translate);
 }
 
+// With a track: a walker 1 m ahead and 1 m to the right walking left across the robot's line
+// at 1 m/s meets the arc to the carrot within the second (the robot at 0.5 m/s covers under
+// 0.6 m of it; the discs, 0.25 + 0.3 + 0.05 m with 0.1 m growth, touch well before the walker
+// is on the line): RPP brakes. The same walker walking away (right) is no reason to.
+TEST(RppPlanner, BrakesForAPredictedWalkerCrossingItsArcNotForOneWalkingAway) {
+  const map::OccupancyGrid known = Room();
+  RppPlanner rpp(Settings());
+  const Pose2 pose{Vec2(5.0, 10.5), 0.0};
+  const RollingWindow window = WindowAt(known, pose);
+  LocalPlanInput in = Input(pose, Twist2{0.5, 0.0}, window, Vec2(15.5, 10.5));
+  in.obstacles = {TrackedObstacle{1, Vec2(6.0, 9.5), Vec2(0.0, 1.0), 0.3}};
+  const LocalPlan crossing = rpp.Compute(in);
+  EXPECT_TRUE(crossing.braking);
+  EXPECT_NEAR(crossing.command.v_mps, 0.4, 1e-12);
+  ASSERT_EQ(crossing.rejected.size(), 1u);
+  EXPECT_EQ(crossing.rejected[0].first, "moving");
+  in.obstacles = {TrackedObstacle{1, Vec2(6.0, 9.5), Vec2(0.0, -1.0), 0.3}};
+  const LocalPlan away = rpp.Compute(in);
+  EXPECT_FALSE(away.braking);
+  EXPECT_GE(away.command.v_mps, 0.5);
+}
+
 // Proximity regulation: beside a wall (footprint clearance 0.3 m < 0.6 m) the speed it asks
 // for is lower than in the open; both moving at full speed on a straight path.
 TEST(RppPlanner, SlowsDownNearObstacles) {

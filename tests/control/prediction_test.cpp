@@ -1,14 +1,16 @@
 // Prediction of tracked obstacles in the DWA's rollouts: the moving contact at the time the
 // geometry gives, nothing changed without tracks, and the DWA leaving a walker's way.
 
+#include "control/prediction.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "control/critics/time_to_collision_critic.hpp"
 #include "control/dwa_planner.hpp"
-#include "control/prediction.hpp"
 #include "control/rollout.hpp"
+#include "core/rng.hpp"
 
 namespace navbed::control {
 namespace {
@@ -34,6 +36,43 @@ TEST(Prediction, HeadOnContactComesWhenTheGrownDiscsMeet) {
   EXPECT_NEAR(r.time_to_conflict_s, std::ceil((contact - 0.2 / 2.1) / 0.05 - 1e-9) * 0.05, 1e-9);
   EXPECT_EQ(r.poses.size(), 20u);  // the rollout's own horizon; the walker's check goes on
   EXPECT_TRUE(std::isinf(r.time_to_collision_s));  // nothing static
+}
+
+// FirstWithin, the rollouts' block-skipping search, finds exactly the first position Within()
+// finds walking every position in turn: random tracks and random arcs, each gap.
+TEST(Prediction, FirstWithinEqualsWithinAtEachPositionInTurn) {
+  Rng rng(17);
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<TrackedObstacle> tracks;
+    const int n_tracks = static_cast<int>(rng.UniformInt(1, 8));
+    for (int k = 0; k < n_tracks; ++k) {
+      TrackedObstacle t{k, Vec2(rng.Uniform(-6, 6), rng.Uniform(-6, 6)),
+                        Vec2(rng.Uniform(-1.5, 1.5), rng.Uniform(-1.5, 1.5)),
+                        rng.Uniform(0.1, 0.4)};
+      t.position_std_m = rng.Uniform(0.0, 0.1);
+      t.velocity_std_mps = rng.Uniform(0.0, 0.1);
+      tracks.push_back(t);
+    }
+    const Prediction prediction(tracks, PredictionConfig{rng.Uniform(0, 0.2), 0.05, 0.2, 5.0});
+    const double v = rng.Uniform(-0.5, 1.0), w = rng.Uniform(-2.0, 2.0), step = 0.05;
+    std::vector<Vec2> positions;
+    for (int i = 1; i <= 100; ++i) {  // the exact arc, as Simulate computes it
+      const double t = i * step;
+      positions.push_back(std::abs(w) < 1e-9
+                              ? Vec2(v * t, 0.0)
+                              : (v / w) * Vec2(std::sin(w * t), 1.0 - std::cos(w * t)));
+    }
+    for (const double gap : {0.0, 0.2}) {
+      const int from = static_cast<int>(rng.UniformInt(0, 20));
+      int expected = 100;
+      for (int i = from; i < 100 && expected == 100; ++i) {
+        if (prediction.Within(positions[i], (i + 1) * step, 0.25, gap)) expected = i;
+      }
+      EXPECT_EQ(prediction.FirstWithin(positions.data(), 100, from, step, std::abs(v), 0.25, gap),
+                expected)
+          << "trial " << trial << " gap " << gap;
+    }
+  }
 }
 
 TEST(Prediction, WithoutTracksARolloutIsWhatItWas) {

@@ -328,6 +328,35 @@ TEST(Spawn, SquareCrossingAgentsCrossFromOneHalfToTheOther) {
   }
 }
 
+TEST(Spawn, FlowAgentsStartAndEndInTheirAreasThroughTheViaPointsAtSpeedsInRange) {
+  const SpawnClearance clear{Vec2(0.0, 0.0), Vec2(20.0, 0.0), 0.3, 0.2};
+  const FlowRule flow{Vec2(10, -1), Vec2(12, 1), Vec2(1, -1), Vec2(3, 1), {Vec2(6, 0)}, 0.4, 0.6};
+  std::vector<AgentSpec> placed;
+  double slowest = 1.0, fastest = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    Rng rng = Rng::ForStream(3, "crowd/" + std::to_string(k));
+    const std::optional<AgentSpec> agent = FlowAgent(AgentSpec{}, flow, placed, clear, rng);
+    ASSERT_TRUE(agent.has_value());
+    ASSERT_EQ(agent->route_m.size(), 3u);
+    const Vec2 start = agent->route_m.front(), goal = agent->route_m.back();
+    EXPECT_TRUE((start.array() >= flow.from_lo_m.array()).all() &&
+                (start.array() <= flow.from_hi_m.array()).all());
+    EXPECT_TRUE((goal.array() >= flow.to_lo_m.array()).all() &&
+                (goal.array() <= flow.to_hi_m.array()).all());
+    EXPECT_EQ(agent->route_m[1], Vec2(6, 0));
+    slowest = std::min(slowest, agent->preferred_speed_mps);
+    fastest = std::max(fastest, agent->preferred_speed_mps);
+    for (const AgentSpec& other : placed) {
+      EXPECT_GE((start - other.route_m.front()).norm(), 0.3 + 0.3 + 0.2);
+      EXPECT_GE((goal - other.route_m.back()).norm(), 0.3 + 0.3 + 0.2);
+    }
+    placed.push_back(*agent);
+  }
+  EXPECT_GE(slowest, 0.4);
+  EXPECT_LE(fastest, 0.6);
+  EXPECT_LT(slowest, fastest);  // drawn, not fixed
+}
+
 TEST(Spawn, NoRoomIsReportedNotLoopedOn) {
   // A circle of 0.5 m has room for no agent of 0.3 m beside the robot's start at its centre.
   const SpawnClearance clear{Vec2::Zero(), Vec2::Zero(), 0.3, 0.2};

@@ -165,6 +165,26 @@ TEST(CrowdFamily, CircleCrossingArrivesWithPrediction) {
   EXPECT_LE(at_fault, 2);
 }
 
+/// The other crowd families, with tracks and prediction, on seeds 1-20: floors a little under
+/// their rates over 200 seeds (docs/results.md: corridor 94 %, doorway 68.5 %, paper walkers
+/// 97 %), and never a person hit at the robot's fault.
+TEST(CrowdFamily, CorridorDoorwayAndPaperWalkersArriveAndNeverHitAtFault) {
+  const std::pair<const char*, int> families[] = {{"crowd/corridor_flow.yaml", 17},
+                                                  {"crowd/doorway.yaml", 11},
+                                                  {"crowd/paper_walkers.yaml", 18}};
+  for (const auto& [file, floor] : families) {
+    const scenario::LoadedScenario loaded = scenario::LoadScenario(kScenarios + file);
+    int arrived = 0;
+    for (const EpisodeResult& r : RunSeeds(loaded, 1, 20)) {
+      ASSERT_TRUE(r.social.has_value());
+      arrived += r.outcome == "arrived";
+      EXPECT_EQ(r.social->person_collisions_at_fault, 0) << file << " seed " << r.seed;
+    }
+    std::printf("%s: %d of 20 arrived\n", file, arrived);
+    EXPECT_GE(arrived, floor) << file;
+  }
+}
+
 /// The reactive DWA's known failures with moving bodies, as regression cases with tracks and
 /// prediction: a walker met head-on 0.2 m off the robot's line in a corridor (every seed a
 /// collision without prediction), and the walker that pinned the robot against the east wall.

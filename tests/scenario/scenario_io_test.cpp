@@ -311,6 +311,22 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        kBase,
        {{"start.x_m.deep=1"}},
        "--set start.x_m.deep=1: start.x_m.deep: x_m is not a mapping"},
+      {"crowd flow area of one point",
+       With("crowd: {flows: [{count: 1, from_m: [[1, 1]], to_m: [[4, 1], [5, 3]]}]}\n"),
+       {},
+       "t.yaml:10:36: crowd.flows[0].from_m = 1 points: needs two points, opposite corners of a "
+       "rectangle"},
+      {"crowd flow off the map",
+       With("crowd: {flows: [{count: 1, from_m: [[0, 0], [1, 1]], to_m: [[4, 1], [9, 3]],\n"
+            "  via_m: [[3, 7]]}]}\n"),
+       {},
+       "t.yaml:10:60: crowd.flows[0].to_m = (4, 1) to (9, 3): the agents' area must lie on the "
+       "map\nt.yaml:11:10: crowd.flows[0].via_m = (3, 7): is outside the map"},
+      {"crowd flow speeds",
+       With("crowd: {flows: [{count: 1, from_m: [[0, 0], [1, 1]], to_m: [[4, 1], [5, 3]],\n"
+            "  min_speed_mps: 0.8, max_speed_mps: 0.5}]}\n"),
+       {},
+       "t.yaml:11:38: crowd.flows[0].max_speed_mps = 0.5: must be at least min_speed_mps (0.8)"},
       {"YAML syntax",
        "map: [1, 2\n",
        {},
