@@ -40,6 +40,9 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.preferred_inflation_m = config.smoothing.safety_distance_m;
   control::LocalPlannerSettings& local = config.local;
   local.limits.max_speed_mps = s.robot.max_speed_mps;
+  // (Not -0.0 when 0: the limit enters the arithmetic of every cycle.)
+  if (s.robot.max_reverse_speed_mps > 0.0)
+    local.limits.min_speed_mps = -s.robot.max_reverse_speed_mps;
   local.limits.max_yaw_rate_radps = s.robot.max_yaw_rate_radps;
   local.limits.max_accel_mps2 = s.robot.max_accel_mps2;
   local.limits.max_brake_mps2 = s.robot.max_accel_mps2;

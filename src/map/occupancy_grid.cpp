@@ -33,11 +33,6 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, Vec2 or
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
 }
 
-void OccupancyGrid::SetBlocked(Cell c, bool blocked) {
-  NAVBED_CHECK(InBounds(c), c.i, c.j, width_, height_);
-  cells_[Index(c)] = blocked ? 1 : 0;
-}
-
 std::size_t OccupancyGrid::BlockedCount() const {
   return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/check.hpp"
 #include "core/error.hpp"
 #include "core/geometry.hpp"
 
@@ -60,7 +61,11 @@ class OccupancyGrid {
   bool IsBlocked(Cell c) const { return !InBounds(c) || cells_[Index(c)] != 0; }
   bool IsFree(Cell c) const { return !IsBlocked(c); }
   /// Marks an in-bounds cell (checked) blocked or free.
-  void SetBlocked(Cell c, bool blocked);
+  /// Inline: map edits (inflation stamps, sensed cells) are made cell by cell.
+  void SetBlocked(Cell c, bool blocked) {
+    NAVBED_CHECK(InBounds(c), c.i, c.j, width_, height_);
+    cells_[Index(c)] = blocked ? 1 : 0;
+  }
 
   /// Centre of cell c in the world frame, m. Defined for any c, in bounds or not.
   Vec2 CellCenter(Cell c) const {

@@ -165,6 +165,8 @@ struct RobotConfig {
       control::RobotLimits{}.max_yaw_accel_radps2;  ///< angular acceleration limit, > 0
   double wheel_radius_m = 0.05;       ///< > 0
   double wheel_base_m = 0.3;          ///< distance between the wheels, > 0
+  /// How fast the local planner may drive backwards, >= 0 (0: never, the paper's robot).
+  double max_reverse_speed_mps = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -176,6 +178,7 @@ struct RobotConfig {
     v("max_yaw_accel_radps2", max_yaw_accel_radps2, NumberRule::Positive());
     v("wheel_radius_m", wheel_radius_m, NumberRule::Positive());
     v("wheel_base_m", wheel_base_m, NumberRule::Positive());
+    v("max_reverse_speed_mps", max_reverse_speed_mps, NumberRule::NonNegative());
   }
 };
 

@@ -66,7 +66,8 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        With("robot: {radius_m: 0.2, colour: red}\n"),
        {},
        "t.yaml:10:24: robot.colour: unknown key (known here: radius_m, footprint_m, max_speed_mps, "
-       "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m)"},
+       "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m, "
+       "max_reverse_speed_mps)"},
       {"unknown top-level key",
        With("colour: red\n"),
        {},
@@ -302,7 +303,8 @@ TEST(ParseScenario, EachRuleRejectsWithALocatedMessage) {
        {{"robot.colour=red"}},
        "--set robot.colour=red: robot.colour: unknown key (known here: radius_m, footprint_m, "
        "max_speed_mps, "
-       "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m)"},
+       "max_yaw_rate_radps, max_accel_mps2, max_yaw_accel_radps2, wheel_radius_m, wheel_base_m, "
+       "max_reverse_speed_mps)"},
       {"override malformed",
        kBase,
        {{"robot.radius_m"}},
