@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "episode/components.hpp"
 #include "episode/episode_io.hpp"
 #include "scenario/scenario_io.hpp"
 
@@ -35,6 +36,20 @@ TEST(RunEpisode, SameSeedSameRun) {
   EXPECT_EQ(without_wall(a), without_wall(b));
   const EpisodeResult other = RunEpisode(loaded, 4);
   EXPECT_NE(other.unknown_cells, a.unknown_cells);  // the seed does change the experiment
+}
+
+// robot.max_reverse_speed_mps reaches the local planner's limits as a negative least speed, and
+// its default leaves them as they were: +0.0, not -0.0 (the limit enters every cycle's
+// arithmetic, so a sign bit would change run hashes).
+TEST(RunEpisode, TheReverseSpeedKeyBecomesTheLocalPlannersLeastSpeed) {
+  const std::string path = kScenarios + "crowd/square_crossing.yaml";
+  const scenario::LoadedScenario plain = scenario::LoadScenario(path);
+  const scenario::LoadedScenario reversing =
+      scenario::LoadScenario(path, {scenario::Override{"robot.max_reverse_speed_mps=0.3"}});
+  const double least = FusionConfigFor(plain.scenario).local.limits.min_speed_mps;
+  EXPECT_EQ(least, 0.0);
+  EXPECT_FALSE(std::signbit(least));
+  EXPECT_EQ(FusionConfigFor(reversing.scenario).local.limits.min_speed_mps, -0.3);
 }
 
 // Mapless (planner.prior = none): the world is the same, the robot knows only its pose and the
