@@ -44,7 +44,11 @@ std::vector<NearObstacle> StaticObstacles::Near(const Vec2& p, double range_m) c
   // The candidates: every box when there are few (an open floor has its four walls), else
   // those of the buckets the range meets, each once (a stamp per box, per thread: the
   // obstacles are shared read-only).
-  std::vector<int> candidates;
+  // Scratch buffers per thread (the obstacles are shared read-only): no allocation per query.
+  thread_local std::vector<int> candidates;
+  thread_local std::vector<std::pair<NearObstacle, int>> found;
+  candidates.clear();
+  found.clear();
   if (boxes_.size() <= kFewBoxes) {
     for (int k = 0; k < static_cast<int>(boxes_.size()); ++k) candidates.push_back(k);
   } else {
@@ -69,7 +73,6 @@ std::vector<NearObstacle> StaticObstacles::Near(const Vec2& p, double range_m) c
       }
     }
   }
-  std::vector<std::pair<NearObstacle, int>> found;
   for (int k : candidates) {
     const Box& b = boxes_[k];
     const Vec2 nearest = p.cwiseMax(b.lo).cwiseMin(b.hi);

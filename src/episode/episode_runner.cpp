@@ -218,9 +218,15 @@ bool Episode::Impl::Start() {
     return false;
   }
   map::OccupancyGrid truth = PlaceUnknownObstacles();
-  // The agents' delay needs the crowd without the robot beside it (only when they see it).
+  // The agents' delay needs the crowd without the robot beside it: only when they see it, and
+  // only when one of them can arrive (a route that stops; cycling and pacing agents never do).
   std::unique_ptr<crowd::Crowd> shadow =
       s_.crowd.robot_visible ? BuildCrowd(loaded_, truth, seed_) : nullptr;
+  if (shadow &&
+      std::none_of(shadow->specs().begin(), shadow->specs().end(), [](const crowd::AgentSpec& a) {
+        return a.route_end == crowd::RouteEnd::kStop || a.route_m.size() == 1;
+      }))
+    shadow.reset();
   world_ = BuildWorld(loaded_, std::move(truth), seed_);
   if (world_->crowd()) {
     social_.emplace(s_.robot.radius_m, goal_m_, 1.0 / s_.sim.physics_hz, std::move(shadow));
