@@ -98,4 +98,46 @@ std::optional<AgentSpec> FlowAgent(const AgentSpec& prototype, const FlowRule& f
   return agent;
 }
 
+std::optional<std::vector<AgentSpec>> FlowGroup(const AgentSpec& prototype, const FlowRule& flow,
+                                                int size, const std::vector<AgentSpec>& placed,
+                                                const SpawnClearance& clear, Rng& rng,
+                                                int max_draws) {
+  const double speed =
+      flow.min_speed_mps + rng.Uniform01() * (flow.max_speed_mps - flow.min_speed_mps);
+  const double spacing = 2.0 * prototype.radius_m + clear.discomfort_m;
+  for (int draw = 0; draw < max_draws; ++draw) {
+    const auto uniform = [&](const Vec2& lo, const Vec2& hi) {
+      const double x = lo.x() + rng.Uniform01() * (hi.x() - lo.x());  // two statements: in order
+      const double y = lo.y() + rng.Uniform01() * (hi.y() - lo.y());
+      return Vec2(x, y);
+    };
+    const Vec2 start = uniform(flow.from_lo_m, flow.from_hi_m);
+    const Vec2 goal = uniform(flow.to_lo_m, flow.to_hi_m);
+    const Vec2 first = flow.via_m.empty() ? goal : flow.via_m.front();
+    const Vec2 last = flow.via_m.empty() ? start : flow.via_m.back();
+    const auto across = [](const Vec2& from, const Vec2& to) {
+      const Vec2 d = to - from;
+      return d.norm() > 1e-9 ? Vec2(-d.y(), d.x()) / d.norm() : Vec2(0.0, 1.0);
+    };
+    const Vec2 side_start = across(start, first), side_goal = across(last, goal);
+    std::vector<AgentSpec> group;
+    std::vector<AgentSpec> with_group = placed;
+    bool room = true;
+    for (int m = 0; m < size && room; ++m) {
+      const double offset = (m - 0.5 * (size - 1)) * spacing;
+      AgentSpec agent = prototype;
+      agent.preferred_speed_mps = speed;
+      agent.route_m = {start + offset * side_start};
+      agent.route_m.insert(agent.route_m.end(), flow.via_m.begin(), flow.via_m.end());
+      agent.route_m.push_back(goal + offset * side_goal);
+      room = Clear(agent.route_m.front(), agent.radius_m, false, with_group, clear) &&
+             Clear(agent.route_m.back(), agent.radius_m, true, with_group, clear);
+      group.push_back(agent);
+      with_group.push_back(agent);
+    }
+    if (room) return group;
+  }
+  return std::nullopt;
+}
+
 }  // namespace navbed::crowd

@@ -53,5 +53,14 @@ struct FlowRule {
 std::optional<AgentSpec> FlowAgent(const AgentSpec& prototype, const FlowRule& flow,
                                    const std::vector<AgentSpec>& placed,
                                    const SpawnClearance& clear, Rng& rng, int max_draws = 1000);
+/// A group of `size` agents walking a flow together: one draw of speed, start and goal as
+/// FlowAgent's, the members side by side across the walking direction (centres two radii plus
+/// the discomfort distance apart, the row centred on the draw) at the start and at the goal,
+/// sharing the via points and the speed. Every member keeps clear as a single agent would;
+/// nullopt after `max_draws` draws without room for all.
+std::optional<std::vector<AgentSpec>> FlowGroup(const AgentSpec& prototype, const FlowRule& flow,
+                                                int size, const std::vector<AgentSpec>& placed,
+                                                const SpawnClearance& clear, Rng& rng,
+                                                int max_draws = 1000);
 
 }  // namespace navbed::crowd

@@ -66,25 +66,29 @@ std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
                                       s.robot.radius_m, discomfort_m, obstacles.get()};
     for (int k = 0; k < count; ++k) {
       Rng rng = Rng::ForStream(seed, "crowd/" + std::to_string(agents.size()));
-      std::optional<crowd::AgentSpec> agent = draw(agents, clear, rng);
-      if (!agent) {
+      std::optional<std::vector<crowd::AgentSpec>> drawn = draw(agents, clear, rng);
+      if (!drawn) {
         throw InputError(Problem{SourceLocation{loaded.path, 0, 0}, field, std::to_string(count),
                                  "no room for agent " + std::to_string(k) +
                                      " in 1000 draws for seed " + std::to_string(seed) +
                                      "; fewer agents or more room"});
       }
-      agents.push_back(*agent);
+      agents.insert(agents.end(), drawn->begin(), drawn->end());
     }
+  };
+  // One agent drawn, as a group of one.
+  const auto one = [](std::optional<crowd::AgentSpec> agent) {
+    return agent ? std::optional<std::vector<crowd::AgentSpec>>({*agent}) : std::nullopt;
   };
   spawn("crowd.circle.count", c.circle.count, c.circle.discomfort_m,
         [&](const auto& placed, const auto& clear, Rng& rng) {
-          return crowd::CircleCrossingAgent(prototype, c.circle.center_m, c.circle.radius_m,
-                                            c.circle.noise_m, placed, clear, rng);
+          return one(crowd::CircleCrossingAgent(prototype, c.circle.center_m, c.circle.radius_m,
+                                                c.circle.noise_m, placed, clear, rng));
         });
   spawn("crowd.square.count", c.square.count, c.square.discomfort_m,
         [&](const auto& placed, const auto& clear, Rng& rng) {
-          return crowd::SquareCrossingAgent(prototype, c.square.center_m, c.square.width_m, placed,
-                                            clear, rng);
+          return one(crowd::SquareCrossingAgent(prototype, c.square.center_m, c.square.width_m,
+                                                placed, clear, rng));
         });
   for (std::size_t f = 0; f < c.flows.size(); ++f) {
     const scenario::CrowdFlowSpec& flow = c.flows[f];
@@ -100,7 +104,9 @@ std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
     const std::string field = "crowd.flows[" + std::to_string(f) + "].count";
     spawn(field.c_str(), flow.count, flow.discomfort_m,
           [&](const auto& placed, const auto& clear, Rng& rng) {
-            return crowd::FlowAgent(prototype, rule, placed, clear, rng);
+            return flow.group_size == 1
+                       ? one(crowd::FlowAgent(prototype, rule, placed, clear, rng))
+                       : crowd::FlowGroup(prototype, rule, flow.group_size, placed, clear, rng);
           });
   }
   return std::make_unique<crowd::Crowd>(std::move(agents), crowd::MakeCrowdModel(c.model),

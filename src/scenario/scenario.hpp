@@ -478,8 +478,11 @@ struct SquareCrossingSpec {
 /// points `via_m` (a doorway, a corner: the models steer straight at the next point) to a
 /// uniform point of `to_m`, at a preferred speed uniform in [min_speed_mps, max_speed_mps] (both
 /// default to the crowd's preferred speed); starts and goals keep clear as in the crossings.
+/// With group_size > 1 each of the `count` draws is a group walking together (crowd::FlowGroup:
+/// side by side, one speed and route), so the flow has count x group_size agents.
 struct CrowdFlowSpec {
   int count = 0;
+  int group_size = 1;
   std::vector<Vec2> from_m;
   std::vector<Vec2> to_m;
   std::vector<Vec2> via_m;
@@ -490,6 +493,7 @@ struct CrowdFlowSpec {
   template <typename V>
   void Visit(V& v) {
     v("count", count, NumberRule::Between(0, 1000));
+    v("group_size", group_size, NumberRule::Between(1, 10));
     v("from_m", from_m);
     v("to_m", to_m);
     v("via_m", via_m);

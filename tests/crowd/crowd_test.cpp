@@ -357,6 +357,37 @@ TEST(Spawn, FlowAgentsStartAndEndInTheirAreasThroughTheViaPointsAtSpeedsInRange)
   EXPECT_LT(slowest, fastest);  // drawn, not fixed
 }
 
+TEST(Spawn, AFlowGroupWalksSideBySideOneSpeedOneRoute) {
+  const SpawnClearance clear{Vec2(0.0, 0.0), Vec2(20.0, 0.0), 0.3, 0.2};
+  const FlowRule flow{Vec2(10, -2), Vec2(12, 2), Vec2(1, -2), Vec2(3, 2), {}, 0.4, 0.6};
+  Rng rng = Rng::ForStream(4, "crowd/0");
+  const std::optional<std::vector<AgentSpec>> group =
+      FlowGroup(AgentSpec{}, flow, 3, {}, clear, rng);
+  ASSERT_TRUE(group.has_value());
+  ASSERT_EQ(group->size(), 3u);
+  const AgentSpec& a = (*group)[0];
+  for (const AgentSpec& m : *group) {
+    EXPECT_EQ(m.preferred_speed_mps, a.preferred_speed_mps);
+    ASSERT_EQ(m.route_m.size(), 2u);
+  }
+  // Neighbours 2 r + discomfort apart, across the walking direction, at both ends.
+  for (std::size_t k = 1; k < 3; ++k) {
+    for (const std::size_t end : {std::size_t{0}, std::size_t{1}}) {
+      const Vec2 step = (*group)[k].route_m[end] - (*group)[k - 1].route_m[end];
+      EXPECT_NEAR(step.norm(), 0.8, 1e-9);
+      const Vec2 walk = (*group)[1].route_m[1] - (*group)[1].route_m[0];
+      if (end == 0) {
+        EXPECT_NEAR(step.dot(walk), 0.0, 1e-9);
+      }
+    }
+  }
+  // The middle member walks the drawn route: inside the flow's rectangles.
+  EXPECT_TRUE(((*group)[1].route_m[0].array() >= flow.from_lo_m.array()).all() &&
+              ((*group)[1].route_m[0].array() <= flow.from_hi_m.array()).all());
+  EXPECT_TRUE(((*group)[1].route_m[1].array() >= flow.to_lo_m.array()).all() &&
+              ((*group)[1].route_m[1].array() <= flow.to_hi_m.array()).all());
+}
+
 TEST(Spawn, NoRoomIsReportedNotLoopedOn) {
   // A circle of 0.5 m has room for no agent of 0.3 m beside the robot's start at its centre.
   const SpawnClearance clear{Vec2::Zero(), Vec2::Zero(), 0.3, 0.2};
