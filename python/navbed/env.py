@@ -8,6 +8,9 @@ Observation: a dict of numpy arrays chosen by ``observation`` (default scan, goa
   goal    float32 (2,)      the goal in the robot frame (x ahead, y to the left), m
   twist   float32 (2,)      the robot's (v m/s, w rad/s)
   window  uint8 (N, N)      the rolling window around the robot, north up, 255 blocked
+  tracks  float32 (K, 6)    the planner's tracks of moving bodies (tracker.source truth or
+                            lidar), nearest first, each (valid, x, y, vx, vy, radius) in the
+                            robot frame, predicted to now; rows beyond the tracks all 0
 Action: ``"twist"`` (v, w) or ``"wheels"`` (left, right wheel speed, rad/s), clipped into
 ``action_space`` (the robot's limits; backwards as fast as forwards) and then through the
 motors' own ramps and limits. A NaN or inf raises :class:`navbed.InputError`.
@@ -29,8 +32,11 @@ import numpy as np
 
 from . import _core, spaces
 
-OBSERVATION_KEYS = ("scan", "goal", "twist", "window")
+OBSERVATION_KEYS = ("scan", "goal", "twist", "window", "tracks")
 DEFAULT_OBSERVATION = ("scan", "goal", "twist")
+
+#: Floats per row of the "tracks" observation: valid, x, y, vx, vy, radius.
+TRACK_FIELDS = 6
 
 #: The default reward's terms.
 ARRIVAL_REWARD = 10.0
@@ -63,18 +69,21 @@ def _check_keys(observation: Sequence[str]) -> Tuple[str, ...]:
 
 
 def _select(arrays, keys) -> Dict[str, np.ndarray]:
-    """The observation dict of the chosen keys from the core's (scan, goal, twist, window)."""
-    values = dict(zip(("scan", "goal", "twist", "window"), arrays))
+    """The observation dict of the chosen keys from the core's (scan, goal, twist, window,
+    tracks)."""
+    values = dict(zip(OBSERVATION_KEYS, arrays))
     return {key: values[key] for key in keys}
 
 
-def _observation_spaces(beams: int, range_m: float, cells: int, keys) -> Dict[str, Any]:
+def _observation_spaces(beams: int, range_m: float, cells: int, tracks: int,
+                        keys) -> Dict[str, Any]:
     big = np.finfo(np.float32).max
     all_spaces = {
         "scan": spaces.box(0.0, range_m, (beams,), np.float32),
         "goal": spaces.box(-big, big, (2,), np.float32),
         "twist": spaces.box(-big, big, (2,), np.float32),
         "window": spaces.box(0, 255, (cells, cells), np.uint8),
+        "tracks": spaces.box(-big, big, (tracks, TRACK_FIELDS), np.float32),
     }
     return {key: all_spaces[key] for key in keys}
 
@@ -85,19 +94,22 @@ class Env:
     scenario: a path or a :class:`navbed.Scenario`; seed: the first reset's seed (default the
     scenario's); observation: the keys to observe; action: "twist" or "wheels"; reward: a
     callable replacing :func:`default_reward`; window_cells: the window image's side;
-    render_size: (width, height) of render()'s image."""
+    max_tracks: the rows of the tracks observation; render_size: (width, height) of render()'s
+    image."""
 
     metadata = {"render_modes": ["rgb_array"]}
 
     def __init__(self, scenario, seed: Optional[int] = None,
                  observation: Sequence[str] = DEFAULT_OBSERVATION, action: str = "twist",
                  reward: Optional[Callable] = None, window_cells: int = 64,
-                 render_size: Tuple[int, int] = (640, 480), seed_step: int = 1):
+                 render_size: Tuple[int, int] = (640, 480), seed_step: int = 1,
+                 max_tracks: int = 8):
         self.scenario = _scenario(scenario)
         self._keys = _check_keys(observation)
         cells = window_cells if "window" in self._keys else 0
-        self._action_kind, self._cells = action, cells
-        self._core = _core.StepEnv(self.scenario, action, cells)
+        tracks = max_tracks if "tracks" in self._keys else 0
+        self._action_kind, self._cells, self._tracks = action, cells, tracks
+        self._core = _core.StepEnv(self.scenario, action, cells, tracks)
         self._reward = reward or default_reward
         self._next_seed = self.scenario.seed if seed is None else int(seed)
         self._seed_step = int(seed_step)
@@ -108,7 +120,7 @@ class Env:
         self.render_mode = "rgb_array"
         self.metadata = dict(self.metadata, render_fps=self.scenario.control_hz)
         self.observation_space = spaces.dict_space(
-            _observation_spaces(self._core.beams, self._core.range_m, cells, self._keys))
+            _observation_spaces(self._core.beams, self._core.range_m, cells, tracks, self._keys))
         self.action_space = spaces.box(np.array(self._core.action_low, np.float32),
                                        np.array(self._core.action_high, np.float32), (2,), np.float32)
 
@@ -140,7 +152,7 @@ class Env:
         if a.size != 2:
             raise ValueError(f"action must have 2 elements, not {a.size}")
         a0, a1 = a.flat
-        *arrays, distance, terminated, truncated, time_s = self._core.step(a0, a1)
+        arrays, distance, terminated, truncated, time_s = self._core.step(a0, a1)
         info = self._info(distance, self._distance - distance, time_s, terminated or truncated)
         self._distance = distance
         obs = _select(arrays, self._keys)
@@ -160,7 +172,7 @@ class Env:
 
     def close(self):
         """Frees the world (the environment can be reset again)."""
-        self._core = _core.StepEnv(self.scenario, self._action_kind, self._cells)
+        self._core = _core.StepEnv(self.scenario, self._action_kind, self._cells, self._tracks)
         self._started = False
 
     @property
@@ -183,15 +195,18 @@ class VectorEnv:
 
     def __init__(self, scenario, n: int, seeds: Optional[Sequence[int]] = None,
                  threads: Optional[int] = None, observation: Sequence[str] = DEFAULT_OBSERVATION,
-                 action: str = "twist", reward: Optional[Callable] = None, window_cells: int = 64):
+                 action: str = "twist", reward: Optional[Callable] = None, window_cells: int = 64,
+                 max_tracks: int = 8):
         if n < 1:
             raise ValueError("n must be >= 1")
         self.scenario = _scenario(scenario)
         self.num_envs = int(n)
         self._keys = _check_keys(observation)
         cells = window_cells if "window" in self._keys else 0
+        tracks = max_tracks if "tracks" in self._keys else 0
         threads = (os.cpu_count() or 1) if threads is None else int(threads)
-        self._core = _core.VectorStepEnv(self.scenario, action, cells, self.num_envs, threads)
+        self._core = _core.VectorStepEnv(self.scenario, action, cells, self.num_envs, threads,
+                                         tracks)
         self._reward = reward or default_reward
         base = self.scenario.seed
         self._seeds = list(seeds) if seeds is not None else [base + k for k in range(n)]
@@ -199,7 +214,7 @@ class VectorEnv:
             raise ValueError(f"seeds must have {n} entries")
         single = _core.StepEnv(self.scenario, action, 0)
         self.single_observation_space = spaces.dict_space(
-            _observation_spaces(single.beams, single.range_m, cells, self._keys))
+            _observation_spaces(single.beams, single.range_m, cells, tracks, self._keys))
         self.single_action_space = spaces.box(np.array(single.action_low, np.float32),
                                               np.array(single.action_high, np.float32), (2,), np.float32)
         self.action_space = spaces.box(np.tile(single.action_low, (n, 1)).astype(np.float32),

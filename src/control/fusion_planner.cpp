@@ -271,14 +271,20 @@ void FusionPlanner::OnTracks(const std::vector<TrackedObstacle>& tracks, double 
   tracks_t_s_ = t_s;
 }
 
+std::vector<TrackedObstacle> FusionPlanner::TracksNow(double t_s) const {
+  std::vector<TrackedObstacle> now = tracks_;
+  for (TrackedObstacle& track : now) track.p_m += (t_s - tracks_t_s_) * track.v_mps;
+  return now;
+}
+
 std::vector<TrackedObstacle> FusionPlanner::TracksAt(double t_s) const {
-  std::vector<TrackedObstacle> moved;
-  for (TrackedObstacle track : tracks_) {
-    if (track.v_mps.norm() < config_.moving_track_min_speed_mps) continue;
-    track.p_m += (t_s - tracks_t_s_) * track.v_mps;
-    moved.push_back(track);
-  }
-  return moved;
+  std::vector<TrackedObstacle> moving = TracksNow(t_s);
+  moving.erase(std::remove_if(moving.begin(), moving.end(),
+                              [this](const TrackedObstacle& track) {
+                                return track.v_mps.norm() < config_.moving_track_min_speed_mps;
+                              }),
+               moving.end());
+  return moving;
 }
 
 void FusionPlanner::OnScan(const ScanView& scan, double t_s) {

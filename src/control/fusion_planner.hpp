@@ -184,6 +184,9 @@ class FusionPlanner {
   const LocalPlanner& local_planner() const { return *local_; }
   /// The latest local planner cycle (no arcs while a recovery drives).
   const LocalPlan& last_local() const { return last_local_; }
+  /// The last tracks (OnTracks, or the planner's own tracker), each predicted at constant
+  /// velocity to `t_s`: what a learning policy observes of the movers (navbed.Env's "tracks").
+  std::vector<TrackedObstacle> TracksNow(double t_s) const;
   /// The moving obstacles the latest local planner cycle was given (none while a recovery
   /// drives).
   const std::vector<TrackedObstacle>& last_obstacles() const { return last_obstacles_; }
@@ -224,7 +227,7 @@ class FusionPlanner {
   void StartRecovery(const Pose2& pose, double t_s, const std::string& reason);
   /// The local planner's cycle, with the escape (see Control()).
   void PlanLocally(LocalPlanInput& input, const Twist2& twist);
-  /// The last tracks that move (moving_track_min_speed_mps), at constant velocity to `t_s`.
+  /// TracksNow(t_s) less those slower than moving_track_min_speed_mps.
   std::vector<TrackedObstacle> TracksAt(double t_s) const;
 
   map::OccupancyGrid known_;

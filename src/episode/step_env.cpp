@@ -32,7 +32,7 @@ void RequireFinite(double a0, double a1, const char* where, const std::string& f
 StepEnv::StepEnv(std::shared_ptr<const scenario::LoadedScenario> loaded, StepEnvConfig config)
     : loaded_(std::move(loaded)), config_(config) {
   NAVBED_CHECK(loaded_ != nullptr);
-  NAVBED_CHECK(config_.window_cells >= 0);
+  NAVBED_CHECK(config_.window_cells >= 0 && config_.max_tracks >= 0);
 }
 
 void StepEnv::Reset(std::uint64_t seed) {
@@ -90,12 +90,37 @@ double StepEnv::distance_to_goal_m() const {
   return (episode_->goal_m() - episode_->robot_pose().p_m).norm();
 }
 
-void StepEnv::Observe(float* scan, float* goal, float* twist, std::uint8_t* window) const {
-  ObserveEpisode(*episode_, config_.window_cells, scan, goal, twist, window);
+void StepEnv::Observe(float* scan, float* goal, float* twist, std::uint8_t* window,
+                      float* tracks) const {
+  ObserveEpisode(*episode_, config_.window_cells, scan, goal, twist, window, config_.max_tracks,
+                 tracks);
 }
 
+namespace {
+
+/// The planner's tracks as rows of kTrackFields (see step_env.hpp), nearest first.
+void ObserveTracks(const Episode& episode, const Pose2& pose, int max_tracks, float* rows) {
+  std::fill(rows, rows + static_cast<std::size_t>(max_tracks) * kTrackFields, 0.0f);
+  std::vector<TrackedObstacle> tracks = episode.planner().TracksNow(episode.time_s());
+  std::stable_sort(tracks.begin(), tracks.end(), [&](const auto& a, const auto& b) {
+    return (a.p_m - pose.p_m).squaredNorm() < (b.p_m - pose.p_m).squaredNorm();
+  });
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  const auto frame = [&](const Vec2& d) {
+    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  for (int k = 0; k < max_tracks && k < static_cast<int>(tracks.size()); ++k) {
+    const Vec2 p = frame(tracks[k].p_m - pose.p_m), v = frame(tracks[k].v_mps);
+    float* row = rows + static_cast<std::size_t>(k) * kTrackFields;
+    const double fields[kTrackFields] = {1.0, p.x(), p.y(), v.x(), v.y(), tracks[k].radius_m};
+    for (int f = 0; f < kTrackFields; ++f) row[f] = static_cast<float>(fields[f]);
+  }
+}
+
+}  // namespace
+
 void ObserveEpisode(const Episode& episode, int window_cells, float* scan, float* goal,
-                    float* twist, std::uint8_t* window) {
+                    float* twist, std::uint8_t* window, int max_tracks, float* tracks) {
   const Pose2 pose = episode.robot_pose();
   const sim::LidarScan* last = episode.last_scan();
   const int n = episode.scenario().scenario.lidar.beams;
@@ -111,6 +136,7 @@ void ObserveEpisode(const Episode& episode, int window_cells, float* scan, float
   const Twist2 v = episode.robot_twist();
   twist[0] = static_cast<float>(v.v_mps);
   twist[1] = static_cast<float>(v.w_radps);
+  if (max_tracks > 0 && tracks != nullptr) ObserveTracks(episode, pose, max_tracks, tracks);
   if (window_cells == 0 || window == nullptr) return;
   const map::OccupancyGrid& grid = episode.planner().window().grid();
   const int side = window_cells;
@@ -221,10 +247,12 @@ namespace {
 
 /// Row k of the observation buffers.
 void ObserveRow(const StepEnv& env, int k, float* scan, float* goal, float* twist,
-                std::uint8_t* window, double* distance_m) {
+                std::uint8_t* window, float* tracks, double* distance_m) {
   const int beams = env.beams(), cells = env.config().window_cells;
+  const std::size_t track_floats = static_cast<std::size_t>(env.config().max_tracks) * kTrackFields;
   env.Observe(scan + static_cast<std::size_t>(k) * beams, goal + 2 * k, twist + 2 * k,
-              window ? window + static_cast<std::size_t>(k) * cells * cells : nullptr);
+              window ? window + static_cast<std::size_t>(k) * cells * cells : nullptr,
+              tracks ? tracks + k * track_floats : nullptr);
   if (distance_m) distance_m[k] = env.distance_to_goal_m();
 }
 
@@ -247,18 +275,18 @@ void VectorStepEnv::Step(const double* actions, const std::vector<std::uint64_t>
     if (status[k].terminated || status[k].truncated) {
       if (out.final_scan) {
         ObserveRow(env, k, out.final_scan, out.final_goal, out.final_twist, out.final_window,
-                   out.final_distance_m);
+                   out.final_tracks, out.final_distance_m);
       }
       ended_[k] = env.episode().TakeResult();
       env.Reset(next_seeds[k]);
     }
-    ObserveRow(env, k, out.scan, out.goal, out.twist, out.window, out.distance_m);
+    ObserveRow(env, k, out.scan, out.goal, out.twist, out.window, out.tracks, out.distance_m);
   });
 }
 
 void VectorStepEnv::Observe(const Output& out) const {
   for (int k = 0; k < size(); ++k) {
-    ObserveRow(*envs_[k], k, out.scan, out.goal, out.twist, out.window, out.distance_m);
+    ObserveRow(*envs_[k], k, out.scan, out.goal, out.twist, out.window, out.tracks, out.distance_m);
   }
 }
 

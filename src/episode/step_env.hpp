@@ -7,7 +7,10 @@
 /// planner (its ranges, one per beam, max range where nothing was hit), the goal relative to
 /// the robot (x, y, m), the robot's twist (v m/s, w rad/s), and optionally the rolling window
 /// as a north-up image (uint8, 255 blocked, 0 free, `window_cells` square, centred on the
-/// robot, cell size the window's own).
+/// robot, cell size the window's own), and optionally the planner's tracks of moving bodies
+/// (tracker.source truth or lidar; none: no rows): `max_tracks` rows of kTrackFields floats,
+/// nearest first, each (valid 1, x, y, vx, vy, radius) in the robot frame (the velocity the
+/// world's, turned into that frame), as predicted to now; rows beyond the tracks all 0.
 ///
 /// Actions are clipped into the box the robot can drive, then passed to the wheels: `twist`
 /// (v, w) in [-max_speed, max_speed] x [-max_yaw_rate, max_yaw_rate] (robot.*; backwards as
@@ -37,7 +40,12 @@ struct StepEnvConfig {
   ActionKind action = ActionKind::kTwist;
   /// Side of the window image, cells; 0: no window in the observation.
   int window_cells = 0;
+  /// Rows of tracks in the observation; 0: no tracks.
+  int max_tracks = 0;
 };
+
+/// Floats per track row in the observation: valid, x, y, vx, vy, radius.
+inline constexpr int kTrackFields = 6;
 
 /// Where a step left the episode.
 struct StepStatus {
@@ -70,9 +78,10 @@ class StepEnv {
   double max_range_m() const;
   double distance_to_goal_m() const;
 
-  /// The observation into caller buffers of beams(), 2, 2 and window_cells^2 (may be null
-  /// when window_cells is 0) floats / bytes.
-  void Observe(float* scan, float* goal, float* twist, std::uint8_t* window) const;
+  /// The observation into caller buffers of beams(), 2, 2, window_cells^2 bytes and max_tracks
+  /// x kTrackFields floats (window and tracks may be null when not observed).
+  void Observe(float* scan, float* goal, float* twist, std::uint8_t* window,
+               float* tracks = nullptr) const;
 
  private:
   Twist2 TwistOfAction(double a0, double a1) const;
@@ -84,10 +93,11 @@ class StepEnv {
 };
 
 /// The observation of `episode` as it stands (see the top of this file) into buffers of
-/// scenario.lidar.beams, 2, 2 and window_cells^2 floats / bytes (window may be null when
-/// window_cells is 0).
+/// scenario.lidar.beams, 2, 2, window_cells^2 and max_tracks x kTrackFields floats / bytes
+/// (window and tracks may be null when not observed).
 void ObserveEpisode(const Episode& episode, int window_cells, float* scan, float* goal,
-                    float* twist, std::uint8_t* window);
+                    float* twist, std::uint8_t* window, int max_tracks = 0,
+                    float* tracks = nullptr);
 
 /// n StepEnvs stepped together by `threads` threads (the caller's and threads - 1 workers
 /// that live as long as this object; env k always on thread k mod threads). Each env auto-resets
@@ -105,15 +115,18 @@ class VectorStepEnv {
   StepEnv& env(int k) { return *envs_[k]; }
   /// Resets env k to seeds[k] (all of them, in parallel).
   void Reset(const std::vector<std::uint64_t>& seeds);
-  /// Where Step writes, row k for env k: the observation (beams, 2, 2, window_cells^2 per
-  /// row; window may be null), the distance to the goal, and for an env whose episode ended
-  /// the final observation before its reset (final_*, same shapes; may be null).
+  /// Where Step writes, row k for env k: the observation (beams, 2, 2, window_cells^2,
+  /// max_tracks x kTrackFields per row; window and tracks may be null), the distance to the goal,
+  /// and for an env whose episode ended the final observation before its reset (final_*, same
+  /// shapes; may be null).
   struct Output {
     float *scan = nullptr, *goal = nullptr, *twist = nullptr;
     std::uint8_t* window = nullptr;
+    float* tracks = nullptr;
     double* distance_m = nullptr;
     float *final_scan = nullptr, *final_goal = nullptr, *final_twist = nullptr;
     std::uint8_t* final_window = nullptr;
+    float* final_tracks = nullptr;
     double* final_distance_m = nullptr;
   };
   /// Steps every env with its action (actions[2k], actions[2k+1]); an ended env is reset to

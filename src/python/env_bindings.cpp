@@ -24,7 +24,7 @@ using Loaded = std::shared_ptr<const scenario::LoadedScenario>;
 using episode::StepEnv;
 using episode::VectorStepEnv;
 
-episode::StepEnvConfig ConfigOf(const std::string& action, int window_cells) {
+episode::StepEnvConfig ConfigOf(const std::string& action, int window_cells, int max_tracks) {
   episode::StepEnvConfig config;
   if (action == "twist") {
     config.action = episode::ActionKind::kTwist;
@@ -35,6 +35,8 @@ episode::StepEnvConfig ConfigOf(const std::string& action, int window_cells) {
   }
   if (window_cells < 0) throw py::value_error("window_cells must be >= 0");
   config.window_cells = window_cells;
+  if (max_tracks < 0) throw py::value_error("max_tracks must be >= 0");
+  config.max_tracks = max_tracks;
   return config;
 }
 
@@ -42,9 +44,10 @@ episode::StepEnvConfig ConfigOf(const std::string& action, int window_cells) {
 struct Arrays {
   py::array_t<float> scan, goal, twist;
   py::object window = py::none();
+  py::object tracks = py::none();
   py::array_t<double> distance;  ///< rows of n (none for one env: its distance is a float)
 
-  Arrays(int n, int beams, int cells)
+  Arrays(int n, int beams, int cells, int max_tracks)
       : scan(n ? std::vector<py::ssize_t>{n, beams} : std::vector<py::ssize_t>{beams}),
         goal(n ? std::vector<py::ssize_t>{n, 2} : std::vector<py::ssize_t>{2}),
         twist(n ? std::vector<py::ssize_t>{n, 2} : std::vector<py::ssize_t>{2}),
@@ -53,24 +56,32 @@ struct Arrays {
       window = py::array_t<std::uint8_t>(n ? std::vector<py::ssize_t>{n, cells, cells}
                                            : std::vector<py::ssize_t>{cells, cells});
     }
+    if (max_tracks > 0) {
+      const py::ssize_t fields = episode::kTrackFields;
+      tracks = py::array_t<float>(n ? std::vector<py::ssize_t>{n, max_tracks, fields}
+                                    : std::vector<py::ssize_t>{max_tracks, fields});
+    }
   }
   std::uint8_t* window_data() {
     return window.is_none() ? nullptr : window.cast<py::array_t<std::uint8_t>>().mutable_data();
   }
-  py::tuple Tuple() const { return py::make_tuple(scan, goal, twist, window); }
+  float* tracks_data() {
+    return tracks.is_none() ? nullptr : tracks.cast<py::array_t<float>>().mutable_data();
+  }
+  py::tuple Tuple() const { return py::make_tuple(scan, goal, twist, window, tracks); }
 };
 
 Arrays ObserveOne(const StepEnv& env) {
-  Arrays a(0, env.beams(), env.config().window_cells);
-  env.Observe(a.scan.mutable_data(), a.goal.mutable_data(), a.twist.mutable_data(),
-              a.window_data());
+  Arrays a(0, env.beams(), env.config().window_cells, env.config().max_tracks);
+  env.Observe(a.scan.mutable_data(), a.goal.mutable_data(), a.twist.mutable_data(), a.window_data(),
+              a.tracks_data());
   return a;
 }
 
 /// A StepEnv with a lazily made renderer.
 struct PyEnv {
-  PyEnv(Loaded loaded, const std::string& action, int window_cells)
-      : env(std::move(loaded), ConfigOf(action, window_cells)) {}
+  PyEnv(Loaded loaded, const std::string& action, int window_cells, int max_tracks)
+      : env(std::move(loaded), ConfigOf(action, window_cells, max_tracks)) {}
   StepEnv env;
   std::unique_ptr<render::Renderer> renderer;
 };
@@ -95,8 +106,8 @@ py::array_t<std::uint8_t> Render(PyEnv& e, int width, int height) {
 
 void BindStepEnv(py::module_& m) {
   py::class_<PyEnv>(m, "StepEnv", "One episode stepped a control period at a time.")
-      .def(py::init<Loaded, const std::string&, int>(), py::arg("scenario"), py::arg("action"),
-           py::arg("window_cells"))
+      .def(py::init<Loaded, const std::string&, int, int>(), py::arg("scenario"), py::arg("action"),
+           py::arg("window_cells"), py::arg("max_tracks") = 0)
       .def("reset",
            [](PyEnv& e, std::uint64_t seed) {
              py::gil_scoped_release release;
@@ -111,11 +122,11 @@ void BindStepEnv(py::module_& m) {
               return e.env.Step(a0, a1);
             });
             Arrays a = ObserveOne(e.env);
-            return py::make_tuple(a.scan, a.goal, a.twist, a.window, e.env.distance_to_goal_m(),
-                                  s.terminated, s.truncated, e.env.episode().time_s());
+            return py::make_tuple(a.Tuple(), e.env.distance_to_goal_m(), s.terminated, s.truncated,
+                                  e.env.episode().time_s());
           },
-          "Steps; returns (scan, goal, twist, window, distance to goal, terminated, truncated, "
-          "time_s).")
+          "Steps; returns ((scan, goal, twist, window, tracks), distance to goal, terminated, "
+          "truncated, time_s).")
       .def("observe",
            [](const PyEnv& e) {
              Arrays a = ObserveOne(e.env);
@@ -150,23 +161,27 @@ void BindStepEnv(py::module_& m) {
 /// step (for the progress), and the final observations of ended episodes (kept in C++
 /// buffers, turned into arrays only for the envs that ended).
 struct PyVectorEnv {
-  PyVectorEnv(Loaded loaded, const std::string& action, int window_cells, int n, int threads)
-      : env(std::move(loaded), ConfigOf(action, window_cells), n, threads),
+  PyVectorEnv(Loaded loaded, const std::string& action, int window_cells, int n, int threads,
+              int track_rows)
+      : env(std::move(loaded), ConfigOf(action, window_cells, track_rows), n, threads),
         beams(env.env(0).beams()),
         cells(window_cells),
+        max_tracks(track_rows),
         seeds(n),
         distance(n),
         final_scan(static_cast<std::size_t>(n) * beams),
         final_goal(2 * n),
         final_twist(2 * n),
         final_window(static_cast<std::size_t>(n) * cells * cells),
+        final_tracks(static_cast<std::size_t>(n) * max_tracks * episode::kTrackFields),
         final_distance(n) {}
   VectorStepEnv env;
-  int beams, cells;
+  int beams, cells, max_tracks;
   std::vector<std::uint64_t> seeds;  ///< each env's current episode's seed
   std::vector<double> distance;      ///< each env's distance to the goal after the last step
   std::vector<float> final_scan, final_goal, final_twist;
   std::vector<std::uint8_t> final_window;
+  std::vector<float> final_tracks;
   std::vector<double> final_distance;
 };
 
@@ -176,16 +191,19 @@ VectorStepEnv::Output OutputOf(Arrays& now, PyVectorEnv& v) {
   out.goal = now.goal.mutable_data();
   out.twist = now.twist.mutable_data();
   out.window = now.window_data();
+  out.tracks = now.tracks_data();
   out.distance_m = now.distance.mutable_data();
   out.final_scan = v.final_scan.data();
   out.final_goal = v.final_goal.data();
   out.final_twist = v.final_twist.data();
   out.final_window = v.cells > 0 ? v.final_window.data() : nullptr;
+  out.final_tracks = v.max_tracks > 0 ? v.final_tracks.data() : nullptr;
   out.final_distance_m = v.final_distance.data();
   return out;
 }
 
-/// Row k of the final-observation buffers as (scan, goal, twist, window or None).
+/// Row k of the final-observation buffers as (scan, goal, twist, window or None, tracks or
+/// None).
 py::tuple FinalObservation(const PyVectorEnv& v, int k) {
   py::array_t<float> scan(v.beams), goal(2), twist(2);
   std::copy_n(v.final_scan.data() + static_cast<std::size_t>(k) * v.beams, v.beams,
@@ -199,7 +217,15 @@ py::tuple FinalObservation(const PyVectorEnv& v, int k) {
                 v.cells * v.cells, w.mutable_data());
     window = w;
   }
-  return py::make_tuple(scan, goal, twist, window);
+  py::object tracks = py::none();
+  if (v.max_tracks > 0) {
+    const std::size_t floats = static_cast<std::size_t>(v.max_tracks) * episode::kTrackFields;
+    py::array_t<float> t(
+        {static_cast<py::ssize_t>(v.max_tracks), static_cast<py::ssize_t>(episode::kTrackFields)});
+    std::copy_n(v.final_tracks.data() + k * floats, floats, t.mutable_data());
+    tracks = t;
+  }
+  return py::make_tuple(scan, goal, twist, window, tracks);
 }
 
 py::array_t<std::uint64_t> SeedArray(const std::vector<std::uint64_t>& seeds) {
@@ -219,7 +245,7 @@ py::tuple VectorStep(
     throw py::value_error("actions must have shape (" + std::to_string(n) + ", 2)");
   std::vector<std::uint64_t> next(n);
   for (int k = 0; k < n; ++k) next[k] = v.seeds[k] + static_cast<std::uint64_t>(n);
-  Arrays now(n, v.beams, v.cells);
+  Arrays now(n, v.beams, v.cells, v.max_tracks);
   const VectorStepEnv::Output out = OutputOf(now, v);
   std::vector<episode::StepStatus> status;
   Guarded("InputError", [&] {
@@ -247,13 +273,14 @@ py::tuple VectorStep(
 
 void BindVectorEnv(py::module_& m) {
   py::class_<PyVectorEnv>(m, "VectorStepEnv", "n StepEnvs stepped together in C++ threads.")
-      .def(py::init<Loaded, const std::string&, int, int, int>(), py::arg("scenario"),
-           py::arg("action"), py::arg("window_cells"), py::arg("n"), py::arg("threads"))
+      .def(py::init<Loaded, const std::string&, int, int, int, int>(), py::arg("scenario"),
+           py::arg("action"), py::arg("window_cells"), py::arg("n"), py::arg("threads"),
+           py::arg("max_tracks") = 0)
       .def("reset",
            [](PyVectorEnv& v, const std::vector<std::uint64_t>& seeds) {
              if (static_cast<int>(seeds.size()) != v.env.size())
                throw py::value_error("reset needs one seed per env");
-             Arrays now(v.env.size(), v.beams, v.cells);
+             Arrays now(v.env.size(), v.beams, v.cells, v.max_tracks);
              const VectorStepEnv::Output out = OutputOf(now, v);
              {
                py::gil_scoped_release release;

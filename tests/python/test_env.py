@@ -147,3 +147,44 @@ def test_an_episode_that_ends_at_its_reset_is_reported_not_crashed():
     _, _, terminated, truncated, infos = vec.step(np.zeros((2, 2)))
     assert terminated.all() and not truncated.any()
     assert [i["outcome"] for i in infos["final_info"]] == ["sim_invalid", "sim_invalid"]
+
+
+CIRCLE = REPO / "scenarios/crowd/circle_crossing.yaml"
+
+
+def test_tracks_are_the_crowd_in_the_robot_frame_nearest_first():
+    # Circle crossing: five pedestrians start on the 4 m circle around the origin (up to 0.5 m
+    # off per axis) and walk through its centre; the robot stands at its start (0, -4) facing
+    # north (yaw pi / 2), so a track (x, y) in its frame is at (-y, x - 4) in the world.
+    env = navbed.Env(CIRCLE, observation=("goal", "tracks"), max_tracks=8)
+    env.reset(seed=1)
+    for _ in range(10):  # a second standing still: the pedestrians are under way
+        obs, _, terminated, truncated, _ = env.step([0.0, 0.0])
+        assert not (terminated or truncated)
+    np.testing.assert_allclose(obs["goal"], [8.0, 0.0], atol=1e-3)  # the robot has not moved
+    tracks = obs["tracks"]
+    assert tracks.shape == (8, navbed.env.TRACK_FIELDS) and tracks.dtype == np.float32
+    assert env.observation_space.contains(obs)
+    valid = tracks[:, 0] == 1.0
+    assert valid.sum() == 5 and not tracks[~valid].any()
+    assert np.all(np.diff(np.hypot(tracks[valid, 1], tracks[valid, 2])) >= 0)  # nearest first
+    np.testing.assert_allclose(tracks[valid, 5], 0.3)
+    for x, y, vx, vy in tracks[valid, 1:5]:
+        p, v = np.array([-y, x - 4.0]), np.array([-vy, vx])
+        assert 2.2 < np.linalg.norm(p) < 4.8  # a second's walk in from the circle at most
+        assert np.dot(v, -p) > 0  # walking towards the centre
+
+
+def test_no_tracker_no_tracks_and_the_vector_env_observes_them_alike():
+    env = navbed.Env(PAPER, observation=("tracks",), max_tracks=4)
+    obs, _ = env.reset(seed=1)
+    assert obs["tracks"].shape == (4, 6) and not obs["tracks"].any()
+    vec = navbed.VectorEnv(CIRCLE, 2, seeds=[3, 4], threads=2, observation=("tracks",))
+    singles = [navbed.Env(CIRCLE, seed=3 + k, observation=("tracks",)) for k in range(2)]
+    obs, _ = vec.reset()
+    for k, single in enumerate(singles):
+        np.testing.assert_array_equal(obs["tracks"][k], single.reset()[0]["tracks"])
+    actions = np.array([e.expert_action() for e in singles])
+    obs, *_ = vec.step(actions)
+    for k, single in enumerate(singles):
+        np.testing.assert_array_equal(obs["tracks"][k], single.step(actions[k])[0]["tracks"])

@@ -83,9 +83,11 @@ double VectorStepsPerSecond(const std::shared_ptr<const scenario::LoadedScenario
   std::vector<float> scan(n * beams), goal(2 * n), twist(2 * n), fscan(n * beams), fgoal(2 * n),
       ftwist(2 * n);
   std::vector<double> dist(n), fdist(n), actions(2 * n);
-  const episode::VectorStepEnv::Output out{scan.data(), goal.data(),  twist.data(), nullptr,
-                                           dist.data(), fscan.data(), fgoal.data(), ftwist.data(),
-                                           nullptr,     fdist.data()};
+  episode::VectorStepEnv::Output out;
+  out.scan = scan.data(), out.goal = goal.data(), out.twist = twist.data();
+  out.distance_m = dist.data();
+  out.final_scan = fscan.data(), out.final_goal = fgoal.data(), out.final_twist = ftwist.data();
+  out.final_distance_m = fdist.data();
   const long vector_steps = steps / n;
   const auto started = Clock::now();
   for (long t = 0; t < vector_steps; ++t) {
