@@ -19,14 +19,33 @@ bool Clear(const Vec2& p, double radius_m, bool goal, const std::vector<AgentSpe
   return true;
 }
 
+/// A point uniform in the rectangle [lo, hi].
+Vec2 UniformIn(const Vec2& lo, const Vec2& hi, Rng& rng) {
+  const double x = lo.x() + rng.Uniform01() * (hi.x() - lo.x());  // two statements: in order
+  const double y = lo.y() + rng.Uniform01() * (hi.y() - lo.y());
+  return Vec2(x, y);
+}
+
+/// A flow's speed, uniform in its range.
+double DrawSpeed(const FlowRule& flow, Rng& rng) {
+  return flow.min_speed_mps + rng.Uniform01() * (flow.max_speed_mps - flow.min_speed_mps);
+}
+
+/// start, the flow's via points, goal.
+std::vector<Vec2> RouteThrough(const Vec2& start, const FlowRule& flow, const Vec2& goal) {
+  std::vector<Vec2> route{start};
+  route.insert(route.end(), flow.via_m.begin(), flow.via_m.end());
+  route.push_back(goal);
+  return route;
+}
+
 /// A point uniform in the rectangle [lo, hi] that keeps Clear(), or nullopt after `max_draws`.
 std::optional<Vec2> ClearPointIn(const Vec2& lo, const Vec2& hi, double radius_m, bool goal,
                                  const std::vector<AgentSpec>& placed, const SpawnClearance& clear,
                                  Rng& rng, int max_draws) {
   for (int draw = 0; draw < max_draws; ++draw) {
-    const double x = lo.x() + rng.Uniform01() * (hi.x() - lo.x());  // two statements: in order
-    const double y = lo.y() + rng.Uniform01() * (hi.y() - lo.y());
-    if (Clear(Vec2(x, y), radius_m, goal, placed, clear)) return Vec2(x, y);
+    const Vec2 p = UniformIn(lo, hi, rng);
+    if (Clear(p, radius_m, goal, placed, clear)) return p;
   }
   return std::nullopt;
 }
@@ -84,17 +103,14 @@ std::optional<AgentSpec> FlowAgent(const AgentSpec& prototype, const FlowRule& f
                                    const std::vector<AgentSpec>& placed,
                                    const SpawnClearance& clear, Rng& rng, int max_draws) {
   AgentSpec agent = prototype;
-  agent.preferred_speed_mps =
-      flow.min_speed_mps + rng.Uniform01() * (flow.max_speed_mps - flow.min_speed_mps);
+  agent.preferred_speed_mps = DrawSpeed(flow, rng);
   const std::optional<Vec2> start = ClearPointIn(flow.from_lo_m, flow.from_hi_m, agent.radius_m,
                                                  false, placed, clear, rng, max_draws);
   if (!start) return std::nullopt;
   const std::optional<Vec2> goal =
       ClearPointIn(flow.to_lo_m, flow.to_hi_m, agent.radius_m, true, placed, clear, rng, max_draws);
   if (!goal) return std::nullopt;
-  agent.route_m = {*start};
-  agent.route_m.insert(agent.route_m.end(), flow.via_m.begin(), flow.via_m.end());
-  agent.route_m.push_back(*goal);
+  agent.route_m = RouteThrough(*start, flow, *goal);
   return agent;
 }
 
@@ -102,17 +118,11 @@ std::optional<std::vector<AgentSpec>> FlowGroup(const AgentSpec& prototype, cons
                                                 int size, const std::vector<AgentSpec>& placed,
                                                 const SpawnClearance& clear, Rng& rng,
                                                 int max_draws) {
-  const double speed =
-      flow.min_speed_mps + rng.Uniform01() * (flow.max_speed_mps - flow.min_speed_mps);
+  const double speed = DrawSpeed(flow, rng);
   const double spacing = 2.0 * prototype.radius_m + clear.discomfort_m;
   for (int draw = 0; draw < max_draws; ++draw) {
-    const auto uniform = [&](const Vec2& lo, const Vec2& hi) {
-      const double x = lo.x() + rng.Uniform01() * (hi.x() - lo.x());  // two statements: in order
-      const double y = lo.y() + rng.Uniform01() * (hi.y() - lo.y());
-      return Vec2(x, y);
-    };
-    const Vec2 start = uniform(flow.from_lo_m, flow.from_hi_m);
-    const Vec2 goal = uniform(flow.to_lo_m, flow.to_hi_m);
+    const Vec2 start = UniformIn(flow.from_lo_m, flow.from_hi_m, rng);
+    const Vec2 goal = UniformIn(flow.to_lo_m, flow.to_hi_m, rng);
     const Vec2 first = flow.via_m.empty() ? goal : flow.via_m.front();
     const Vec2 last = flow.via_m.empty() ? start : flow.via_m.back();
     const auto across = [](const Vec2& from, const Vec2& to) {
@@ -127,9 +137,7 @@ std::optional<std::vector<AgentSpec>> FlowGroup(const AgentSpec& prototype, cons
       const double offset = (m - 0.5 * (size - 1)) * spacing;
       AgentSpec agent = prototype;
       agent.preferred_speed_mps = speed;
-      agent.route_m = {start + offset * side_start};
-      agent.route_m.insert(agent.route_m.end(), flow.via_m.begin(), flow.via_m.end());
-      agent.route_m.push_back(goal + offset * side_goal);
+      agent.route_m = RouteThrough(start + offset * side_start, flow, goal + offset * side_goal);
       room = Clear(agent.route_m.front(), agent.radius_m, false, with_group, clear) &&
              Clear(agent.route_m.back(), agent.radius_m, true, with_group, clear);
       group.push_back(agent);
