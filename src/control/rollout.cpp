@@ -72,9 +72,14 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
   const int moving_steps =
       moving ? static_cast<int>(std::ceil(prediction->config().horizon_s / config.step_s - 1e-9))
              : 0;
-  // The centres to check against them (every rollout of a cycle reuses the buffer).
-  thread_local std::vector<Vec2> centres;
-  centres.clear();
+  // The centres to check against them (every rollout of a cycle reuses the buffer; touched
+  // only with tracks: a thread_local in a shared library, the Python module, costs a call).
+  std::vector<Vec2>* centres = nullptr;
+  if (moving) {
+    thread_local std::vector<Vec2> buffer;
+    buffer.clear();
+    centres = &buffer;
+  }
   double c = c0, s = s0;
   double skip_until_m = -1.0;
   for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
@@ -90,7 +95,7 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
     const double travelled = sweep_mps * t;
-    if (moving) centres.push_back(pose.p_m);
+    if (moving) centres->push_back(pose.p_m);
     if (k > steps) continue;         // beyond the rollout's own horizon: the moving obstacles only
     if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
       rollout.poses.push_back(pose);
@@ -109,7 +114,7 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
       break;
     }
   }
-  if (moving) Predict(*prediction, centres, config.step_s, std::abs(v), config.radius_m, rollout);
+  if (moving) Predict(*prediction, *centres, config.step_s, std::abs(v), config.radius_m, rollout);
   return rollout;
 }
 
