@@ -1,8 +1,10 @@
 #include "scenario/scenario_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -273,7 +275,29 @@ class MappingReader {
   std::vector<std::string> seen_order_;
 };
 
-/// Applies one --set override to the YAML tree, creating mappings along the path.
+/// A key of an override's path: "name", or "name[k]" for element k of a list.
+struct PathKey {
+  std::string name;
+  int index = -1;  ///< -1: no index
+};
+
+/// `key` as a PathKey; nullopt when its brackets are not "[digits]" at its end.
+std::optional<PathKey> ParsePathKey(const std::string& key) {
+  const std::size_t open = key.find('[');
+  if (open == std::string::npos) {
+    if (key.find(']') != std::string::npos) return std::nullopt;
+    return PathKey{key, -1};
+  }
+  if (key.back() != ']' || open + 2 > key.size() - 1) return std::nullopt;
+  const std::string digits = key.substr(open + 1, key.size() - open - 2);
+  if (digits.empty() || digits.size() > 6 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return std::nullopt;
+  return PathKey{key.substr(0, open), std::stoi(digits)};
+}
+
+/// Applies one --set override to the YAML tree, creating mappings along the path; "name[k]"
+/// reaches into element k of an existing list (lists are not grown).
 void ApplyOverride(YAML::Node root, const Override& override_, ReadContext& context) {
   const SourceLocation where{"--set " + override_.text, 0, 0};
   const std::size_t equals = override_.text.find('=');
@@ -290,26 +314,66 @@ void ApplyOverride(YAML::Node root, const Override& override_, ReadContext& cont
     context.problems.Add(where, path, value_text, "value is not valid YAML: " + error.msg);
     return;
   }
-  std::vector<std::string> keys;
+  std::vector<PathKey> keys;
   std::stringstream stream(path);
-  for (std::string key; std::getline(stream, key, '.');) keys.push_back(key);
-  YAML::Node current = root;
-  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
-    if (keys[k].empty()) break;
-    YAML::Node child = current[keys[k]];
-    if (!child.IsDefined() || child.IsNull()) {
-      current[keys[k]] = YAML::Node(YAML::NodeType::Map);
-    } else if (!child.IsMap()) {
-      context.problems.Add(where, path, "", keys[k] + " is not a mapping");
+  for (std::string key; std::getline(stream, key, '.');) {
+    const std::optional<PathKey> parsed = key.empty() ? PathKey{} : ParsePathKey(key);
+    if (!parsed || (parsed->name.empty() && parsed->index >= 0)) {
+      context.problems.Add(where, path, "", "'" + key + "' is not a key or key[index]");
       return;
     }
-    current.reset(current[keys[k]]);
+    keys.push_back(*parsed);
   }
-  if (keys.empty() || keys.back().empty()) {
+  if (keys.empty() ||
+      std::any_of(keys.begin(), keys.end(), [](const PathKey& k) { return k.name.empty(); })) {
     context.problems.Add(where, path, "", "the key path has an empty part");
     return;
   }
-  current[keys.back()] = value;
+  // The list element key.name[key.index] of `node`, or a problem and an undefined node.
+  const auto element = [&](YAML::Node node, const PathKey& key) {
+    const YAML::Node list = node[key.name];
+    if (!list.IsSequence()) {
+      context.problems.Add(where, path, "", key.name + " is not a list");
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    if (static_cast<std::size_t>(key.index) >= list.size()) {
+      context.problems.Add(
+          where, path, "",
+          key.name + " has " + std::to_string(list.size()) + " elements (index from 0)");
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    return list[static_cast<std::size_t>(key.index)];
+  };
+  YAML::Node current = root;
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    const std::string& name = keys[k].name;
+    if (keys[k].index >= 0) {
+      const YAML::Node child = element(current, keys[k]);
+      if (!child.IsDefined()) return;
+      if (!child.IsMap()) {
+        context.problems.Add(where, path, "",
+                             name + "[" + std::to_string(keys[k].index) + "] is not a mapping");
+        return;
+      }
+      current.reset(child);
+      continue;
+    }
+    YAML::Node child = current[name];
+    if (!child.IsDefined() || child.IsNull()) {
+      current[name] = YAML::Node(YAML::NodeType::Map);
+    } else if (!child.IsMap()) {
+      context.problems.Add(where, path, "", name + " is not a mapping");
+      return;
+    }
+    current.reset(current[name]);
+  }
+  if (keys.back().index >= 0) {
+    YAML::Node target = element(current, keys.back());
+    if (!target.IsDefined()) return;
+    target = value;
+  } else {
+    current[keys.back().name] = value;
+  }
   context.override_labels[path] = where.file;
 }
 

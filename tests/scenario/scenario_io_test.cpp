@@ -407,6 +407,28 @@ TEST(ParseScenario, OverridesUseTheSameKeys) {
   EXPECT_EQ(loaded.scenario.seed, 11u);
 }
 
+// An override's key[index] reaches into an element of an existing list; a list is not grown,
+// and a key that is not a list, or a malformed index, is a located problem.
+TEST(ParseScenario, OverridesReachIntoListElements) {
+  const std::string text = With(
+      "crowd: {flows: [{count: 1, from_m: [[0, 0], [1, 1]], to_m: [[4, 1], [5, 3]]},\n"
+      "                {count: 2, from_m: [[0, 2], [1, 3]], to_m: [[4, 0], [5, 1]]}]}\n");
+  const LoadedScenario loaded = ParseScenario(
+      text, "t.yaml", {{"crowd.flows[1].group_size=3"}, {"crowd.flows[0].to_m=[[3, 0], [4, 1]]"}});
+  ASSERT_EQ(loaded.scenario.crowd.flows.size(), 2u);
+  EXPECT_EQ(loaded.scenario.crowd.flows[0].group_size, 1);
+  EXPECT_EQ(loaded.scenario.crowd.flows[1].group_size, 3);
+  EXPECT_EQ(loaded.scenario.crowd.flows[0].to_m[0], Vec2(3, 0));
+  EXPECT_EQ(ErrorOf(text, {{"crowd.flows[2].count=1"}}),
+            "--set crowd.flows[2].count=1: crowd.flows[2].count: flows has 2 elements (index "
+            "from 0)");
+  EXPECT_EQ(ErrorOf(text, {{"crowd.radius_m[0]=1"}}),
+            "--set crowd.radius_m[0]=1: crowd.radius_m[0]: radius_m is not a list");
+  EXPECT_EQ(ErrorOf(text, {{"crowd.flows[-1].count=1"}}),
+            "--set crowd.flows[-1].count=1: crowd.flows[-1].count: 'flows[-1]' is not a key or "
+            "key[index]");
+}
+
 // Relative map files resolve against the scenario file's folder.
 TEST(LoadScenario, ResolvesMapFilesAgainstTheScenarioFolder) {
   const std::string root = NAVBED_SOURCE_DIR;
