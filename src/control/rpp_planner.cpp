@@ -48,15 +48,9 @@ double RppPlanner::RegulatedSpeed(double k, double clearance_m, double to_goal_m
   return v;
 }
 
-LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
-  NAVBED_CHECK(input.window != nullptr);
-  const RollingWindow& window = *input.window;
-  const ClearanceFunction clearance = [&window](const Vec2& p) { return window.Clearance(p); };
+Twist2 RppPlanner::PursuitCommand(const LocalPlanInput& input, double footprint_radius_m) const {
   const RobotLimits& limits = settings_.limits;
   const double dt = settings_.period_s;
-  RolloutConfig footprint = settings_.rollout;
-  if (input.footprint_radius_m > 0.0) footprint.radius_m = input.footprint_radius_m;
-
   // The carrot, in the robot frame.
   const std::vector<Vec2> path =
       input.path_m.empty() ? std::vector<Vec2>{input.guide_point_m} : input.path_m;
@@ -82,7 +76,7 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
     command = Twist2{std::clamp(0.0, v_lo, v_hi),
                      std::clamp(w, input.twist.w_radps - w_step, input.twist.w_radps + w_step)};
   } else {
-    const double surface = window.Clearance(input.pose.p_m) - footprint.radius_m;
+    const double surface = input.window->Clearance(input.pose.p_m) - footprint_radius_m;
     double v =
         std::clamp(RegulatedSpeed(k, surface, (input.goal_m - input.pose.p_m).norm()), v_lo, v_hi);
     if (std::abs(v * k) > limits.max_yaw_rate_radps) v = limits.max_yaw_rate_radps / std::abs(k);
@@ -97,6 +91,18 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
       command = Twist2{command.v_mps * scale, command.w_radps * scale};
     }
   }
+  return command;
+}
+
+LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
+  NAVBED_CHECK(input.window != nullptr);
+  const RollingWindow& window = *input.window;
+  const ClearanceFunction clearance = [&window](const Vec2& p) { return window.Clearance(p); };
+  const RobotLimits& limits = settings_.limits;
+  const double dt = settings_.period_s;
+  RolloutConfig footprint = settings_.rollout;
+  if (input.footprint_radius_m > 0.0) footprint.radius_m = input.footprint_radius_m;
+  const Twist2 command = PursuitCommand(input, footprint.radius_m);
 
   // The arc ahead, with the footprint: one that touches within collision_time_s brakes instead.
   RolloutConfig ahead = footprint;

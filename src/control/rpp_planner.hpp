@@ -57,6 +57,10 @@ class RppPlanner : public LocalPlanner {
   static Vec2 Carrot(const std::vector<Vec2>& path_m, const Vec2& p_m, double lookahead_m);
 
  private:
+  /// The pursuit command towards the carrot (the turn on the spot, or the regulated speed on
+  /// the pure-pursuit curvature), within the limits and the wheels' speed; not yet checked
+  /// against obstacles.
+  Twist2 PursuitCommand(const LocalPlanInput& input, double footprint_radius_m) const;
   /// The regulated speed for curvature `k` with footprint clearance `clearance_m` and
   /// `to_goal_m` left to the goal.
   double RegulatedSpeed(double k, double clearance_m, double to_goal_m) const;
