@@ -29,6 +29,10 @@ struct AgentSpec {
   RouteEnd route_end = RouteEnd::kStop;
   /// A waypoint is reached within this distance of the agent's centre.
   double arrival_m = 0.2;
+
+  /// Whether the agent ever arrives (AgentState::arrived): it stands, or its route stops at its
+  /// end; cycling and pacing agents walk on for ever.
+  bool CanArrive() const { return route_m.size() == 1 || route_end == RouteEnd::kStop; }
 };
 
 /// Where an agent is.

@@ -222,10 +222,8 @@ bool Episode::Impl::Start() {
   // only when one of them can arrive (a route that stops; cycling and pacing agents never do).
   std::unique_ptr<crowd::Crowd> shadow =
       s_.crowd.robot_visible ? BuildCrowd(loaded_, truth, seed_) : nullptr;
-  if (shadow &&
-      std::none_of(shadow->specs().begin(), shadow->specs().end(), [](const crowd::AgentSpec& a) {
-        return a.route_end == crowd::RouteEnd::kStop || a.route_m.size() == 1;
-      }))
+  if (shadow && std::none_of(shadow->specs().begin(), shadow->specs().end(),
+                             [](const crowd::AgentSpec& a) { return a.CanArrive(); }))
     shadow.reset();
   world_ = BuildWorld(loaded_, std::move(truth), seed_);
   if (world_->crowd()) {
