@@ -129,8 +129,8 @@ std::unique_ptr<sim::World> BuildWorld(const scenario::LoadedScenario& loaded,
   sim::RobotSpec robot = RobotSpecFor(s);
   robot.slip_rng = Rng::ForStream(seed, "wheel_slip");
   std::unique_ptr<crowd::Crowd> crowd = BuildCrowd(loaded, truth, seed);  // before truth moves
-  auto world = std::make_unique<sim::World>(std::move(truth),
-                                            sim::WorldConfig{s.sim.physics_hz, 0.5}, robot);
+  auto world = std::make_unique<sim::World>(
+      std::move(truth), sim::WorldConfig{s.sim.physics_hz, 0.5, s.sim.contact_free_steps}, robot);
   for (std::size_t k = 0; k < s.dynamic_obstacles.size(); ++k) {
     const scenario::DynamicObstacleSpec& o = s.dynamic_obstacles[k];
     sim::MovingBodySpec body{o.shape == "box", o.radius_m, 0.5, MotionFor(o.motion, seed, k), {}, {}};

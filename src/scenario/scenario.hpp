@@ -562,12 +562,17 @@ struct SimConfig {
       defaults::kPhysicsHz;   ///< fixed physics step rate; a multiple of control_hz and rate_hz
   double control_hz = 10.0;   ///< control cycles per second, > 0
   double time_limit_s = 120.0;  ///< episode ends with timeout after this, > 0
+  /// Physics steps in which no contact can begin skip Bullet and do what it would do, to the
+  /// bit (sim::WorldConfig::skip_contact_free_steps); false: Bullet steps every time, the same
+  /// run more slowly (a check of that claim).
+  bool contact_free_steps = true;
 
   template <typename V>
   void Visit(V& v) {
     v("physics_hz", physics_hz, NumberRule{1.0, 100000.0});
     v("control_hz", control_hz, NumberRule::Positive());
     v("time_limit_s", time_limit_s, NumberRule{0.0, 1e6, true});
+    v("contact_free_steps", contact_free_steps);
   }
 };
 

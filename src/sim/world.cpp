@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <set>
 #include <utility>
@@ -110,6 +111,11 @@ struct World::Impl {
   // The clearance is exact up to this far beyond the robot's radius (see UpdateClearance).
   static constexpr double kExactClearanceMarginM = 0.5;
   double clearance_m = 0.0;
+  // Contact-free steps (NoContactCanBegin): the margin beyond all travel, and this step's
+  // largest displacement of a moving body (infinite when one appeared).
+  static constexpr double kContactSkinM = 0.05;
+  double movers_reach_m = 0.0;
+  std::int64_t contact_free_steps = 0;
 
   Impl(map::OccupancyGrid grid_in, const WorldConfig& config_in, const RobotSpec& spec)
       : grid(std::move(grid_in)),
@@ -279,6 +285,7 @@ struct World::Impl {
     for (const auto& m : moving) {
       if (m->agent < 0) continue;
       const crowd::Disc& disc = crowd->agents()[static_cast<std::size_t>(m->agent)].disc;
+      movers_reach_m = std::max(movers_reach_m, (disc.p_m - m->spec.motion.position_m()).norm());
       m->spec.motion = AgentMotion(disc.p_m, disc.v_mps);
     }
   }
@@ -287,6 +294,7 @@ struct World::Impl {
     ++steps;
     const double now = steps * dt_s;
     const Vec2 robot_at = Pose().p_m;
+    movers_reach_m = 0.0;
     if (crowd) StepCrowd();
     for (const auto& m : moving) {
       if (!m->present) {
@@ -296,10 +304,13 @@ struct World::Impl {
         if (!time_up && !near) continue;
         m->present = true;
         world.addRigidBody(m->body.get());
+        movers_reach_m = std::numeric_limits<double>::infinity();  // not in the last clearance
       }
       if (m->spec.motion.still()) continue;
       // Kinematic bodies: Bullet reads the motion state.
+      const Vec2 before = m->spec.motion.position_m();
       m->spec.motion.Advance(dt_s, MotionContext{&grid, m->spec.radius_m});
+      movers_reach_m = std::max(movers_reach_m, (m->spec.motion.position_m() - before).norm());
       m->motion_state->setWorldTransform(MovingTransform(*m));
     }
     motors.Step(now, dt_s);
@@ -320,10 +331,48 @@ struct World::Impl {
     commanded_velocity = btVector3(twist.v_mps * CosYaw(), twist.v_mps * SinYaw(), 0);
     robot_body->setLinearVelocity(commanded_velocity);
     robot_body->setAngularVelocity(btVector3(0, 0, twist.w_radps));
-    world.stepSimulation(static_cast<btScalar>(dt_s), 0, static_cast<btScalar>(dt_s));
+    if (config.skip_contact_free_steps && NoContactCanBegin(twist)) {
+      StepWithoutContacts();
+      ++contact_free_steps;
+    } else {
+      world.stepSimulation(static_cast<btScalar>(dt_s), 0, static_cast<btScalar>(dt_s));
+    }
     TransformChanged();
     MonitorContacts(now);
     UpdateClearance();
+  }
+
+  /// Whether no contact can begin in this step, so that Bullet's collision detection would
+  /// find nothing: the robot's clearance after the last step exceeds what it and the moving
+  /// bodies travel in this one (the robot's twist over dt, its rim turning at w; the bodies'
+  /// displacements) by kContactSkinM, far beyond Bullet's contact distances (its breaking
+  /// threshold, 2 % of a shape's bounding radius: 5 mm for the paper's robot).
+  bool NoContactCanBegin(const Twist2& twist) const {
+    const double robot_reach_m =
+        (std::abs(twist.v_mps) + std::abs(twist.w_radps) * robot_spec.radius_m) * dt_s;
+    return clearance_m > robot_reach_m + movers_reach_m + kContactSkinM;
+  }
+
+  /// What btDiscreteDynamicsWorld::stepSimulation does to the bodies when it finds no
+  /// contact, in the same operations, so that a run is the same to the bit with or without
+  /// this path (tested: sim/world_test, episode/contact_free_steps_test). The kinematic
+  /// bodies save their state (their velocity for the next contact); the robot goes through
+  /// the solver with nothing to solve (its velocities plus zero impulses, the angular one
+  /// plus Bullet's implicit gyroscopic impulse) and is integrated over the step. Gravity,
+  /// damping and forces are zero here, so their terms add nothing.
+  void StepWithoutContacts() {
+    const btScalar dt = static_cast<btScalar>(dt_s);
+    for (const auto& m : moving) {
+      if (m->present && m->body->isKinematicObject()) m->body->saveKinematicState(dt);
+    }
+    btRigidBody& robot = *robot_body;
+    const btVector3 zero(0, 0, 0);
+    const btVector3 gyroscopic = robot.computeGyroscopicImpulseImplicit_Body(dt);
+    robot.setLinearVelocity((robot.getLinearVelocity() + zero) + zero);
+    robot.setAngularVelocity((robot.getAngularVelocity() + zero) + (zero + gyroscopic));
+    btTransform next;
+    robot.predictIntegratedTransform(dt, next);
+    robot.proceedToTransform(next);
   }
 
   /// The robot's yaw from its Bullet transform, computed once per transform (Bullet's
@@ -473,6 +522,7 @@ void World::SetRobotPose(const Pose2& pose) {
   transform.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(pose.yaw_rad)));
   impl_->robot_body->setWorldTransform(transform);
   impl_->TransformChanged();
+  impl_->UpdateClearance();  // the next step's contact-free test reads it
 }
 Twist2 World::robot_twist() const {
   const btVector3 v = impl_->robot_body->getLinearVelocity();
@@ -508,6 +558,7 @@ std::vector<MovingBodyState> World::moving_bodies() const {
   return states;
 }
 double World::robot_clearance_m() const { return impl_->clearance_m; }
+std::int64_t World::contact_free_steps() const { return impl_->contact_free_steps; }
 std::size_t World::static_rectangles() const { return impl_->rectangles.size(); }
 
 WorldSnapshot World::Snapshot() const {

@@ -32,6 +32,10 @@ namespace navbed::sim {
 struct WorldConfig {
   double physics_hz = defaults::kPhysicsHz;  ///< fixed step rate, > 0
   double obstacle_height_m = 0.5;   ///< height of the static obstacles and border walls, > 0
+  /// Steps in which no contact can begin (the robot's clearance exceeds all travel in the
+  /// step by 5 cm) skip Bullet's collision detection and solver and do what they would have
+  /// done to the bodies, to the bit. Off: every step is Bullet's (for tests comparing both).
+  bool skip_contact_free_steps = true;
 };
 
 struct RobotSpec {
@@ -161,6 +165,8 @@ class World {
   /// outline against the static grid (ConvexFootprint::SurfaceLowerBound on the distance field,
   /// a lower bound within a cell diagonal and 1 cm), moving bodies against its circumscribed disc.
   double robot_clearance_m() const;
+  /// Steps that skipped Bullet because no contact could begin (WorldConfig), so far.
+  std::int64_t contact_free_steps() const;
   /// Number of rectangles in the static mesh (for benchmarks and tests).
   std::size_t static_rectangles() const;
   /// The state now as plain data (valid while the World lives).

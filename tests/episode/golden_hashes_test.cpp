@@ -75,12 +75,14 @@ std::map<std::string, Golden> ReadGolden() {
   return golden;
 }
 
-TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
-  struct Job {
-    std::string file;
-    std::uint64_t seed;
-    EpisodeResult result;
-  };
+struct Job {
+  std::string file;
+  std::uint64_t seed;
+  EpisodeResult result;
+};
+
+/// Every shipped scenario (ShippedScenarios) on seeds 1-3, with `overrides`, on two threads.
+std::vector<Job> RunShipped(const std::vector<scenario::Override>& overrides = {}) {
   std::vector<Job> jobs;
   for (const std::string& file : ShippedScenarios()) {
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) jobs.push_back({file, seed, {}});
@@ -88,7 +90,7 @@ TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
   std::map<std::string, scenario::LoadedScenario> loaded;
   for (const Job& job : jobs) {
     if (!loaded.count(job.file))
-      loaded.emplace(job.file, scenario::LoadScenario(kSource + job.file));
+      loaded.emplace(job.file, scenario::LoadScenario(kSource + job.file, overrides));
   }
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
@@ -99,17 +101,10 @@ TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
   std::thread helper(work);
   work();
   helper.join();
+  return jobs;
+}
 
-  if (std::getenv("NAVBED_REGENERATE_GOLDEN") != nullptr) {
-    std::ofstream out(kGoldenFile);
-    out << "# scenario seed outcome run_hash: regenerate with NAVBED_REGENERATE_GOLDEN=1 (see\n"
-           "# tests/episode/golden_hashes_test.cpp); a commit that changes a line says why.\n";
-    for (const Job& job : jobs) {
-      out << job.file << ' ' << job.seed << ' ' << job.result.outcome << ' '
-          << Hex(job.result.run_hash) << '\n';
-    }
-    GTEST_SKIP() << "regenerated " << kGoldenFile;
-  }
+void ExpectGolden(const std::vector<Job>& jobs) {
   const std::map<std::string, Golden> golden = ReadGolden();
   ASSERT_EQ(golden.size(), jobs.size())
       << kGoldenFile << " lists other scenarios than scenarios/ holds";
@@ -120,6 +115,28 @@ TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
     EXPECT_EQ(job.result.outcome, golden.at(key).outcome);
     EXPECT_EQ(Hex(job.result.run_hash), golden.at(key).hash);
   }
+}
+
+TEST(GoldenRunHashes, EveryShippedScenarioOnSeeds1To3) {
+  const std::vector<Job> jobs = RunShipped();
+  if (std::getenv("NAVBED_REGENERATE_GOLDEN") != nullptr) {
+    std::ofstream out(kGoldenFile);
+    out << "# scenario seed outcome run_hash: regenerate with NAVBED_REGENERATE_GOLDEN=1 (see\n"
+           "# tests/episode/golden_hashes_test.cpp); a commit that changes a line says why.\n";
+    for (const Job& job : jobs) {
+      out << job.file << ' ' << job.seed << ' ' << job.result.outcome << ' '
+          << Hex(job.result.run_hash) << '\n';
+    }
+    GTEST_SKIP() << "regenerated " << kGoldenFile;
+  }
+  ExpectGolden(jobs);
+}
+
+// The physics steps that skip Bullet when no contact can begin (sim.contact_free_steps) do
+// what Bullet's would: with Bullet stepping every time, every run is the same to the bit.
+TEST(GoldenRunHashes, AreTheSameWithBulletSteppingEveryTime) {
+  if (std::getenv("NAVBED_REGENERATE_GOLDEN") != nullptr) GTEST_SKIP() << "regenerating";
+  ExpectGolden(RunShipped({scenario::Override{"sim.contact_free_steps=false"}}));
 }
 
 }  // namespace

@@ -414,3 +414,67 @@ TEST(World, AppearTriggersAtItsTimeOrDistance) {
 
 }  // namespace
 }  // namespace navbed::sim
+
+namespace navbed::sim {
+namespace {
+
+// The contact-free path (WorldConfig::skip_contact_free_steps) against Bullet stepping every
+// time: a robot weaving between a wall, a crossing body and a body that drives into it gives
+// the same state to the bit after every step and the same collisions, and both paths ran.
+TEST(World, ContactFreeStepsAreBulletsStepsToTheBit) {
+  map::OccupancyGrid grid(40, 40, 0.25);
+  for (int j = 0; j < 40; ++j) grid.SetBlocked(Cell{30, j}, true);  // wall face at x = 7.5 m
+  struct Run {
+    std::vector<std::uint64_t> hashes;
+    std::vector<CollisionEvent> collisions;
+    std::int64_t free_steps = 0;
+  };
+  const auto run = [&grid](bool skip) {
+    // Forward at 0.5 m/s: the first body crosses the robot's line as it passes (t = 4 s), the
+    // robot reaches the wall (t = 10.6 s), turns against it, then weaves back and forth.
+    World world(grid, WorldConfig{kHz, 0.5, skip}, Robot(Pose2{Vec2(2.0, 5.0), 0.0}));
+    world.AddMovingBody(MovingBodySpec{
+        false,
+        0.3,
+        0.5,
+        WaypointMotion({Vec2(4.0, 2.6), Vec2(4.0, 9.0)}, 0.6, WaypointMotion::Loop::kPingPong),
+        {},
+        {}});
+    world.AddMovingBody(
+        MovingBodySpec{true, 0.25, 0.5, LinearMotion(Vec2(6.5, 0.5), Vec2(0.0, 0.4)), {}, {}});
+    Run out;
+    for (int step = 0; step < 40 * 240; ++step) {
+      const int t = step / 240;
+      if (t < 12)
+        world.CommandWheels(10.0, 10.0);
+      else if (t < 16)
+        world.CommandWheels(8.0, -8.0);
+      else if (step % 24 == 0)
+        world.CommandWheels(12.0 + (step / 24) % 9, 14.0 - (step / 24) % 7);
+      world.Step();
+      out.hashes.push_back(world.StateHash());
+    }
+    out.collisions = world.collisions();
+    out.free_steps = world.contact_free_steps();
+    return out;
+  };
+  const Run bullet = run(false), skipping = run(true);
+  EXPECT_EQ(bullet.free_steps, 0);
+  EXPECT_GT(skipping.free_steps, 240);                           // the open stretches
+  EXPECT_LT(skipping.free_steps, std::int64_t{40 * 240 - 240});  // near the bodies, Bullet
+  ASSERT_FALSE(bullet.collisions.empty());
+  ASSERT_EQ(skipping.hashes.size(), bullet.hashes.size());
+  for (std::size_t k = 0; k < bullet.hashes.size(); ++k) {
+    ASSERT_EQ(skipping.hashes[k], bullet.hashes[k]) << "step " << k + 1;
+  }
+  ASSERT_EQ(skipping.collisions.size(), bullet.collisions.size());
+  for (std::size_t k = 0; k < bullet.collisions.size(); ++k) {
+    EXPECT_EQ(skipping.collisions[k].time_s, bullet.collisions[k].time_s);
+    EXPECT_EQ(skipping.collisions[k].other_index, bullet.collisions[k].other_index);
+    EXPECT_EQ(skipping.collisions[k].point_m, bullet.collisions[k].point_m);
+    EXPECT_EQ(skipping.collisions[k].penetration_m, bullet.collisions[k].penetration_m);
+  }
+}
+
+}  // namespace
+}  // namespace navbed::sim
