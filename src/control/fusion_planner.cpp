@@ -126,8 +126,12 @@ std::vector<double> FusionPlanner::inflation_radii_m() const {
 }
 
 std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
+  // The map before any sensing: its field is the one the world and the metrics ask for too.
+  const auto inflated = [this](double radius_m) {
+    return map::Inflate(planning_map_, *map::SharedDistanceField(planning_map_), radius_m);
+  };
   const auto plan = [&](planning::PlanStatus* status) {
-    return PlanGlobalPath(planning_map_, from_m, goal_m_, config_.global_planner,
+    return PlanGlobalPath(planning_map_, inflated, from_m, goal_m_, config_.global_planner,
                           inflation_radii_m(), config_.smoothing, config_.tracking.spacing_m,
                           config_.plan_budget, status);
   };

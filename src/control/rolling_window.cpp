@@ -43,7 +43,13 @@ RollingWindow::FineMap RollingWindow::MakeFineMap(const map::OccupancyGrid& know
         fine.grid.SetBlocked(Cell{i, j}, true);
     }
   }
-  fine.field = map::DistanceField(fine.grid, map::DistanceFieldOptions{outside_blocked});
+  // The whole map's field is the one every part asks for (map::SharedDistanceField); a tile's
+  // is its own (tiles would only crowd that cache out).
+  const map::DistanceFieldOptions options{outside_blocked};
+  const bool whole = i0 == 0 && j0 == 0 && width == std::int64_t{known.width()} * n &&
+                     height == std::int64_t{known.height()} * n;
+  fine.field = whole ? map::SharedDistanceField(fine.grid, options)
+                     : std::make_shared<const map::DistanceField>(fine.grid, options);
   return fine;
 }
 
@@ -73,7 +79,7 @@ void RollingWindow::BuildFine(std::int64_t i0, std::int64_t j0, std::int64_t wid
   fine_ = tiled_ ? std::make_shared<const FineMap>(
                        MakeFineMap(known_, subdivision_, i0, j0, width, height, false))
                  : SharedFineMap(known_, subdivision_);
-  fine_lookup_ = LookupOf(fine_->grid, fine_->field);
+  fine_lookup_ = LookupOf(fine_->grid, *fine_->field);
 }
 
 RollingWindow::Lookup RollingWindow::LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field) {

@@ -164,7 +164,7 @@ class RollingWindow {
   /// (SharedFineMap: windows of one map across episodes and threads); a tile is its own.
   struct FineMap {
     map::OccupancyGrid grid;
-    map::DistanceField field;
+    std::shared_ptr<const map::DistanceField> field;
   };
   /// The known map's fine map: computed, or the one a window of the same map made before.
   static std::shared_ptr<const FineMap> SharedFineMap(const map::OccupancyGrid& known,

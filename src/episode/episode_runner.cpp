@@ -53,7 +53,7 @@ double ShortestPathM(const map::OccupancyGrid& truth, Cell start, Cell goal, dou
            [&] {
              const planning::PlanResult r =
                  planning::PlanForDisc(*planning::MakeGridPlanner("theta"), truth,
-                                       map::DistanceField(truth), start, goal, radius_m);
+                                       *map::SharedDistanceField(truth), start, goal, radius_m);
              return Length{r.status == planning::PlanStatus::kSuccess
                                ? r.length_cells * truth.resolution_m()
                                : 0.0,

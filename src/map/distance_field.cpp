@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/check.hpp"
+#include "core/shared_cache.hpp"
 
 namespace navbed::map {
 namespace {
@@ -148,6 +149,22 @@ OccupancyGrid Inflate(const OccupancyGrid& grid, const DistanceField& field, dou
 
 OccupancyGrid Inflate(const OccupancyGrid& grid, double radius_m) {
   return Inflate(grid, DistanceField(grid), radius_m);
+}
+
+std::shared_ptr<const DistanceField> SharedDistanceField(const OccupancyGrid& grid,
+                                                         DistanceFieldOptions options) {
+  struct Key {
+    OccupancyGrid grid;
+    bool outside_is_blocked;
+    bool operator==(const Key& o) const {
+      return outside_is_blocked == o.outside_is_blocked && grid == o.grid;
+    }
+  };
+  static SharedCache<Key, DistanceField> cache(
+      8, std::size_t{512} << 20,
+      [](const DistanceField& f) { return f.distances_m().size() * sizeof(double); });
+  return cache.Get(Key{grid, options.outside_is_blocked},
+                   [&] { return DistanceField(grid, options); });
 }
 
 }  // namespace navbed::map

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "map/occupancy_grid.hpp"
@@ -49,6 +50,13 @@ class DistanceField {
   std::vector<double> distances_m_;
   std::vector<double> scratch_;  ///< the first pass's output
 };
+
+/// The field of `grid`, made once for each grid (compared whole) and options asked for lately
+/// and shared read-only by every part, episode and thread that asks (the scenario's checks, the
+/// world's clearance, the planners' inflation, the shortest-path metric): core/shared_cache.hpp,
+/// the 8 newest fields up to 512 MiB.
+std::shared_ptr<const DistanceField> SharedDistanceField(const OccupancyGrid& grid,
+                                                         DistanceFieldOptions options = {});
 
 /// A lower bound of the distance from world point p to the nearest blocked cell, from a field's
 /// `distances_m` (row-major, width x height cells of `resolution_m` from `origin_m`); `outside`

@@ -40,9 +40,9 @@ OccupancyGrid IncrementalInflation::Inflated(const std::vector<Cell>& added, dou
   const auto k = std::find(radii_m_.begin(), radii_m_.end(), radius_m) - radii_m_.begin();
   NAVBED_CHECK(k < static_cast<std::ptrdiff_t>(radii_m_.size()), radius_m, radii_m_.size());
   if (inflated_.empty()) {
-    const DistanceField field(base_);
+    const std::shared_ptr<const DistanceField> field = SharedDistanceField(base_);
     for (const double r : radii_m_) {
-      inflated_.push_back(Inflate(base_, field, r));
+      inflated_.push_back(Inflate(base_, *field, r));
       discs_.push_back(DiscOffsets(r, base_.resolution_m()));
     }
   }

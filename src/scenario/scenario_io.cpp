@@ -756,8 +756,7 @@ void CheckCrowd(const Scenario& s, const map::OccupancyGrid& grid, const ReadCon
 /// inflated by its radius.
 void CheckReachable(const Scenario& s, const map::OccupancyGrid& grid, const End (&ends)[2],
                     double radius, const ReadContext& context, ProblemList& problems) {
-  const map::DistanceField field(grid);
-  const map::OccupancyGrid inflated = map::Inflate(grid, field, radius);
+  const map::OccupancyGrid inflated = map::Inflate(grid, *map::SharedDistanceField(grid), radius);
   const Cell start = *grid.CellContaining(ends[0].p_m);
   const Cell goal = *grid.CellContaining(ends[1].p_m);
   const std::vector<std::uint8_t> reached = map::ReachableCells(inflated, start);

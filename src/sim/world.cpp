@@ -451,7 +451,7 @@ struct World::Impl {
     // diagonal; farther away, that value less the offset from the cell's centre, a lower
     // bound within one cell diagonal of the truth, at no search cost.
     const double res = grid.resolution_m();
-    const double at_centre = field.Distance(*cell);
+    const double at_centre = field->Distance(*cell);
     const double offset = (pose.p_m - grid.CellCenter(*cell)).norm();
     const double exact_within = robot_spec.radius_m + kExactClearanceMarginM;
     double nearest = footprint ? FootprintStaticClearance(pose) + robot_spec.radius_m
@@ -484,7 +484,7 @@ struct World::Impl {
   double FootprintStaticClearance(const Pose2& pose) const {
     const double res = grid.resolution_m();
     const auto lookup = [&](const Vec2& p) {
-      return map::FieldLowerBound(field.distances_m().data(), grid.width(), grid.height(),
+      return map::FieldLowerBound(field->distances_m().data(), grid.width(), grid.height(),
                                   grid.origin_m(), res, 1.0 / res, p, 0.0);
     };
     return footprint->SurfaceLowerBound(pose.p_m, std::cos(pose.yaw_rad), std::sin(pose.yaw_rad),
@@ -496,7 +496,7 @@ struct World::Impl {
     return Pose2{Vec2(p.x(), p.y()), Yaw()};
   }
 
-  map::DistanceField field{grid};
+  std::shared_ptr<const map::DistanceField> field = map::SharedDistanceField(grid);
 };
 
 World::World(map::OccupancyGrid grid, const WorldConfig& config, const RobotSpec& robot)

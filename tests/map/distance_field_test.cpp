@@ -63,6 +63,34 @@ TEST(DistanceField, EqualsBruteForceOnRandomGrids) {
   }
 }
 
+// The shared field: one object for equal grids and options, another for a grid that differs
+// in one cell or for other options, and each equal to the brute force.
+TEST(SharedDistanceField, OneFieldPerGridAndOptions) {
+  Rng rng(77);
+  const OccupancyGrid grid = testing::RandomGrid(rng, 40, 30, 0.2, 0.1);
+  OccupancyGrid other = grid;
+  other.SetBlocked(Cell{5, 5}, !grid.IsBlocked(Cell{5, 5}));
+  const auto a = SharedDistanceField(grid);
+  EXPECT_EQ(SharedDistanceField(OccupancyGrid(grid)).get(), a.get());
+  const auto b = SharedDistanceField(other);
+  const auto open = SharedDistanceField(grid, DistanceFieldOptions{false});
+  EXPECT_NE(b.get(), a.get());
+  EXPECT_NE(open.get(), a.get());
+  for (int j = 0; j < grid.height(); ++j) {
+    for (int i = 0; i < grid.width(); ++i) {
+      const Cell c{i, j};
+      ASSERT_NEAR(a->Distance(c), BruteDistance(grid, grid.CellCenter(c), true), 1e-9);
+      ASSERT_NEAR(b->Distance(c), BruteDistance(other, other.CellCenter(c), true), 1e-9);
+      const double open_expected = BruteDistance(grid, grid.CellCenter(c), false);
+      if (std::isinf(open_expected)) {
+        ASSERT_TRUE(std::isinf(open->Distance(c)));
+      } else {
+        ASSERT_NEAR(open->Distance(c), open_expected, 1e-9);
+      }
+    }
+  }
+}
+
 // Hand-checked values: half a cell next to a wall, and the corner distance sqrt(2)/2.
 TEST(DistanceField, KnownValuesNextToWallsAndCorners) {
   const OccupancyGrid grid = testing::GridFromRows({".....", ".....", "..#..", ".....", "....."}, 0.1);
