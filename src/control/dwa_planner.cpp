@@ -100,6 +100,13 @@ DwaPlanner::DwaPlanner(DwaConfig config, std::string name)
 DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
                            const ClearanceFunction& clearance, double footprint_radius_m,
                            const Prediction* prediction) {
+  return PlanWith(pose, current, context, clearance, footprint_radius_m, prediction);
+}
+
+template <typename Clearance>
+DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
+                               const CriticContext& context, const Clearance& clearance,
+                               double footprint_radius_m, const Prediction* prediction) {
   RolloutConfig rollout_config = config_.rollout;
   if (footprint_radius_m > 0.0) rollout_config.radius_m = footprint_radius_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -133,7 +140,7 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
     }
     const RolloutTrig trig{cos_yaw, sin_yaw, step_trig[column].first, step_trig[column].second};
     result.candidates.push_back(
-        Simulate(pose, sample, rollout_config, clearance, trig, prediction));
+        SimulateWith(pose, sample, rollout_config, clearance, trig, prediction));
     const Rollout& rollout = result.candidates.back();
     // A polygon sweeps when it turns: its admissibility is in time as well.
     bool ok =
@@ -176,7 +183,7 @@ DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const Criti
   result.braking = true;
   result.command = BrakingCommand(current, config_.limits, config_.window.period_s);
   result.stoppable = CanStop(pose, current, result.command, rollout_config, config_.robot_radius_m,
-                             config_.limits, clearance);
+                             config_.limits, ClearanceFunction(clearance));
   return result;
 }
 
@@ -190,9 +197,9 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   context.clearance_horizon_m = config_.clearance_horizon_m;
   const RollingWindow& window = *input.window;
   const Prediction prediction(input.obstacles, config_.prediction);
-  DwaResult r = Plan(
-      input.pose, input.twist, context, [&window](const Vec2& p) { return window.Clearance(p); },
-      input.footprint_radius_m, &prediction);
+  const auto clearance = [&window](const Vec2& p) { return window.Clearance(p); };
+  DwaResult r =
+      PlanWith(input.pose, input.twist, context, clearance, input.footprint_radius_m, &prediction);
   LocalPlan plan;
   plan.command = r.command;
   plan.chosen = r.chosen;

@@ -88,6 +88,12 @@ class DwaPlanner : public LocalPlanner {
   double clearance_reach_m() const override { return config_.clearance_horizon_m; }
 
  private:
+  /// Plan with any callable clearance (Compute passes the rolling window's, inlined).
+  template <typename Clearance>
+  DwaResult PlanWith(const Pose2& pose, const Twist2& current, const CriticContext& context,
+                     const Clearance& clearance, double footprint_radius_m,
+                     const Prediction* prediction);
+
   DwaConfig config_;
   std::string name_;
   std::vector<std::unique_ptr<Critic>> critics_;  ///< config_.critics, built

@@ -3,12 +3,16 @@
 /// horizon, with the robot's circular footprint checked at every step against a clearance
 /// function (the rolling window's distance field, or any other). Pure; SI units.
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "control/prediction.hpp"
+#include "core/check.hpp"
 #include "core/footprint.hpp"
 #include "core/geometry.hpp"
 
@@ -79,5 +83,107 @@ struct RolloutTrig {
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
                  const ClearanceFunction& clearance, const RolloutTrig& trig,
                  const Prediction* prediction = nullptr);
+
+namespace detail {
+/// The moving obstacles along a rollout (rollout.cpp).
+void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, double step_s,
+             double speed_mps, double radius_m, Rollout& rollout);
+/// FootprintSurface with any callable for the centre's clearance (inlined: all a disc needs);
+/// a polygon's outline goes through `outline`, the same clearance as a ClearanceFunction.
+template <typename Clearance>
+double Surface(const Pose2& pose, double cos_yaw, double sin_yaw, const Clearance& clearance,
+               const ClearanceFunction* outline, const RolloutConfig& config, double enough,
+               double between_m) {
+  const double at_centre = clearance(pose.p_m);
+  if (!config.polygon) return at_centre - config.radius_m;
+  return FootprintSurface(pose, cos_yaw, sin_yaw, at_centre, config, *outline, enough, between_m);
+}
+}  // namespace detail
+
+/// Simulate for any callable `clearance` (double(const Vec2&)): the rolling window's own
+/// lookup inlines into the loop, where a ClearanceFunction would cost a type-erased call per
+/// query. The same arithmetic as Simulate, so the same result to the bit.
+template <typename Clearance>
+Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutConfig& config,
+                     const Clearance& clearance, const RolloutTrig& trig,
+                     const Prediction* prediction) {
+  NAVBED_CHECK(config.horizon_s > 0.0 && config.step_s > 0.0, config.horizon_s, config.step_s);
+  Rollout rollout;
+  rollout.command = command;
+  const int steps = static_cast<int>(std::ceil(config.horizon_s / config.step_s - 1e-9));
+  rollout.poses.reserve(static_cast<std::size_t>(steps));
+  const double v = command.v_mps, w = command.w_radps;
+  // The heading's cosine and sine advance by a rotation of w * step each step (one sincos per
+  // rollout instead of one per step); the position is the exact arc (or line) from the start.
+  const double c0 = trig.cos_yaw, s0 = trig.sin_yaw;
+  const double cd = trig.cos_step, sd = trig.sin_step;
+  const bool straight = std::abs(w) < 1e-9;
+  // Turning on the spot: a disc stays where it is, one query serves all steps.
+  const bool still = v == 0.0 && !config.polygon;
+  const double still_clearance = still ? clearance(start.p_m) : 0.0;
+  // How fast the footprint's farthest point can move: a polygon turns its corners too.
+  const double sweep_mps = std::abs(v) + (config.polygon ? config.radius_m * std::abs(w) : 0.0);
+  const double enough = config.saturation_m;
+  // A polygon's outline queries: the clearance as a ClearanceFunction, wrapped once.
+  ClearanceFunction wrapped;
+  const ClearanceFunction* outline = nullptr;
+  if (config.polygon) {
+    if constexpr (std::is_same_v<Clearance, ClearanceFunction>) {
+      outline = &clearance;
+    } else {
+      wrapped = [&clearance](const Vec2& p) { return clearance(p); };
+      outline = &wrapped;
+    }
+  }
+  const bool moving = prediction != nullptr && !prediction->empty();
+  // The moving obstacles are checked on along the same arc to the prediction's horizon.
+  const int moving_steps =
+      moving ? static_cast<int>(std::ceil(prediction->config().horizon_s / config.step_s - 1e-9))
+             : 0;
+  // The centres to check against them (every rollout of a cycle reuses the buffer; touched
+  // only with tracks: a thread_local in a shared library, the Python module, costs a call).
+  std::vector<Vec2>* centres = nullptr;
+  if (moving) {
+    thread_local std::vector<Vec2> buffer;
+    buffer.clear();
+    centres = &buffer;
+  }
+  double c = c0, s = s0;
+  double skip_until_m = -1.0;
+  for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
+    const double t = k * config.step_s;
+    const double c_next = c * cd - s * sd;
+    s = s * cd + c * sd;
+    c = c_next;
+    Pose2 pose;
+    pose.yaw_rad = start.yaw_rad + w * t;
+    if (straight) {
+      pose.p_m = start.p_m + v * t * Vec2(c0, s0);
+    } else {  // the exact arc of radius v / w
+      pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
+    }
+    const double travelled = sweep_mps * t;
+    if (moving) centres->push_back(pose.p_m);
+    if (k > steps) continue;         // beyond the rollout's own horizon: the moving obstacles only
+    if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
+      rollout.poses.push_back(pose);
+      continue;
+    }
+    const double surface = still ? still_clearance - config.radius_m
+                                 : detail::Surface(pose, c, s, clearance, outline, config, enough,
+                                                   0.5 * sweep_mps * config.step_s);
+    if (surface > config.saturation_m) skip_until_m = travelled + (surface - config.saturation_m);
+    rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
+    rollout.poses.push_back(pose);
+    if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way
+      rollout.distance_to_collision_m = std::abs(v) * (k - 1) * config.step_s;
+      rollout.time_to_collision_s = (k - 1) * config.step_s;
+      break;
+    }
+  }
+  if (moving)
+    detail::Predict(*prediction, *centres, config.step_s, std::abs(v), config.radius_m, rollout);
+  return rollout;
+}
 
 }  // namespace navbed::control
