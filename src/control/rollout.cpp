@@ -8,17 +8,6 @@
 
 namespace navbed::control {
 
-double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, double at_centre,
-                        const RolloutConfig& config, const ClearanceFunction& clearance,
-                        double enough, double between_m) {
-  // The disc around the footprint: a lower bound for the polygon too, and all a disc needs.
-  const double disc = at_centre - config.radius_m;
-  if (!config.polygon || disc >= enough) return disc;
-  const double padding = config.radius_m - config.polygon->circumscribed_m() + between_m;
-  return std::max(disc, config.polygon->SurfaceLowerBound(pose.p_m, cos_yaw, sin_yaw, padding,
-                                                          clearance, enough));
-}
-
 namespace detail {
 
 /// The moving obstacles along a rollout: `centres[i]` is its footprint's centre (i + 1) steps

@@ -8,7 +8,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <type_traits>
 #include <vector>
 
 #include "control/prediction.hpp"
@@ -63,9 +62,18 @@ struct Rollout {
 /// for the polygon's outline; values of at least `enough` may be returned as they are.
 /// `between_m`: how far any point of a polygon footprint moves between two checked poses, halved
 /// (a polygon's bound is lowered by it, so that the motion between the poses is covered too).
+/// `clearance`: a ClearanceFunction or any callable double(const Vec2&).
+template <typename Clearance>
 double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, double at_centre,
-                        const RolloutConfig& config, const ClearanceFunction& clearance,
-                        double enough, double between_m = 0.0);
+                        const RolloutConfig& config, const Clearance& clearance, double enough,
+                        double between_m = 0.0) {
+  // The disc around the footprint: a lower bound for the polygon too, and all a disc needs.
+  const double disc = at_centre - config.radius_m;
+  if (!config.polygon || disc >= enough) return disc;
+  const double padding = config.radius_m - config.polygon->circumscribed_m() + between_m;
+  return std::max(disc, config.polygon->SurfaceLowerBound(pose.p_m, cos_yaw, sin_yaw, padding,
+                                                          clearance, enough));
+}
 
 /// Simulates `command` from `start` (exact arcs, not Euler steps); with `prediction`, as below.
 Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig& config,
@@ -88,16 +96,6 @@ namespace detail {
 /// The moving obstacles along a rollout (rollout.cpp).
 void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, double step_s,
              double speed_mps, double radius_m, Rollout& rollout);
-/// FootprintSurface with any callable for the centre's clearance (inlined: all a disc needs);
-/// a polygon's outline goes through `outline`, the same clearance as a ClearanceFunction.
-template <typename Clearance>
-double Surface(const Pose2& pose, double cos_yaw, double sin_yaw, const Clearance& clearance,
-               const ClearanceFunction* outline, const RolloutConfig& config, double enough,
-               double between_m) {
-  const double at_centre = clearance(pose.p_m);
-  if (!config.polygon) return at_centre - config.radius_m;
-  return FootprintSurface(pose, cos_yaw, sin_yaw, at_centre, config, *outline, enough, between_m);
-}
 }  // namespace detail
 
 /// Simulate for any callable `clearance` (double(const Vec2&)): the rolling window's own
@@ -124,17 +122,6 @@ Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutCon
   // How fast the footprint's farthest point can move: a polygon turns its corners too.
   const double sweep_mps = std::abs(v) + (config.polygon ? config.radius_m * std::abs(w) : 0.0);
   const double enough = config.saturation_m;
-  // A polygon's outline queries: the clearance as a ClearanceFunction, wrapped once.
-  ClearanceFunction wrapped;
-  const ClearanceFunction* outline = nullptr;
-  if (config.polygon) {
-    if constexpr (std::is_same_v<Clearance, ClearanceFunction>) {
-      outline = &clearance;
-    } else {
-      wrapped = [&clearance](const Vec2& p) { return clearance(p); };
-      outline = &wrapped;
-    }
-  }
   const bool moving = prediction != nullptr && !prediction->empty();
   // The moving obstacles are checked on along the same arc to the prediction's horizon.
   const int moving_steps =
@@ -169,9 +156,10 @@ Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutCon
       rollout.poses.push_back(pose);
       continue;
     }
-    const double surface = still ? still_clearance - config.radius_m
-                                 : detail::Surface(pose, c, s, clearance, outline, config, enough,
-                                                   0.5 * sweep_mps * config.step_s);
+    const double surface =
+        still ? still_clearance - config.radius_m
+              : FootprintSurface(pose, c, s, clearance(pose.p_m), config, clearance, enough,
+                                 0.5 * sweep_mps * config.step_s);
     if (surface > config.saturation_m) skip_until_m = travelled + (surface - config.saturation_m);
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
     rollout.poses.push_back(pose);
