@@ -355,7 +355,7 @@ struct World::Impl {
 
   /// What btDiscreteDynamicsWorld::stepSimulation does to the bodies when it finds no
   /// contact, in the same operations, so that a run is the same to the bit with or without
-  /// this path (tested: sim/world_test, episode/contact_free_steps_test). The kinematic
+  /// this path (tested: sim/world_test.cpp, episode/golden_hashes_test.cpp). The kinematic
   /// bodies save their state (their velocity for the next contact); the robot goes through
   /// the solver with nothing to solve (its velocities plus zero impulses, the angular one
   /// plus Bullet's implicit gyroscopic impulse) and is integrated over the step. Gravity,
