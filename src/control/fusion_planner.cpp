@@ -262,8 +262,11 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
           if (!known_.InBounds(c) || known_.IsBlocked(c))
             return false;  // a known wall ends the beam
           if (planning_map_.IsBlocked(c)) {
+            // A cell blocked on the planning map and free on the known one is a sensed one.
+            const auto sensed = std::find(sensed_blocked_.begin(), sensed_blocked_.end(), c);
+            NAVBED_CHECK(sensed != sensed_blocked_.end(), c.i, c.j);
             planning_map_.SetBlocked(c, false);
-            sensed_blocked_.erase(std::find(sensed_blocked_.begin(), sensed_blocked_.end(), c));
+            sensed_blocked_.erase(sensed);
           }
           return true;
         });
