@@ -16,6 +16,10 @@ namespace {
 
 /// How much closer than it is now an escaping robot may come, m (see Control()).
 constexpr double kEscapeSlackM = 0.005;
+/// Two replanning recoveries this close together are at the same place, m (StartRecovery).
+constexpr double kSamePlaceM = 0.5;
+/// The stretch of path given up there, m (AvoidAhead).
+constexpr double kAvoidLengthM = 0.3;
 
 /// The window's configuration with a reach that covers what `local` reads.
 RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* local,
@@ -181,13 +185,29 @@ bool FusionPlanner::Plan(const Pose2& pose) {
     if (const auto cell = known_.CellContaining(goal_m_)) first_path_cells_ = {*cell};
   } else {
     const bool first = first_path_cells_.empty();
-    std::optional<GlobalPath> path =
-        first
-            ? FirstPlan(pose.p_m)
-            : PlanGlobalPath(
-                  planning_map_, [&](double r) { return inflation_.Inflated(sensed_blocked_, r); },
-                  pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(), config_.smoothing,
-                  config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
+    const auto replan = [&](const std::vector<Cell>& avoided) {
+      if (avoided.empty()) {
+        return PlanGlobalPath(
+            planning_map_, [&](double r) { return inflation_.Inflated(sensed_blocked_, r); },
+            pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(), config_.smoothing,
+            config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
+      }
+      map::OccupancyGrid map = planning_map_;
+      std::vector<Cell> blocked = sensed_blocked_;
+      for (const Cell& c : avoided) {
+        map.SetBlocked(c, true);
+        blocked.push_back(c);
+      }
+      return PlanGlobalPath(
+          map, [&](double r) { return inflation_.Inflated(blocked, r); }, pose.p_m, goal_m_,
+          config_.global_planner, inflation_radii_m(), config_.smoothing,
+          config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
+    };
+    std::optional<GlobalPath> path = first ? FirstPlan(pose.p_m) : replan(avoided_cells_);
+    if (!path && !first && !avoided_cells_.empty()) {
+      avoided_cells_.clear();  // they leave no way to the goal: the planner has them back
+      path = replan(avoided_cells_);
+    }
     if (!path) return false;
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);
@@ -347,6 +367,21 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
   // Cycle through the behaviours, cheapest first.
   const int behaviour = (recoveries_in_a_row_ - 1) % 3;
   if (behaviour == 0) {
+    // A replanning recovery where the last one found the robot, with the motions between
+    // them tried, and the robot wedged (inside its footprint margin: what it holds is less
+    // than the local planner's footprint): the way ahead is one it cannot take (a gap its
+    // footprint fits only at an angle it does not reach, say); the planner gives it up.
+    const bool same_place = recoveries_in_a_row_ > 3 &&
+                            (pose.p_m - last_replan_stall_m_).norm() < kSamePlaceM &&
+                            RadiusHeld(pose) < config_.local.rollout.radius_m;
+    last_replan_stall_m_ = pose.p_m;
+    if (same_place) {
+      const std::size_t before = avoided_cells_.size();
+      AvoidAhead(pose);
+      Log(t_s, "avoid",
+          "failed twice here: " + std::to_string(avoided_cells_.size() - before) +
+              " cells of the path ahead given up");
+    }
     // Forget what was sensed before this scan (a body that moved away, say), then replan.
     // With the window's memory the cells stay: the beams already clear what the lidar now
     // sees through, and what it cannot see (behind it) is what a recovery backs into.
@@ -366,6 +401,22 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
     recovery_.Begin(behaviour == 1 ? RecoveryMotion::Kind::kRotate : RecoveryMotion::Kind::kBackOff,
                     pose, t_s, window_);
     Log(t_s, "recovery", reason + (behaviour == 1 ? ": rotating towards the guide" : ": moving away from the nearest obstacle"));
+  }
+}
+
+void FusionPlanner::AvoidAhead(const Pose2& pose) {
+  const std::vector<double> radii = inflation_radii_m();
+  const double from = *std::max_element(radii.begin(), radii.end()) + known_.resolution_m();
+  bool entered = false;
+  for (const Vec2& p : tracker_.PathAhead()) {
+    const double d = (p - pose.p_m).norm();
+    if (d > from + kAvoidLengthM && entered) break;
+    if (d < from || d > from + kAvoidLengthM) continue;
+    entered = true;
+    const auto cell = known_.CellContaining(p);
+    if (!cell || known_.IsBlocked(*cell)) continue;
+    if (std::find(avoided_cells_.begin(), avoided_cells_.end(), *cell) == avoided_cells_.end())
+      avoided_cells_.push_back(*cell);
   }
 }
 
@@ -407,6 +458,20 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   return last_local_.command;
 }
 
+double FusionPlanner::RadiusHeld(const Pose2& pose) const {
+  const double margin_radius = config_.local.rollout.radius_m;
+  const auto clearance = [this](const Vec2& p) { return window_.Clearance(p); };
+  // The disc's surface, or the polygon's outline (its own bound).
+  if (config_.local.rollout.polygon) {
+    return config_.local.robot_radius_m +
+           config_.local.rollout.polygon->SurfaceLowerBound(pose.p_m, std::cos(pose.yaw_rad),
+                                                            std::sin(pose.yaw_rad), 0.0, clearance,
+                                                            margin_radius);
+  }
+  const double blur = 0.5 * std::sqrt(2.0) * window_.resolution_m();
+  return window_.Clearance(pose.p_m) - blur;
+}
+
 void FusionPlanner::PlanLocally(LocalPlanInput& input, const Twist2& twist) {
   last_local_ = local_->Compute(input);
   // Escape: a robot at rest inside the footprint margin (pushed, sensed late, or where the
@@ -415,18 +480,9 @@ void FusionPlanner::PlanLocally(LocalPlanInput& input, const Twist2& twist) {
   // then, the footprint shrinks for this cycle to what the robot has now (never below the
   // robot itself), so that any move that gets no closer is allowed.
   if (last_local_.can_translate || std::abs(twist.v_mps) >= 0.05) return;
-  const double blur = 0.5 * std::sqrt(2.0) * window_.resolution_m();
   const double margin_radius = config_.local.rollout.radius_m;
-  const auto clearance = [this](const Vec2& p) { return window_.Clearance(p); };
-  // What the robot has now: the disc's surface, or the polygon's outline (its own bound).
-  const double have = config_.local.rollout.polygon
-                          ? config_.local.robot_radius_m +
-                                config_.local.rollout.polygon->SurfaceLowerBound(
-                                    input.pose.p_m, std::cos(input.pose.yaw_rad),
-                                    std::sin(input.pose.yaw_rad), 0.0, clearance, margin_radius)
-                          : window_.Clearance(input.pose.p_m) - blur;
-  const double footprint =
-      std::clamp(have - kEscapeSlackM, config_.local.robot_radius_m, margin_radius);
+  const double footprint = std::clamp(RadiusHeld(input.pose) - kEscapeSlackM,
+                                      config_.local.robot_radius_m, margin_radius);
   if (footprint >= margin_radius) return;
   input.footprint_radius_m = footprint;
   LocalPlan escape = local_->Compute(input);

@@ -19,7 +19,10 @@
 ///              while the robot stays put) start a recovery. A robot at rest that the local planner
 ///              would leave frozen inside its footprint margin may move with a footprint shrunk to
 ///              what it has (an "escape", counted): clear the sensed cells and replan, rotate
-///              towards the guide, back off. After max_recoveries in a row without progress it
+///              towards the guide, back off. A replanning recovery that finds the robot
+///              wedged (inside its footprint margin) where the previous one left it gives up
+///              the stretch of path just ahead for the rest of the episode ("avoid"), while
+///              a path without it exists. After max_recoveries in a row without progress it
 ///              gives up (stuck()).
 /// Every decision is logged as an event. `global_planner = "none"` is the pure local baseline (pure
 /// DWA with `dwa`): the guide is the goal, there is no path term and no replanning.
@@ -28,6 +31,7 @@
 /// robot. Deterministic.
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -225,6 +229,12 @@ class FusionPlanner {
   bool Plan(const Pose2& pose);
   void Log(double t_s, std::string kind, std::string detail);
   void StartRecovery(const Pose2& pose, double t_s, const std::string& reason);
+  /// Gives up the stretch of path just ahead of `pose` (beyond the planner's inflation of the
+  /// robot's own cell, kAvoidLengthM long): its cells join avoided_cells_.
+  void AvoidAhead(const Pose2& pose);
+  /// The radius of the disc the robot holds now (its footprint's clearance plus its radius,
+  /// by the rolling window): below the local planner's footprint radius, it is wedged.
+  double RadiusHeld(const Pose2& pose) const;
   /// The local planner's cycle, with the escape (see Control()).
   void PlanLocally(LocalPlanInput& input, const Twist2& twist);
   /// TracksNow(t_s) less those slower than moving_track_min_speed_mps.
@@ -241,6 +251,12 @@ class FusionPlanner {
   map::IncrementalInflation inflation_;
   /// The cells blocked on planning_map_ and free on known_: the sensed ones (no duplicates).
   std::vector<Cell> sensed_blocked_;
+  /// Cells of a path the robot failed on twice in a row at the same place (StartRecovery):
+  /// every later plan keeps off them while one exists without them. Not on planning_map_, so
+  /// beams never clear them.
+  std::vector<Cell> avoided_cells_;
+  /// Where the last replanning recovery found the robot (NaN before the first).
+  Vec2 last_replan_stall_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   PathTracker tracker_;
   ScanTracker scan_tracker_;  ///< with config_.scan_tracking
   ProgressChecker progress_;

@@ -100,6 +100,23 @@ TEST(RunEpisode, AFootprintRobotPassesAGapItsDiscCannot) {
 
 // A NaN in a scan, a command or the robot's state ends the episode sim_invalid at the moment
 // it appears, naming where, and never becomes another outcome; the same run without the
+
+// BARN world 100, mapless: the Jackal's first way north is a gap it fits but cannot turn into;
+// wedged there at two replanning recoveries in a row, it gives that stretch of path up (an
+// "avoid" event), takes another way and arrives (without the avoidance, commit 4352ab9, both
+// seeds end stuck).
+TEST(RunEpisode, AWedgedRobotGivesUpTheWayItFailedAtAndArrives) {
+  const scenario::LoadedScenario loaded =
+      scenario::LoadScenario(kScenarios + "barn/world_100.yaml");
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const EpisodeResult r = RunEpisode(loaded, seed);
+    EXPECT_EQ(r.outcome, "arrived") << seed << ": " << r.outcome_detail;
+    EXPECT_EQ(r.collisions, 0) << seed;
+    const auto avoid = std::find_if(r.events.begin(), r.events.end(),
+                                    [](const auto& e) { return e.kind == "avoid"; });
+    EXPECT_NE(avoid, r.events.end()) << seed;
+  }
+}
 // NaN arrives.
 TEST(RunEpisode, ANonFiniteValueAnywhereEndsTheRunSimInvalid) {
   const std::string path = kScenarios + "paper/static_20x20.yaml";
