@@ -20,6 +20,8 @@ void RecoveryMotion::Begin(Kind kind, const Pose2& pose, double t_s, const Rolli
       window.Clearance(pose.p_m + Vec2(0, h)) - window.Clearance(pose.p_m - Vec2(0, h)));
   away_heading_rad_ = slope.norm() > 1e-9 ? std::atan2(slope.y(), slope.x()) : pose.yaw_rad + kPi;
   away_aligned_ = false;
+  room_searched_ = false;
+  room_.reset();
 }
 
 std::optional<Twist2> RecoveryMotion::Drive(const Pose2& pose, double t_s, const Vec2& guide_m,
@@ -31,23 +33,76 @@ std::optional<Twist2> RecoveryMotion::Drive(const Pose2& pose, double t_s, const
   return command;
 }
 
-bool RecoveryMotion::Clear(const Pose2& pose, const Twist2& command,
-                           const RollingWindow& window) const {
-  const Rollout ahead = Simulate(
-      pose, command, RolloutConfig{0.5, 0.05, config_.robot_radius_m + 0.01, config_.polygon},
-      [&window](const Vec2& p) { return window.Clearance(p); });
+namespace {
+
+/// What RoomToTurn keeps beyond Clear's 1 cm, m: the drive ends a little off its plan.
+constexpr double kRoomSlackM = 0.02;
+/// Facing the guide this closely ends the rotation, rad.
+constexpr double kFacingRad = 0.2;
+
+/// The heading error to the guide from `pose`, rad.
+double GuideError(const Pose2& pose, const Vec2& guide_m) {
+  const Vec2 to_guide = guide_m - pose.p_m;
+  return AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
+}
+
+}  // namespace
+
+bool RecoveryMotion::Clear(const Pose2& pose, const Twist2& command, const RollingWindow& window,
+                           double duration_s, double slack_m) const {
+  const Rollout ahead =
+      Simulate(pose, command,
+               RolloutConfig{duration_s, 0.05, config_.robot_radius_m + slack_m, config_.polygon},
+               [&window](const Vec2& p) { return window.Clearance(p); });
   return std::isinf(ahead.distance_to_collision_m);
 }
 
+std::optional<RecoveryMotion::Room> RecoveryMotion::RoomToTurn(const Pose2& pose,
+                                                               const Vec2& guide_m,
+                                                               const RollingWindow& window) const {
+  const Vec2 facing(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+  const double speed = config_.back_off_speed_mps, turn_speed = config_.turn_speed_radps;
+  const int steps = static_cast<int>(std::floor(config_.room_max_m / config_.room_step_m + 1e-9));
+  for (int k = 1; k <= steps; ++k) {
+    const double d = k * config_.room_step_m;
+    for (const double sign : {-1.0, 1.0}) {
+      if (!Clear(pose, Twist2{sign * speed, 0.0}, window, d / speed)) continue;
+      const Pose2 there{pose.p_m + sign * d * facing, pose.yaw_rad};
+      const double error = GuideError(there, guide_m);
+      const Twist2 turn{0.0, std::copysign(turn_speed, error)};
+      if (Clear(there, turn, window, std::abs(error) / turn_speed, 0.01 + kRoomSlackM))
+        return Room{sign, d};
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s, const Vec2& guide_m,
-                                             const RollingWindow& window) const {
-  const Vec2 to_guide = guide_m - pose.p_m;
-  const double error = AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
+                                             const RollingWindow& window) {
+  // However the motion goes (a drive the wheels do not make, say), it ends in time.
+  const double max_s = config_.rotate_max_s + config_.room_max_m / config_.back_off_speed_mps;
+  if (t_s - started_s_ >= max_s) return std::nullopt;
+  // Making room first: straight on as planned, while that stays clear.
+  if (room_ && (pose.p_m - start_p_m_).norm() < room_->distance_m) {
+    const Twist2 drive{room_->sign * config_.back_off_speed_mps, 0.0};
+    if (Clear(pose, drive, window)) return drive;
+    room_.reset();  // something came in the way: turn from here if that is clear
+  }
+  const double error = GuideError(pose, guide_m);
+  if (std::abs(error) <= kFacingRad) return std::nullopt;
   const Twist2 turn{0.0, std::copysign(config_.turn_speed_radps, error)};
   // A disc turns on the spot without touching anything; a polygon's corners sweep.
-  if (config_.polygon && !Clear(pose, turn, window)) return std::nullopt;
-  if (std::abs(error) > 0.2 && t_s - started_s_ < config_.rotate_max_s) return turn;
-  return std::nullopt;
+  const double turn_until_s =
+      config_.rotate_max_s + (room_ ? room_->distance_m / config_.back_off_speed_mps : 0.0);
+  if (!config_.polygon || Clear(pose, turn, window))
+    return t_s - started_s_ < turn_until_s ? std::optional<Twist2>(turn) : std::nullopt;
+  // A polygon that cannot turn here looks once for room to; after that it is over.
+  if (room_searched_) return std::nullopt;
+  room_searched_ = true;
+  start_p_m_ = pose.p_m;
+  room_ = RoomToTurn(pose, guide_m, window);
+  if (!room_) return std::nullopt;
+  return Twist2{room_->sign * config_.back_off_speed_mps, 0.0};
 }
 
 std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s,

@@ -1,7 +1,9 @@
 #pragma once
 /// The fusion planner's recovery motions (after Nav2's behaviours): rotating on the spot
-/// towards the guide, and backing off from the nearest obstacle (turn until the heading or
-/// its reverse points up the clearance's slope, then drive that way a little). Which recovery
+/// towards the guide (a polygon whose corners would meet something as it turns first drives
+/// straight back, or on, the least distance from which the whole turn is clear), and backing
+/// off from the nearest obstacle (turn until the heading or its reverse points up the
+/// clearance's slope, then drive that way a little). Which recovery
 /// runs when, and the third one (clearing the sensed cells and replanning), is the fusion
 /// planner's business; this class only drives. Pure; deterministic.
 
@@ -23,6 +25,10 @@ struct RecoveryConfig {
   double robot_radius_m = 0.2;      ///< backing off checks the robot itself (+1 cm) ...
   std::shared_ptr<const ConvexFootprint> polygon =
       nullptr;  ///< ... or this footprint (+1 cm), if set
+  /// How far a polygon that cannot turn where it is may drive straight to make room for
+  /// the turn, m (searched in steps of room_step_m).
+  double room_max_m = 0.5;
+  double room_step_m = 0.05;
 };
 
 class RecoveryMotion {
@@ -38,10 +44,24 @@ class RecoveryMotion {
                               const RollingWindow& window);
 
  private:
+  /// Where a straight drive makes room for a polygon's turn: `sign` forwards (1) or
+  /// backwards (-1), `distance_m` along the heading.
+  struct Room {
+    double sign = -1.0;
+    double distance_m = 0.0;
+  };
+
   std::optional<Twist2> Rotate(const Pose2& pose, double t_s, const Vec2& guide_m,
-                               const RollingWindow& window) const;
-  /// Whether `command` for half a second keeps the robot (+1 cm) off every obstacle.
-  bool Clear(const Pose2& pose, const Twist2& command, const RollingWindow& window) const;
+                               const RollingWindow& window);
+  /// The shortest straight drive (backwards first at each distance) after which the polygon's
+  /// whole turn to face the guide is clear with `kRoomSlackM` to spare, the drive itself
+  /// clear too; nullopt when none within room_max_m.
+  std::optional<Room> RoomToTurn(const Pose2& pose, const Vec2& guide_m,
+                                 const RollingWindow& window) const;
+  /// Whether `command` for `duration_s` (half a second by default) keeps the robot plus
+  /// `slack_m` (1 cm by default) off every obstacle.
+  bool Clear(const Pose2& pose, const Twist2& command, const RollingWindow& window,
+             double duration_s = 0.5, double slack_m = 0.01) const;
   std::optional<Twist2> BackOff(const Pose2& pose, double t_s, const RollingWindow& window);
 
   RecoveryConfig config_;
@@ -52,6 +72,8 @@ class RecoveryMotion {
   double away_heading_rad_ = 0.0;  ///< kBackOff: the direction up the clearance
   bool away_aligned_ = false;      ///< kBackOff: turned, now driving
   double away_sign_ = 1.0;         ///< kBackOff: forwards (1) or backwards (-1)
+  bool room_searched_ = false;     ///< kRotate: RoomToTurn was asked
+  std::optional<Room> room_;       ///< kRotate: its answer, driven before the turn
 };
 
 }  // namespace navbed::control

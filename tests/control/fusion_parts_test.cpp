@@ -4,13 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "control/path_tracker.hpp"
 #include "control/progress.hpp"
 #include "control/recovery.hpp"
 #include "control/rolling_window.hpp"
+#include "core/angles.hpp"
 
 namespace navbed::control {
 namespace {
@@ -97,6 +100,52 @@ TEST(RecoveryMotion, RotatesTheShortWayUntilFacingTheGuide) {
   EXPECT_EQ(left->w_radps, 1.0);
   EXPECT_FALSE(recovery.Drive(Pose2{Vec2(5.0, 5.0), 1.5}, 0.2, Vec2(5.0, 8.0), window).has_value());
   EXPECT_FALSE(recovery.active());
+}
+
+// The Jackal's rectangle 3 cm in front of a wall, the guide to its left: turning where it
+// stands would swing its front corner (0.267 m from the centre) through the wall (0.24 m
+// ahead), so it first backs straight away from the wall, then turns to face the guide. Checked
+// against the wall itself: every corner stays off it along the way, sampled finely.
+TEST(RecoveryMotion, APolygonThatCannotTurnBacksOffUntilItCanThenTurns) {
+  map::OccupancyGrid known(100, 100, 0.05);  // 5 m; a wall along x = 3.0 .. 3.05
+  for (int j = 0; j < 100; ++j) known.SetBlocked(Cell{60, j}, true);
+  const RollingWindow window(known, RollingWindowConfig{6.0, 0.05, 1.0});
+  const auto jackal = std::make_shared<const ConvexFootprint>(std::vector<Vec2>{
+      Vec2(-0.21, -0.165), Vec2(0.21, -0.165), Vec2(0.21, 0.165), Vec2(-0.21, 0.165)});
+  RecoveryConfig config{3.0, 0.3, 0.2, 1.0, jackal->circumscribed_m(), jackal};
+  RecoveryMotion recovery(config);
+  Pose2 pose{Vec2(3.0 - 0.24, 2.5), 0.0};
+  const Vec2 guide(2.76, 4.5);
+  const auto max_corner_x = [&](const Pose2& at) {
+    double x = -1e9;
+    for (const Vec2& v : jackal->vertices())
+      x = std::max(x, at.p_m.x() + std::cos(at.yaw_rad) * v.x() - std::sin(at.yaw_rad) * v.y());
+    return x;
+  };
+  recovery.Begin(RecoveryMotion::Kind::kRotate, pose, 0.0, window);
+  bool backed = false;
+  int cycles = 0;
+  for (double t = 0.1; cycles < 200; t += 0.1, ++cycles) {
+    const std::optional<Twist2> command = recovery.Drive(pose, t, guide, window);
+    if (!command) break;
+    if (cycles == 0) {  // first away from the wall, straight
+      EXPECT_LT(command->v_mps, 0.0);
+      EXPECT_EQ(command->w_radps, 0.0);
+    }
+    backed = backed || command->v_mps < 0.0;
+    for (int sub = 0; sub < 10; ++sub) {  // the motion, exactly (a line or a turn on the spot)
+      pose.p_m += 0.01 * command->v_mps * Vec2(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+      pose.yaw_rad += 0.01 * command->w_radps;
+      ASSERT_LT(max_corner_x(pose), 3.0) << "t " << t;
+    }
+  }
+  EXPECT_TRUE(backed);
+  EXPECT_LT(cycles, 200);
+  const Vec2 to_guide = guide - pose.p_m;
+  EXPECT_LT(
+      std::abs(std::remainder(std::atan2(to_guide.y(), to_guide.x()) - pose.yaw_rad, 2 * kPi)),
+      0.2 + 0.1);  // faces the guide, within the recovery's tolerance plus a period's turn
+  EXPECT_LT(pose.p_m.x(), 3.0 - 0.267);  // it had to back off at least this far to turn at all
 }
 
 }  // namespace
