@@ -364,14 +364,13 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
     Log(t_s, "stuck", std::to_string(config_.max_recoveries) + " recoveries in a row without progress");
     return;
   }
-  // Cycle through the behaviours, cheapest first.
-  const int behaviour = (recoveries_in_a_row_ - 1) % 3;
-  if (behaviour == 0) {
+  // Two behaviours in turn: replan and turn to face the (new) path; back off.
+  if ((recoveries_in_a_row_ - 1) % 2 == 0) {
     // A replanning recovery where the last one found the robot, with the motions between
     // them tried, and the robot wedged (inside its footprint margin: what it holds is less
     // than the local planner's footprint): the way ahead is one it cannot take (a gap its
     // footprint fits only at an angle it does not reach, say); the planner gives it up.
-    const bool same_place = recoveries_in_a_row_ > 3 &&
+    const bool same_place = recoveries_in_a_row_ > 2 &&
                             (pose.p_m - last_replan_stall_m_).norm() < kSamePlaceM &&
                             RadiusHeld(pose) < config_.local.rollout.radius_m;
     last_replan_stall_m_ = pose.p_m;
@@ -396,11 +395,11 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
         reason +
             (config_.window_memory ? ": kept the sensed cells and "
                                    : ": cleared the sensed cells and ") +
-            (planned ? "replanned" : "kept the path"));
+            (planned ? "replanned" : "kept the path") + ", rotating towards the guide");
+    recovery_.Begin(RecoveryMotion::Kind::kRotate, pose, t_s, window_);
   } else {
-    recovery_.Begin(behaviour == 1 ? RecoveryMotion::Kind::kRotate : RecoveryMotion::Kind::kBackOff,
-                    pose, t_s, window_);
-    Log(t_s, "recovery", reason + (behaviour == 1 ? ": rotating towards the guide" : ": moving away from the nearest obstacle"));
+    recovery_.Begin(RecoveryMotion::Kind::kBackOff, pose, t_s, window_);
+    Log(t_s, "recovery", reason + ": moving away from the nearest obstacle");
   }
 }
 

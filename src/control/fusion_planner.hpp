@@ -18,8 +18,10 @@
 ///              progress_timeout_s) and an oscillation detector (the turn direction flips often
 ///              while the robot stays put) start a recovery. A robot at rest that the local planner
 ///              would leave frozen inside its footprint margin may move with a footprint shrunk to
-///              what it has (an "escape", counted): clear the sensed cells and replan, rotate
-///              towards the guide, back off. A replanning recovery that finds the robot
+///              what it has (an "escape", counted). The recoveries, in turn: clear the
+///              sensed cells, replan and rotate towards the (new) guide; back off (replanning
+///              alone, a behaviour of its own until commit 90125a9, rarely freed a robot and
+///              cost a progress timeout). A replanning recovery that finds the robot
 ///              wedged (inside its footprint margin) where the previous one left it gives up
 ///              the stretch of path just ahead for the rest of the episode ("avoid"), while
 ///              a path without it exists. After max_recoveries in a row without progress it

@@ -58,7 +58,7 @@ TEST(FusionPlanner, ReplansAroundASensedCellAndClearsItWhenSeenFree) {
 }
 
 // With the robot held still the progress checker starts a recovery every progress_timeout_s,
-// cycling through the three behaviours, and gives up after max_recoveries in a row.
+// taking its two behaviours in turn, and gives up after max_recoveries in a row.
 TEST(FusionPlanner, RecoversThenGivesUpWithoutProgress) {
   Room room;
   room.config.progress_timeout_s = 2.0;
@@ -78,10 +78,12 @@ TEST(FusionPlanner, RecoversThenGivesUpWithoutProgress) {
     if (e.kind == "recovery") details.push_back(e.detail);
   }
   ASSERT_EQ(details.size(), 4u);
-  EXPECT_NE(details[0].find("cleared the sensed cells"), std::string::npos) << details[0];
-  EXPECT_NE(details[1].find("rotating towards the guide"), std::string::npos) << details[1];
-  EXPECT_NE(details[2].find("moving away"), std::string::npos) << details[2];
-  EXPECT_NE(details[3].find("cleared the sensed cells"), std::string::npos) << details[3];
+  for (const std::size_t k : {0u, 2u}) {  // replanning and turning to the guide, ...
+    EXPECT_NE(details[k].find("cleared the sensed cells"), std::string::npos) << details[k];
+    EXPECT_NE(details[k].find("rotating towards the guide"), std::string::npos) << details[k];
+  }
+  for (const std::size_t k : {1u, 3u})  // ... in turn with backing off
+    EXPECT_NE(details[k].find("moving away"), std::string::npos) << details[k];
   EXPECT_EQ(Count(fusion.events(), "stuck"), 1u);
   // The first came once progress_timeout_s had passed without progress.
   const auto first = std::find_if(fusion.events().begin(), fusion.events().end(),
