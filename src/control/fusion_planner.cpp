@@ -185,28 +185,27 @@ bool FusionPlanner::Plan(const Pose2& pose) {
     if (const auto cell = known_.CellContaining(goal_m_)) first_path_cells_ = {*cell};
   } else {
     const bool first = first_path_cells_.empty();
-    const auto replan = [&](const std::vector<Cell>& avoided) {
-      if (avoided.empty()) {
-        return PlanGlobalPath(
-            planning_map_, [&](double r) { return inflation_.Inflated(sensed_blocked_, r); },
-            pose.p_m, goal_m_, config_.global_planner, inflation_radii_m(), config_.smoothing,
-            config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
-      }
-      map::OccupancyGrid map = planning_map_;
-      std::vector<Cell> blocked = sensed_blocked_;
-      for (const Cell& c : avoided) {
-        map.SetBlocked(c, true);
-        blocked.push_back(c);
-      }
+    const auto search = [&](const map::OccupancyGrid& map, const std::vector<Cell>& blocked) {
       return PlanGlobalPath(
           map, [&](double r) { return inflation_.Inflated(blocked, r); }, pose.p_m, goal_m_,
           config_.global_planner, inflation_radii_m(), config_.smoothing,
           config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
     };
-    std::optional<GlobalPath> path = first ? FirstPlan(pose.p_m) : replan(avoided_cells_);
+    // The cells given up (AvoidAhead) are blocked for each search, not on the planning map.
+    const auto replan = [&]() {
+      if (avoided_cells_.empty()) return search(planning_map_, sensed_blocked_);
+      map::OccupancyGrid map = planning_map_;
+      std::vector<Cell> blocked = sensed_blocked_;
+      for (const Cell& c : avoided_cells_) {
+        map.SetBlocked(c, true);
+        blocked.push_back(c);
+      }
+      return search(map, blocked);
+    };
+    std::optional<GlobalPath> path = first ? FirstPlan(pose.p_m) : replan();
     if (!path && !first && !avoided_cells_.empty()) {
       avoided_cells_.clear();  // they leave no way to the goal: the planner has them back
-      path = replan(avoided_cells_);
+      path = replan();
     }
     if (!path) return false;
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
