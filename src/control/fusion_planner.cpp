@@ -21,6 +21,15 @@ constexpr double kSamePlaceM = 0.5;
 /// The stretch of path given up there, m (AvoidAhead).
 constexpr double kAvoidLengthM = 0.3;
 
+/// The recovery motions' settings from the fusion planner's.
+RecoveryConfig RecoveryConfigFor(const FusionConfig& config) {
+  RecoveryConfig recovery{config.rotate_max_s,         config.back_off_m,
+                          config.back_off_speed_mps,   0.5 * config.local.limits.max_yaw_rate_radps,
+                          config.local.robot_radius_m, config.local.rollout.polygon};
+  recovery.margin_radius_m = config.local.rollout.radius_m;
+  return recovery;
+}
+
 /// The window's configuration with a reach that covers what `local` reads.
 RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* local,
                               double footprint_m) {
@@ -53,9 +62,7 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
       progress_(config_.progress_step_m, config_.progress_timeout_s),
       oscillation_(config_.oscillation_window_s, config_.oscillation_flips,
                    config_.oscillation_radius_m),
-      recovery_(RecoveryConfig{config_.rotate_max_s, config_.back_off_m, config_.back_off_speed_mps,
-                               0.5 * config_.local.limits.max_yaw_rate_radps,
-                               config_.local.robot_radius_m, config_.local.rollout.polygon}) {
+      recovery_(RecoveryConfigFor(config_)) {
   NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 &&
                config_.max_recoveries >= 0);
 }
@@ -427,8 +434,14 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
     Log(t_s, "key_point", "reached key point " + std::to_string(key));
   });
   if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) recoveries_in_a_row_ = 0;
-  if (const std::optional<Twist2> command = recovery_.Drive(pose, t_s, guide_point_m(), window_))
-    return *command;
+  const int manoeuvres = recovery_.manoeuvres();
+  const std::optional<Twist2> command = recovery_.Drive(pose, t_s, guide_point_m(), window_);
+  if (recovery_.manoeuvres() > manoeuvres) {
+    Log(t_s, "manoeuvre",
+        "backing off got nowhere: " + std::to_string(recovery_.manoeuvre_steps().size()) +
+            " straight drives and turns planned");
+  }
+  if (command) return *command;
   if (progress_.Stalled(t_s)) {
     StartRecovery(
         pose, t_s,

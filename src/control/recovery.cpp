@@ -1,5 +1,6 @@
 #include "control/recovery.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/rolling_window.hpp"
@@ -22,13 +23,28 @@ void RecoveryMotion::Begin(Kind kind, const Pose2& pose, double t_s, const Rolli
   away_aligned_ = false;
   room_searched_ = false;
   room_.reset();
+  planned_ = false;
+  steps_.clear();
+  step_ = 0;
+  step_start_ = pose;
 }
 
 std::optional<Twist2> RecoveryMotion::Drive(const Pose2& pose, double t_s, const Vec2& guide_m,
                                             const RollingWindow& window) {
   if (!active_) return std::nullopt;
-  const std::optional<Twist2> command =
-      kind_ == Kind::kRotate ? Rotate(pose, t_s, guide_m, window) : BackOff(pose, t_s, window);
+  std::optional<Twist2> command = kind_ == Kind::kRotate ? Rotate(pose, t_s, guide_m, window)
+                                  : kind_ == Kind::kManoeuvre
+                                      ? Manoeuvre(pose, t_s, guide_m, window)
+                                      : BackOff(pose, t_s, window);
+  // A polygon that backing off got nowhere (it could neither turn nor drive away) plans a
+  // manoeuvre from where it is. (Planning one instead of backing off lost more BARN runs
+  // than it gained: 433 against 436 arrivals of 450; after it, 440.)
+  if (!command && kind_ == Kind::kBackOff && config_.polygon &&
+      (pose.p_m - start_p_m_).norm() < 0.5 * config_.back_off_m) {
+    kind_ = Kind::kManoeuvre;
+    started_s_ = t_s;
+    command = Manoeuvre(pose, t_s, guide_m, window);
+  }
   active_ = command.has_value();
   return command;
 }
@@ -131,6 +147,52 @@ std::optional<Twist2> RecoveryMotion::BackOff(const Pose2& pose, double t_s,
   const bool clear = Clear(pose, drive, window);
   const double max_s = config_.rotate_max_s + config_.back_off_m / config_.back_off_speed_mps + 1.0;
   if (moved < config_.back_off_m && clear && t_s - started_s_ < max_s) return drive;
+  return std::nullopt;
+}
+
+std::optional<Twist2> RecoveryMotion::Manoeuvre(const Pose2& pose, double t_s, const Vec2& guide_m,
+                                                const RollingWindow& window) {
+  if (!planned_) {
+    planned_ = true;
+    std::optional<std::vector<ManoeuvreStep>> steps;
+    if (config_.polygon && config_.margin_radius_m > 0.0) {
+      ManoeuvreConfig manoeuvre;
+      manoeuvre.robot_radius_m = config_.robot_radius_m;
+      manoeuvre.margin_radius_m = std::max(config_.margin_radius_m, config_.robot_radius_m);
+      manoeuvre.polygon = config_.polygon;
+      steps = PlanManoeuvre(pose, guide_m, manoeuvre,
+                            [&window](const Vec2& p) { return window.Clearance(p); });
+    }
+    if (!steps || steps->empty()) return std::nullopt;  // none found, or nothing to do
+    steps_ = std::move(*steps);
+    step_start_ = pose;
+    ++manoeuvres_;
+  }
+  // However the motion goes (a drive the wheels do not make, say), it ends in time.
+  double planned_s = 0.0;
+  for (const ManoeuvreStep& s : steps_)
+    planned_s += s.amount / (s.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
+  if (t_s - started_s_ > 2.0 * planned_s + 1.0) return std::nullopt;
+  while (step_ < steps_.size()) {
+    const ManoeuvreStep& step = steps_[step_];
+    const double done = step.turn ? std::abs(AngleDifference(pose.yaw_rad, step_start_.yaw_rad))
+                                  : (pose.p_m - step_start_.p_m).norm();
+    // Within half a cycle's motion at 10 Hz of the step's end: the next step.
+    const double tolerance =
+        0.05 * (step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
+    const double left = step.amount - done;
+    if (left <= tolerance) {
+      ++step_;
+      step_start_ = pose;
+      continue;
+    }
+    const Twist2 command = step.turn ? Twist2{0.0, step.sign * config_.manoeuvre_turn_radps}
+                                     : Twist2{step.sign * config_.manoeuvre_speed_mps, 0.0};
+    const double duration_s =
+        left / (step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
+    if (!Clear(pose, command, window, std::max(0.1, duration_s))) return std::nullopt;
+    return command;
+  }
   return std::nullopt;
 }
 

@@ -3,13 +3,16 @@
 /// towards the guide (a polygon whose corners would meet something as it turns first drives
 /// straight back, or on, the least distance from which the whole turn is clear), and backing
 /// off from the nearest obstacle (turn until the heading or its reverse points up the
-/// clearance's slope, then drive that way a little). Which recovery
+/// clearance's slope, then drive that way a little; a polygon that gets nowhere so plans a
+/// manoeuvre of straight drives and turns instead). Which recovery
 /// runs when, and the third one (clearing the sensed cells and replanning), is the fusion
 /// planner's business; this class only drives. Pure; deterministic.
 
 #include <memory>
 #include <optional>
+#include <vector>
 
+#include "control/manoeuvre.hpp"
 #include "core/footprint.hpp"
 #include "core/geometry.hpp"
 
@@ -29,16 +32,29 @@ struct RecoveryConfig {
   /// the turn, m (searched in steps of room_step_m).
   double room_max_m = 0.5;
   double room_step_m = 0.05;
+  /// The local planner's footprint radius (the robot plus its margin): where a manoeuvre
+  /// (Kind::kManoeuvre, polygons) must leave the robot able to drive on. 0: no manoeuvre.
+  double margin_radius_m = 0.0;
+  double manoeuvre_speed_mps = 0.1;   ///< a manoeuvre drives this fast ...
+  double manoeuvre_turn_radps = 0.5;  ///< ... and turns this fast
 };
 
 class RecoveryMotion {
  public:
-  enum class Kind { kRotate, kBackOff };
+  /// kManoeuvre: a polygon's planned sequence of straight drives and turns to where it faces
+  /// the guide and can drive on with its margin (control/manoeuvre.hpp); over when none is
+  /// found. A polygon's kBackOff that gets nowhere continues as one.
+  enum class Kind { kRotate, kBackOff, kManoeuvre };
 
   explicit RecoveryMotion(RecoveryConfig config = {}) : config_(config) {}
   /// Starts a motion at `pose`, now; backing off reads the way out from `window`.
   void Begin(Kind kind, const Pose2& pose, double t_s, const RollingWindow& window);
   bool active() const { return active_; }
+  /// How many manoeuvres were planned and started so far (a polygon's back-off that got
+  /// nowhere plans one).
+  int manoeuvres() const { return manoeuvres_; }
+  /// The steps of the latest.
+  const std::vector<ManoeuvreStep>& manoeuvre_steps() const { return steps_; }
   /// The command while the motion lasts; nullopt once it is over (then it is inactive).
   std::optional<Twist2> Drive(const Pose2& pose, double t_s, const Vec2& guide_m,
                               const RollingWindow& window);
@@ -63,6 +79,9 @@ class RecoveryMotion {
   bool Clear(const Pose2& pose, const Twist2& command, const RollingWindow& window,
              double duration_s = 0.5, double slack_m = 0.01) const;
   std::optional<Twist2> BackOff(const Pose2& pose, double t_s, const RollingWindow& window);
+  /// kManoeuvre: plans at its first cycle, then drives the steps one by one.
+  std::optional<Twist2> Manoeuvre(const Pose2& pose, double t_s, const Vec2& guide_m,
+                                  const RollingWindow& window);
 
   RecoveryConfig config_;
   bool active_ = false;
@@ -74,6 +93,11 @@ class RecoveryMotion {
   double away_sign_ = 1.0;         ///< kBackOff: forwards (1) or backwards (-1)
   bool room_searched_ = false;     ///< kRotate: RoomToTurn was asked
   std::optional<Room> room_;       ///< kRotate: its answer, driven before the turn
+  bool planned_ = false;           ///< kManoeuvre: PlanManoeuvre was asked
+  std::vector<ManoeuvreStep> steps_;  ///< kManoeuvre: its answer
+  std::size_t step_ = 0;              ///< kManoeuvre: the step driven now ...
+  Pose2 step_start_;                  ///< ... from here
+  int manoeuvres_ = 0;
 };
 
 }  // namespace navbed::control

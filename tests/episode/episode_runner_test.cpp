@@ -98,6 +98,17 @@ TEST(RunEpisode, AFootprintRobotPassesAGapItsDiscCannot) {
   EXPECT_EQ(disc.outcome, "no_path");
 }
 
+// BARN world 64, mapless, seed 1: the Jackal ends up in a pocket where it can neither turn
+// nor back off along the clearance; it plans a manoeuvre of straight drives and turns (a
+// "manoeuvre" event), drives it and arrives (at commit b9f7df3, without it: stuck).
+TEST(RunEpisode, ARectangleThatBackingOffGotNowhereManoeuvresAndArrives) {
+  const EpisodeResult r = RunEpisode(scenario::LoadScenario(kScenarios + "barn/world_64.yaml"), 1);
+  EXPECT_EQ(r.outcome, "arrived") << r.outcome_detail;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_TRUE(std::any_of(r.events.begin(), r.events.end(),
+                          [](const auto& e) { return e.kind == "manoeuvre"; }));
+}
+
 // A NaN in a scan, a command or the robot's state ends the episode sim_invalid at the moment
 // it appears, naming where, and never becomes another outcome; the same run without the
 
