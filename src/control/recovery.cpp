@@ -167,12 +167,13 @@ std::optional<Twist2> RecoveryMotion::Manoeuvre(const Pose2& pose, double t_s, c
     steps_ = std::move(*steps);
     step_start_ = pose;
     ++manoeuvres_;
+    // However the motion goes (a drive the wheels do not make, say), it ends in time.
+    double planned_s = 0.0;
+    for (const ManoeuvreStep& s : steps_)
+      planned_s += s.amount / (s.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
+    manoeuvre_until_s_ = t_s + 2.0 * planned_s + 1.0;
   }
-  // However the motion goes (a drive the wheels do not make, say), it ends in time.
-  double planned_s = 0.0;
-  for (const ManoeuvreStep& s : steps_)
-    planned_s += s.amount / (s.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
-  if (t_s - started_s_ > 2.0 * planned_s + 1.0) return std::nullopt;
+  if (t_s > manoeuvre_until_s_) return std::nullopt;
   while (step_ < steps_.size()) {
     const ManoeuvreStep& step = steps_[step_];
     const double done = step.turn ? std::abs(AngleDifference(pose.yaw_rad, step_start_.yaw_rad))

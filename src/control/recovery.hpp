@@ -97,6 +97,7 @@ class RecoveryMotion {
   std::vector<ManoeuvreStep> steps_;  ///< kManoeuvre: its answer
   std::size_t step_ = 0;              ///< kManoeuvre: the step driven now ...
   Pose2 step_start_;                  ///< ... from here
+  double manoeuvre_until_s_ = 0.0;    ///< kManoeuvre: over at this time at the latest
   int manoeuvres_ = 0;
 };
 
