@@ -27,6 +27,7 @@ RecoveryConfig RecoveryConfigFor(const FusionConfig& config) {
                           config.back_off_speed_mps,   0.5 * config.local.limits.max_yaw_rate_radps,
                           config.local.robot_radius_m, config.local.rollout.polygon};
   recovery.margin_radius_m = config.local.rollout.radius_m;
+  recovery.period_s = config.local.period_s;
   return recovery;
 }
 

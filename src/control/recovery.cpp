@@ -178,9 +178,10 @@ std::optional<Twist2> RecoveryMotion::Manoeuvre(const Pose2& pose, double t_s, c
     const ManoeuvreStep& step = steps_[step_];
     const double done = step.turn ? std::abs(AngleDifference(pose.yaw_rad, step_start_.yaw_rad))
                                   : (pose.p_m - step_start_.p_m).norm();
-    // Within half a cycle's motion at 10 Hz of the step's end: the next step.
+    // Within half a control period's motion of the step's end: the next step.
     const double tolerance =
-        0.05 * (step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
+        0.5 * config_.period_s *
+        (step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
     const double left = step.amount - done;
     if (left <= tolerance) {
       ++step_;

@@ -37,6 +37,7 @@ struct RecoveryConfig {
   double margin_radius_m = 0.0;
   double manoeuvre_speed_mps = 0.1;   ///< a manoeuvre drives this fast ...
   double manoeuvre_turn_radps = 0.5;  ///< ... and turns this fast
+  double period_s = 0.1;              ///< the control period: a step is done within half one
 };
 
 class RecoveryMotion {
