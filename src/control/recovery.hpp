@@ -4,9 +4,9 @@
 /// straight back, or on, the least distance from which the whole turn is clear), and backing
 /// off from the nearest obstacle (turn until the heading or its reverse points up the
 /// clearance's slope, then drive that way a little; a polygon that gets nowhere so plans a
-/// manoeuvre of straight drives and turns instead). Which recovery
-/// runs when, and the third one (clearing the sensed cells and replanning), is the fusion
-/// planner's business; this class only drives. Pure; deterministic.
+/// manoeuvre of straight drives and turns instead). Which recovery runs when, and the
+/// replanning that comes with the rotation, is the fusion planner's business; this class
+/// only drives. Pure; deterministic.
 
 #include <memory>
 #include <optional>
