@@ -19,7 +19,6 @@ constexpr double kTurnRadps = 1.0;
 
 struct Node {
   Pose2 pose;
-  double cost = 0.0;
   int parent = -1;
   ManoeuvreStep step;  ///< the motion from the parent
 };
@@ -44,9 +43,7 @@ Pose2 After(const Pose2& from, const ManoeuvreStep& step) {
 
 bool IsGoal(const Pose2& pose, const Vec2& guide_m, const ManoeuvreConfig& config,
             const ClearanceFunction& clearance) {
-  const Vec2 to_guide = guide_m - pose.p_m;
-  const double error = AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
-  if (std::abs(error) > config.facing_rad) return false;
+  if (std::abs(HeadingErrorTo(pose, guide_m)) > config.facing_rad) return false;
   return SweepClear(pose, ManoeuvreStep{false, 1.0, config.free_ahead_m}, config.margin_radius_m,
                     config, clearance);
 }
@@ -91,7 +88,7 @@ std::optional<std::vector<ManoeuvreStep>> PlanManoeuvre(const Pose2& start, cons
                                              ManoeuvreStep{true, 1.0, config.turn_step_rad},
                                              ManoeuvreStep{true, -1.0, config.turn_step_rad}};
   const double sweep_radius = config.robot_radius_m + config.slack_m;
-  std::vector<Node> nodes{Node{start, 0.0, -1, {}}};
+  std::vector<Node> nodes{Node{start, -1, {}}};
   std::map<std::array<long, 3>, double> best{{key(start), 0.0}};
   // (cost, index): the cheapest first, the earlier found among equals.
   using Entry = std::pair<double, int>;
@@ -114,7 +111,7 @@ std::optional<std::vector<ManoeuvreStep>> PlanManoeuvre(const Pose2& start, cons
       if (known != best.end() && known->second <= next_cost) continue;
       if (!SweepClear(node.pose, motion, sweep_radius, config, clearance)) continue;
       best[next_key] = next_cost;
-      nodes.push_back(Node{next, next_cost, index, motion});
+      nodes.push_back(Node{next, index, motion});
       open.push({next_cost, static_cast<int>(nodes.size()) - 1});
     }
   }

@@ -56,12 +56,6 @@ constexpr double kRoomSlackM = 0.02;
 /// Facing the guide this closely ends the rotation, rad.
 constexpr double kFacingRad = 0.2;
 
-/// The heading error to the guide from `pose`, rad.
-double GuideError(const Pose2& pose, const Vec2& guide_m) {
-  const Vec2 to_guide = guide_m - pose.p_m;
-  return AngleDifference(std::atan2(to_guide.y(), to_guide.x()), pose.yaw_rad);
-}
-
 }  // namespace
 
 bool RecoveryMotion::Clear(const Pose2& pose, const Twist2& command, const RollingWindow& window,
@@ -84,7 +78,7 @@ std::optional<RecoveryMotion::Room> RecoveryMotion::RoomToTurn(const Pose2& pose
     for (const double sign : {-1.0, 1.0}) {
       if (!Clear(pose, Twist2{sign * speed, 0.0}, window, d / speed)) continue;
       const Pose2 there{pose.p_m + sign * d * facing, pose.yaw_rad};
-      const double error = GuideError(there, guide_m);
+      const double error = HeadingErrorTo(there, guide_m);
       const Twist2 turn{0.0, std::copysign(turn_speed, error)};
       if (Clear(there, turn, window, std::abs(error) / turn_speed, 0.01 + kRoomSlackM))
         return Room{sign, d};
@@ -104,7 +98,7 @@ std::optional<Twist2> RecoveryMotion::Rotate(const Pose2& pose, double t_s, cons
     if (Clear(pose, drive, window)) return drive;
     room_.reset();  // something came in the way: turn from here if that is clear
   }
-  const double error = GuideError(pose, guide_m);
+  const double error = HeadingErrorTo(pose, guide_m);
   if (std::abs(error) <= kFacingRad) return std::nullopt;
   const Twist2 turn{0.0, std::copysign(config_.turn_speed_radps, error)};
   // A disc turns on the spot without touching anything; a polygon's corners sweep.
@@ -176,23 +170,19 @@ std::optional<Twist2> RecoveryMotion::Manoeuvre(const Pose2& pose, double t_s, c
   if (t_s > manoeuvre_until_s_) return std::nullopt;
   while (step_ < steps_.size()) {
     const ManoeuvreStep& step = steps_[step_];
+    const double rate = step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps;
     const double done = step.turn ? std::abs(AngleDifference(pose.yaw_rad, step_start_.yaw_rad))
                                   : (pose.p_m - step_start_.p_m).norm();
-    // Within half a control period's motion of the step's end: the next step.
-    const double tolerance =
-        0.5 * config_.period_s *
-        (step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
     const double left = step.amount - done;
-    if (left <= tolerance) {
+    // Within half a control period's motion of the step's end: the next step.
+    if (left <= 0.5 * config_.period_s * rate) {
       ++step_;
       step_start_ = pose;
       continue;
     }
-    const Twist2 command = step.turn ? Twist2{0.0, step.sign * config_.manoeuvre_turn_radps}
-                                     : Twist2{step.sign * config_.manoeuvre_speed_mps, 0.0};
-    const double duration_s =
-        left / (step.turn ? config_.manoeuvre_turn_radps : config_.manoeuvre_speed_mps);
-    if (!Clear(pose, command, window, std::max(0.1, duration_s))) return std::nullopt;
+    const Twist2 command =
+        step.turn ? Twist2{0.0, step.sign * rate} : Twist2{step.sign * rate, 0.0};
+    if (!Clear(pose, command, window, std::max(0.1, left / rate))) return std::nullopt;
     return command;
   }
   return std::nullopt;

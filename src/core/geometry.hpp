@@ -3,10 +3,12 @@
 /// Frames follow REP-103 (x forward, y left, yaw counter-clockwise from +x); units are SI.
 
 #include <Eigen/Core>
-
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+
+#include "core/angles.hpp"
 
 namespace navbed {
 
@@ -18,6 +20,13 @@ struct Pose2 {
   Vec2 p_m = Vec2::Zero();  ///< position, m
   double yaw_rad = 0.0;     ///< heading, rad; not necessarily wrapped
 };
+
+/// The signed smallest turn from `pose`'s heading to the direction of `target_m`, rad, in
+/// [-pi, pi) (0 when the target is at the pose: atan2(0, 0)).
+inline double HeadingErrorTo(const Pose2& pose, const Vec2& target_m) {
+  const Vec2 to = target_m - pose.p_m;
+  return AngleDifference(std::atan2(to.y(), to.x()), pose.yaw_rad);
+}
 
 /// A planar body twist of a differential-drive robot: forward speed and yaw rate.
 struct Twist2 {

@@ -9,9 +9,8 @@ namespace navbed::control {
 
 std::optional<double> HeadingCritic::Score(const Rollout& rollout, const CriticContext& context) const {
   const Pose2& end = RolloutEnd(rollout, context);
-  const Vec2 to_guide = context.guide_point_m - end.p_m;
-  if (to_guide.norm() < 1e-9) return 0.0;
-  return std::abs(AngleDifference(std::atan2(to_guide.y(), to_guide.x()), end.yaw_rad));
+  if ((context.guide_point_m - end.p_m).norm() < 1e-9) return 0.0;
+  return std::abs(HeadingErrorTo(end, context.guide_point_m));
 }
 
 }  // namespace navbed::control
