@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "core/check.hpp"
@@ -73,6 +74,34 @@ class LineTransform {
   std::vector<double> bounds_;
 };
 
+// The first pass, along the columns, of a grid's blocked cells: there the input is 0 or
+// infinity, so LineTransform's envelope is the nearest blocked cell g cells up or down the
+// column (the outside at -1 and at the height when closed), whose closed interval is 2g - 1
+// half cells from the centre: (2g - 1)^2, 0 on a blocked cell. Two sweeps along the rows (a
+// count per column), the same integers as the envelope. `down` is scratch.
+void ColumnPass(const OccupancyGrid& grid, bool closed_ends, std::vector<double>& out,
+                std::vector<double>& down) {
+  const int width = grid.width(), height = grid.height();
+  const std::uint8_t* blocked = grid.cells().data();
+  const auto sweep = [&](int j_first, int j_step, std::vector<double>& gaps) {
+    std::vector<double> gap(static_cast<std::size_t>(width),
+                            closed_ends ? 0.0 : kInf);  // the outside
+    for (int n = 0, j = j_first; n < height; ++n, j += j_step) {
+      const std::size_t row = static_cast<std::size_t>(j) * width;
+      for (int i = 0; i < width; ++i) {
+        gap[i] = blocked[row + i] ? 0.0 : gap[i] + 1.0;  // (an infinite gap stays infinite)
+        gaps[row + i] = gap[i];
+      }
+    }
+  };
+  sweep(0, 1, out);
+  sweep(height - 1, -1, down);
+  for (std::size_t index = 0; index < out.size(); ++index) {
+    const double g = std::min(out[index], down[index]);
+    out[index] = g == 0.0 ? 0.0 : (2.0 * g - 1.0) * (2.0 * g - 1.0);
+  }
+}
+
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options) {
@@ -88,18 +117,11 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
   const std::size_t cells = grid.cell_count();
   std::vector<double>& column_pass = scratch_;
   column_pass.resize(cells);
-  for (std::size_t index = 0; index < cells; ++index) {
-    column_pass[index] = grid.cells()[index] ? 0.0 : kInf;
-  }
-  LineTransform transform(std::max(width_, height_));
   std::vector<double>& squared = distances_m_;
   squared.resize(cells);
-  // Along each column (j varies, stride = width), then along each row (back into scratch, then
-  // into the distances).
-  for (int i = 0; i < width_; ++i) {
-    transform.Run(column_pass.data() + i, width_, height_, options.outside_is_blocked,
-                  squared.data() + i, width_);
-  }
+  ColumnPass(grid, options.outside_is_blocked, squared, column_pass);
+  LineTransform transform(std::max(width_, height_));
+  // Then along each row (into scratch, then into the distances).
   for (int j = 0; j < height_; ++j) {
     const std::size_t row = static_cast<std::size_t>(j) * width_;
     transform.Run(squared.data() + row, 1, width_, options.outside_is_blocked,
