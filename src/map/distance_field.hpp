@@ -77,8 +77,12 @@ inline double FieldLowerBound(const double* distances_m, int width, int height,
   // Written so that NaN lands outside; inside, truncation is the floor.
   if (!(x >= 0.0 && y >= 0.0 && x < width && y < height)) return outside;
   const int i = static_cast<int>(x), j = static_cast<int>(y);
-  const double dx = x - (i + 0.5), dy = y - (j + 0.5);
   const double* row = distances_m + static_cast<std::size_t>(j) * width;
+  // p is at most half a diagonal from its cell's centre: where even that leaves `enough`, no
+  // square root is taken (0.7071067811865476 >= sqrt(1/2)).
+  const double surely = row[i] - resolution_m * 0.7071067811865476;
+  if (surely >= enough) return surely;
+  const double dx = x - (i + 0.5), dy = y - (j + 0.5);
   double best = row[i] - resolution_m * std::sqrt(dx * dx + dy * dy);
   // At least `enough` is as good as anything more to the caller: the neighbours need not be
   // read.
