@@ -219,6 +219,40 @@ TEST(Critics, ValuesOnHandBuiltRollouts) {
   EXPECT_FALSE(ClearanceCritic().Score(facing_away, context).has_value());
 }
 
+// The path critic reads the segments nearest the robot first and stops where no farther one
+// can be nearer: its cost is the brute-force minimum over every segment, to the bit, on winding
+// paths (hundreds of points, doubling back near the robot) and rollout ends up to 4 m away.
+TEST(Critics, PathCostIsTheMinimumOverEverySegment) {
+  Rng rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    CriticContext context;
+    context.pose = Pose2{Vec2(rng.Uniform(-2, 2), rng.Uniform(-2, 2)), 0.0};
+    Vec2 p(rng.Uniform(-6, 6), rng.Uniform(-6, 6));
+    double heading = rng.Uniform(-kPi, kPi);
+    const int n = 1 + static_cast<int>(rng.Uniform(0.0, 400.0));
+    for (int k = 0; k < n; ++k) {
+      context.path_m.push_back(p);
+      heading += rng.Uniform(-0.6, 0.6);
+      p += rng.Uniform(0.0, 0.2) * Vec2(std::cos(heading), std::sin(heading));
+    }
+    PathCritic critic;
+    critic.Prepare(context);
+    for (int k = 0; k < 50; ++k) {
+      Rollout rollout;
+      const double r = rng.Uniform(0.0, 4.0), a = rng.Uniform(-kPi, kPi);
+      rollout.poses = {Pose2{context.pose.p_m + r * Vec2(std::cos(a), std::sin(a)), 0.0}};
+      const Vec2& end = rollout.poses.back().p_m;
+      double brute = (end - context.path_m[0]).norm();
+      for (std::size_t s = 1; s < context.path_m.size(); ++s) {
+        brute = s == 1 ? PointSegmentDistance(end, context.path_m[0], context.path_m[1])
+                       : std::min(brute, PointSegmentDistance(end, context.path_m[s - 1],
+                                                              context.path_m[s]));
+      }
+      ASSERT_EQ(*critic.Score(rollout, context), brute) << "trial " << trial << ", end " << k;
+    }
+  }
+}
+
 // Normalisation on hand-built costs: min-max over the live candidates, the dead ones ignored
 // and +inf; a spread below the floor is scaled by the floor instead.
 TEST(NormaliseCosts, MinMaxOverTheLiveCandidatesWithAFloor) {
