@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/check.hpp"
+#include "map/distance_field.hpp"
 #include "map/grid_traversal.hpp"
 
 namespace navbed::sim {
@@ -12,15 +13,45 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A leap costs a field lookup, a walked cell a few additions: the ray leaps only where it skips
+// this many cells (at 2, 4, 6, 8 and 10: Stage's 0.02 m cave 230-244x against 216x walking
+// every cell; BARN's 0.05 m worlds, whose rays are short, 2-6 % slower at 2 to 6).
+constexpr double kLeapCells = 8.0;
+
+// How far along the ray the walk through the cells may start: with the grid's field, the ray
+// leaps while the nearest blocked cell is at least kLeapCells away (by the field's lower bound),
+// each leap a cell short of that distance, so the walk starts in a free cell with no blocked one
+// passed; 0 without a field.
+double FreeRun(const map::OccupancyGrid& grid, const map::DistanceField* field,
+               const Vec2& origin_m, const Vec2& direction, double max_range_m) {
+  if (field == nullptr) return 0.0;
+  const double res = grid.resolution_m();
+  const double* distances = field->distances_m().data();
+  double t = 0.0;
+  while (t <= max_range_m) {
+    const double clear =
+        map::FieldLowerBound(distances, grid.width(), grid.height(), grid.origin_m(), res,
+                             1.0 / res, origin_m + t * direction, 0.0);
+    if (clear < kLeapCells * res) break;
+    t += clear - res;
+  }
+  return t;
+}
+
 // Distance to the first blocked cell along the ray, or infinity past max_range.
-double MarchGrid(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
-                 double max_range_m) {
+double MarchGrid(const map::OccupancyGrid& grid, const map::DistanceField* field,
+                 const Vec2& origin_m, const Vec2& direction, double max_range_m) {
+  const double from_m = FreeRun(grid, field, origin_m, direction, max_range_m);
+  if (from_m > max_range_m) return kInf;
   double range = kInf;
-  map::TraverseRay(grid, origin_m, direction, max_range_m, [&](Cell cell, double t_m) {
-    if (!grid.IsBlocked(cell)) return true;
-    range = t_m;
-    return false;
-  });
+  map::TraverseRay(
+      grid, origin_m, direction, max_range_m,
+      [&](Cell cell, double t_m) {
+        if (!grid.IsBlocked(cell)) return true;
+        range = t_m;
+        return false;
+      },
+      from_m);
   return range;
 }
 
@@ -63,11 +94,12 @@ double RayBox(const Vec2& origin, const Vec2& direction, const BoxShape& box) {
 
 double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angle_rad,
                double max_range_m, const std::vector<CircleShape>& circles,
-               const std::vector<BoxShape>& boxes) {
+               const std::vector<BoxShape>& boxes, const map::DistanceField* field) {
   NAVBED_CHECK(origin_m.allFinite() && std::isfinite(angle_rad) && max_range_m > 0.0,
                origin_m.x(), origin_m.y(), angle_rad, max_range_m);
+  NAVBED_CHECK(!field || (field->width() == grid.width() && field->height() == grid.height()));
   const Vec2 direction(std::cos(angle_rad), std::sin(angle_rad));
-  double range = MarchGrid(grid, origin_m, direction, max_range_m);
+  double range = MarchGrid(grid, field, origin_m, direction, max_range_m);
   for (const CircleShape& circle : circles) range = std::min(range, RayCircle(origin_m, direction, circle));
   for (const BoxShape& box : boxes) {
     // Culled by a disc around the box (radius the sum of the half extents, at least the

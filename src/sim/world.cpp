@@ -595,7 +595,8 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {
       circles.push_back(CircleShape{body.position_m, body.radius_m});
     }
   }
-  impl_->last_scan = sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng);
+  impl_->last_scan = sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng,
+                                   impl_->field.get());
   return *impl_->last_scan;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/angles.hpp"
 #include "core/rng.hpp"
+#include "map/distance_field.hpp"
 
 namespace navbed::sim {
 namespace {
@@ -64,6 +65,35 @@ TEST(CastRay, MatchesFineMarchingOnRandomGrids) {
       t += 1e-4;
     }
     EXPECT_NEAR(CastRay(grid, origin, angle, 5.0), std::min(t, 5.0), 1.5e-4) << k;
+  }
+}
+
+// Leaping by the distance field (sphere tracing) gives the walk's range to the bit: sparse and
+// dense random grids, origins in free space, inside obstacles and off the grid, short and
+// long maximum ranges, circles and boxes too.
+TEST(CastRay, WithTheFieldIsTheWalkToTheBit) {
+  Rng rng(8);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 10 + static_cast<int>(rng.Uniform(0.0, 150.0));
+    const int h = 10 + static_cast<int>(rng.Uniform(0.0, 150.0));
+    map::OccupancyGrid grid(w, h, trial % 2 ? 0.05 : 0.5, Vec2(-1.3, 0.7));
+    const double blocked = trial % 3 == 0 ? 0.002 : rng.Uniform(0.0, 0.3);
+    for (int j = 0; j < h; ++j) {
+      for (int i = 0; i < w; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(blocked));
+    }
+    const map::DistanceField field(grid);
+    const Vec2 size = grid.resolution_m() * Vec2(w, h);
+    const std::vector<CircleShape> circles{{grid.origin_m() + 0.5 * size, 0.3}};
+    const std::vector<BoxShape> boxes{{grid.origin_m() + 0.25 * size, Vec2(0.2, 0.4), 0.3}};
+    for (int k = 0; k < 500; ++k) {
+      const Vec2 origin = grid.origin_m() + Vec2(rng.Uniform(-0.1, 1.1) * size.x(),
+                                                 rng.Uniform(-0.1, 1.1) * size.y());
+      const double angle = rng.Uniform(-kPi, kPi);
+      const double max_range = rng.Uniform(0.1, 1.5) * size.norm();
+      const double walked = CastRay(grid, origin, angle, max_range, circles, boxes);
+      const double leapt = CastRay(grid, origin, angle, max_range, circles, boxes, &field);
+      ASSERT_EQ(walked, leapt) << "trial " << trial << ", ray " << k;
+    }
   }
 }
 
