@@ -238,12 +238,13 @@ bool FusionPlanner::Start(const Pose2& pose, double t_s) {
   return true;
 }
 
-std::vector<double> FusionPlanner::SensedReach(const ScanView& scan) const {
+std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& scan) const {
   const std::vector<double>& angles = *scan.angles_rad;
-  std::vector<double> reach(angles.size(), 0.0);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<BeamSpan> spans(angles.size(), BeamSpan{kInf, 0.0});
   const auto everything = [&] {
-    std::fill(reach.begin(), reach.end(), std::numeric_limits<double>::infinity());
-    return reach;
+    std::fill(spans.begin(), spans.end(), BeamSpan{0.0, kInf});
+    return spans;
   };
   if (!std::is_sorted(angles.begin(), angles.end()) || angles.empty()) return everything();
   const double r = known_.resolution_m() * 0.5 * std::sqrt(2.0);
@@ -260,31 +261,39 @@ std::vector<double> FusionPlanner::SensedReach(const ScanView& scan) const {
     const auto mark = [&](double lo, double hi) {
       for (auto it = std::lower_bound(angles.begin(), angles.end(), lo);
            it != angles.end() && *it <= hi; ++it) {
-        double& beam = reach[static_cast<std::size_t>(it - angles.begin())];
-        beam = std::max(beam, d + r);
+        BeamSpan& beam = spans[static_cast<std::size_t>(it - angles.begin())];
+        beam.from_m = std::min(beam.from_m, d - r);
+        beam.to_m = std::max(beam.to_m, d + r);
       }
     };
     mark(bearing - half, bearing + half);
     mark(bearing - half - 2.0 * kPi, bearing + half - 2.0 * kPi);  // the interval's wrapped ends
     mark(bearing - half + 2.0 * kPi, bearing + half + 2.0 * kPi);
   }
-  return reach;
+  return spans;
 }
 
 void FusionPlanner::ClearBeams(const ScanView& scan) {
   // Only sensed cells are blocked on the planning map and free on the known one: with none,
   // or none near a beam, that beam clears nothing.
   if (sensed_blocked_.empty()) return;
-  const std::vector<double> reach = SensedReach(scan);
+  const std::vector<BeamSpan> spans = SensedReach(scan);
+  // A beam may start its walk a cell short of the nearest sensed cell it can meet when no
+  // known obstacle (which would end it) is that near the scan's origin.
+  const double res = known_.resolution_m();
+  const double known_clear_m = window_.KnownClearance(scan.pose.p_m) - res;
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
-    if (reach[b] <= 0.0) continue;
+    if (spans[b].to_m <= 0.0) continue;
     const double range = std::min((*scan.ranges_m)[b], scan.max_range_m);
+    const double from = std::max(0.0, spans[b].from_m - res);
+    if (from >= range) continue;  // every cell it can meet lies beyond its return
     const Vec2& direction = window_.beam_directions()[b];
     const Vec2 end = scan.pose.p_m + range * direction;
     const auto end_cell = known_.CellContaining(end);
     const bool hit = (*scan.ranges_m)[b] < scan.max_range_m;
     map::TraverseRay(
-        known_, scan.pose.p_m, direction, std::min(range, reach[b]), [&](Cell c, double) {
+        known_, scan.pose.p_m, direction, std::min(range, spans[b].to_m),
+        [&](Cell c, double) {
           if (hit && end_cell && c == *end_cell) return false;  // the cell of the return stays
           if (!known_.InBounds(c) || known_.IsBlocked(c))
             return false;  // a known wall ends the beam
@@ -296,7 +305,8 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
             sensed_blocked_.erase(sensed);
           }
           return true;
-        });
+        },
+        from < known_clear_m ? from : 0.0);
   }
 }
 

@@ -216,13 +216,17 @@ class FusionPlanner {
   /// Clears every cell a beam passes through before its return (or to its maximum range):
   /// what the lidar sees now wins over what it saw before. Then OnScan marks the returns.
   void ClearBeams(const ScanView& scan);
-  /// For each beam of `scan`, how far along it a cell of sensed_blocked_ may lie (0: none
-  /// can): a beam meets a cell only within the cell's circumscribed disc, so only the beams
-  /// within asin(r / D) of the bearing of a cell at distance D need walking, and only to
-  /// D + r (every beam to its end when the scan's origin is inside such a disc, or when the
-  /// scan's angles are not ascending). Walking a beam to less than its range visits a prefix
-  /// of its cells, so clearing gives what walking every beam whole gives.
-  std::vector<double> SensedReach(const ScanView& scan) const;
+  /// Where along a beam a cell of sensed_blocked_ may lie: [from_m, to_m] (to_m 0: none can).
+  struct BeamSpan {
+    double from_m, to_m;
+  };
+  /// Each beam's span: a beam meets a cell only within the cell's circumscribed disc, so only
+  /// the beams within asin(r / D) of the bearing of a cell at distance D need walking, and only
+  /// between D - r and D + r (every beam whole when the scan's origin is inside such a disc, or
+  /// when the scan's angles are not ascending). Walking a beam to less than its range visits
+  /// a prefix of its cells, and from a cell short of from_m (where no known obstacle can end
+  /// it sooner) a suffix of that, so clearing gives what walking every beam whole gives.
+  std::vector<BeamSpan> SensedReach(const ScanView& scan) const;
   /// The first plan, from `from_m` on the known map: a pure function of the map, the ends and
   /// the planner's settings, so the episodes of one scenario (and their threads) share one
   /// computation (the last 8; not with a time budget, which makes a plan machine-dependent).

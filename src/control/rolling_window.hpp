@@ -117,6 +117,9 @@ class RollingWindow {
     }
     return d;
   }
+  /// A lower bound of the distance from p to the nearest obstacle of the known map alone (its
+  /// outside blocked; a tile's outside counts as free), m, not capped; 0 off the field.
+  double KnownClearance(const Vec2& p_m) const { return fine_lookup_.At(p_m, 0.0); }
   /// Cells of the known map (its own indexing) hit by the latest scan while free on the known
   /// map: the unknown obstacles, sorted and without duplicates. A cell whose only return lies
   /// on its edge or corner (CellBeyond's edge rule) needs a second return to count.
