@@ -118,8 +118,15 @@ std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& v
   return variants;
 }
 
+std::vector<std::vector<std::string>> JobSettings(const BatchOptions& options) {
+  std::vector<std::vector<std::string>> settings = Variants(options.vary, options.variants);
+  for (std::vector<std::string>& variant : settings)
+    variant.insert(variant.begin(), options.overrides.begin(), options.overrides.end());
+  return settings;
+}
+
 std::vector<BatchJob> PlanJobs(const BatchOptions& options) {
-  const auto variants = Variants(options.vary, options.variants);
+  const auto variants = JobSettings(options);
   std::vector<BatchJob> jobs;
   for (std::size_t s = 0; s < options.scenarios.size(); ++s) {
     for (std::size_t v = 0; v < variants.size(); ++v) {
@@ -237,7 +244,6 @@ std::vector<std::vector<scenario::LoadedScenario>> LoadEveryVariant(
   for (std::size_t s = 0; s < options.scenarios.size(); ++s) {
     for (const auto& variant : variants) {
       std::vector<scenario::Override> overrides;
-      for (const std::string& text : options.overrides) overrides.push_back({text});
       for (const std::string& text : variant) overrides.push_back({text});
       loaded[s].push_back(scenario::LoadScenario(options.scenarios[s], overrides));
     }
@@ -340,7 +346,7 @@ BatchProgress RunBatch(const BatchOptions& options,
   const auto stop_requested = [&stop] { return stop && stop(); };
   const auto started = std::chrono::steady_clock::now();
   CheckBatchOptions(options);
-  const auto variants = Variants(options.vary, options.variants);
+  const auto variants = JobSettings(options);
   const auto loaded = LoadEveryVariant(options, variants);
   // Locked before reading what is done: the partial last line a killed run left is cut under
   // the lock too.

@@ -32,8 +32,9 @@ struct BatchOptions {
   std::string out;                               ///< the JSON Lines file
   int shard = 0, shards = 1;                     ///< run jobs with number % shards == shard
   /// "failures": after the batch, render a video of every episode that did not arrive
-  /// collision-free into video_dir, named <scenario>_<variant>_seed<N>.mp4 (replay any of
-  /// them with `navbed run SCENARIO --seed N --set ...`). Empty: none.
+  /// collision-free into video_dir, named <scenario>_<settings>_seed<N>.mp4, the settings being
+  /// the job's (JobSettings: the --set overrides and the variant's; "base" for none), so that
+  /// `navbed run SCENARIO --seed N --set ...` with them replays it. Empty: none.
   std::string videos_of;
   std::string video_dir;
 };
@@ -56,6 +57,11 @@ struct BatchJob {
 /// malformed entry (naming --vary).
 std::vector<std::vector<std::string>> Variants(const std::vector<std::string>& vary,
                                               const std::vector<std::string>& variants = {});
+
+/// Each job's settings: the --set overrides, then a variant's (Variants()), which win where
+/// both set a key. They are the job's key (so a file resumed with other --set values runs its
+/// jobs anew) and its record's "variant" (so `navbed report` groups by them).
+std::vector<std::vector<std::string>> JobSettings(const BatchOptions& options);
 
 /// Every job of the batch, in number order (before sharding).
 std::vector<BatchJob> PlanJobs(const BatchOptions& options);

@@ -106,6 +106,37 @@ TEST_F(BatchCli, KilledMidwayThenResumedRunsEveryJobOnce) {
   EXPECT_EQ(records.size(), 12u);
 }
 
+// The --set overrides are part of each job: a file resumed with the same ones skips every
+// job, with another value it runs every job anew (the old navbed skipped them: its keys had no
+// --set), and each record's variant holds them.
+TEST_F(BatchCli, ASetOfOtherValuesRunsItsJobsAnew) {
+  const std::string out = Out("sets.jsonl");
+  const std::string batch = "batch '" + kScenario +
+                            "' --seeds 1-2 --vary planner.local=dwa,dwa_traditional --set "
+                            "sim.time_limit_s=6 --jobs 2 --out '" +
+                            out + "'";
+  ASSERT_EQ(RunNavbed(batch).exit_code, 0);
+  const auto again = RunNavbed(batch);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 episodes run, 4 already in"), std::string::npos) << again.output;
+  const auto other = RunNavbed(batch + " --set robot.max_speed_mps=0.5");
+  ASSERT_EQ(other.exit_code, 0) << other.output;
+  EXPECT_NE(other.output.find("4 episodes run, 0 already in"), std::string::npos) << other.output;
+  std::ifstream in(out);
+  int with_set = 0, lines = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    const Json r = Json::parse(line);
+    EXPECT_EQ(r["variant"]["sim.time_limit_s"], "6");
+    if (r["variant"].contains("robot.max_speed_mps")) {
+      EXPECT_EQ(r["variant"]["robot.max_speed_mps"], "0.5");
+      EXPECT_NE(r["job_key"].get<std::string>().find("robot.max_speed_mps=0.5"), std::string::npos);
+      ++with_set;
+    }
+  }
+  EXPECT_EQ(lines, 8);
+  EXPECT_EQ(with_set, 4);
+}
+
 // SIGINT stops taking new jobs: the running ones are written, the exit status is 130, the
 // message says how to resume, and resuming completes the batch with every job once.
 TEST_F(BatchCli, InterruptedThenResumed) {
@@ -174,14 +205,16 @@ TEST_F(BatchCli, ReportRefusesRepeatedJobsUnlessToldToKeepTheFirst) {
   EXPECT_EQ(episodes, 12);
 }
 
-// Failures get a video each (here every episode times out: 2 s of sim time), and the
-// report's --plots writes its three charts.
+// Failures get a video each (here every episode times out: 2 s of sim time), named by the
+// job's settings (the --set here), and the report's --plots writes its three charts.
 TEST_F(BatchCli, FailureVideosAndPlots) {
   const auto r = RunNavbed("batch '" + kScenario + "' --seeds 1-2 --set sim.time_limit_s=2 --videos-of failures --video-dir '" +
                            Out("videos") + "' --out '" + Out("f.jsonl") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(fs::exists(dir_ / "videos" / "fusion_unknown_obstacles_base_seed1.mp4"));
-  EXPECT_TRUE(fs::exists(dir_ / "videos" / "fusion_unknown_obstacles_base_seed2.mp4"));
+  EXPECT_TRUE(
+      fs::exists(dir_ / "videos" / "fusion_unknown_obstacles_sim.time_limit_s-2_seed1.mp4"));
+  EXPECT_TRUE(
+      fs::exists(dir_ / "videos" / "fusion_unknown_obstacles_sim.time_limit_s-2_seed2.mp4"));
   const auto report = RunNavbed("report '" + Out("f.jsonl") + "' --plots '" + Out("plots") + "'");
   ASSERT_EQ(report.exit_code, 0) << report.output;
   EXPECT_NE(report.output.find("| 2 | 0.0 % [0.0, 65.8]"), std::string::npos) << report.output;  // Wilson 0/2
