@@ -22,6 +22,7 @@ navbed_module(control
           control/critics/velocity_critic.cpp control/dwa_planner.cpp control/dynamic_window.cpp
           control/fusion_planner.cpp control/local_planner.cpp control/local_planner_registry.cpp
           control/manoeuvre.cpp control/path_tracker.cpp control/progress.cpp control/recovery.cpp
+          control/refuge.cpp
           control/rolling_window.cpp control/rollout.cpp control/rpp_planner.cpp control/scan_tracker.cpp
   DEPS navbed_planning)
 # Pedestrians (no Bullet): the agents, their models and the static world they see.

@@ -63,7 +63,7 @@ navbed_test(regression_test
 navbed_test(control_test
   SOURCES control/critics_test.cpp control/dwa_test.cpp control/fusion_parts_test.cpp
           control/fusion_planner_test.cpp control/manoeuvre_test.cpp control/prediction_test.cpp
-          control/local_planners_test.cpp control/rolling_window_test.cpp
+          control/local_planners_test.cpp control/rolling_window_test.cpp control/refuge_test.cpp
   DEPS navbed_control
   LABELS control)
 navbed_test(render_test

@@ -196,7 +196,7 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   context.max_speed_mps = config_.limits.max_speed_mps;
   context.clearance_horizon_m = config_.clearance_horizon_m;
   const RollingWindow& window = *input.window;
-  const Prediction prediction(input.obstacles, config_.prediction);
+  const Prediction prediction(input.obstacles, PredictionFor(input, config_.prediction));
   const auto clearance = [&window](const Vec2& p) { return window.Clearance(p); };
   DwaResult r =
       PlanWith(input.pose, input.twist, context, clearance, input.footprint_radius_m, &prediction);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/angles.hpp"
 #include "core/check.hpp"
@@ -453,6 +454,10 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
             " straight drives and turns planned");
   }
   if (command) return *command;
+  if (yielding()) {
+    progress_.Restart(t_s);  // waiting for a mover is not a lack of progress
+    oscillation_.Clear();
+  }
   if (progress_.Stalled(t_s)) {
     StartRecovery(
         pose, t_s,
@@ -473,11 +478,102 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   input.goal_m = goal_m_;
   input.obstacles = obstacles.empty() ? TracksAt(t_s) : obstacles;
   PlanLocally(input, twist);
+  if (yielding()) {
+    Yield(input, twist, t_s);
+  } else {
+    MaybeYield(pose, input.obstacles, t_s);
+    if (yielding()) Yield(input, twist, t_s);
+  }
   last_obstacles_ = std::move(input.obstacles);
   if (!last_local_.stoppable) ++non_stoppable_cycles_;
   for (const auto& [reason, count] : last_local_.rejected) rejections_[reason] += count;
   oscillation_.Record(t_s, pose.p_m, last_local_.command.w_radps);
   return last_local_.command;
+}
+
+bool FusionPlanner::Threatened(const Pose2& pose,
+                               const std::vector<TrackedObstacle>& movers) const {
+  if (!config_.yield || config_.local.rollout.polygon || movers.empty()) return false;
+  const LocalPlan& plan = last_local_;
+  const bool into_contact =
+      plan.braking || plan.chosen < 0 ||
+      plan.arcs[static_cast<std::size_t>(plan.chosen)].time_to_moving_contact_s <
+          config_.yield_threat_s;
+  if (!into_contact) return false;
+  // Only where the mover cannot be passed: the known map's clearance at the robot (half a
+  // passage's width where the robot keeps to its middle) under the robot's disc and the
+  // mover's side by side with a comfort gap between them. In the open the local planner steps
+  // aside; yielding there only takes the robot off its way (measured: with no such rule,
+  // circle crossings arrive 477 of 500 against 493, with the lidar tracker 198 against 463).
+  const double radius = config_.local.rollout.radius_m;
+  const double half_width = window_.KnownClearance(pose.p_m);
+  for (const TrackedObstacle& mover : movers) {
+    const double side_by_side =
+        radius + mover.radius_m + config_.local.prediction.margin_m + 0.5 * config_.refuge.gap_m;
+    if (half_width >= side_by_side) continue;
+    const Prediction prediction({mover}, config_.local.prediction);
+    for (double t = 0.0; t <= config_.yield_threat_s; t += 0.1) {
+      if (prediction.Within(pose.p_m, t, radius, 0.0)) return true;
+    }
+  }
+  return false;
+}
+
+void FusionPlanner::MaybeYield(const Pose2& pose, const std::vector<TrackedObstacle>& movers,
+                               double t_s) {
+  if (!Threatened(pose, movers)) return;
+  const double radius = inflation_radii_m().back();  // the passage: the footprint's own
+  const map::OccupancyGrid grid = inflation_.Inflated(sensed_blocked_, radius);
+  const std::optional<RefugeWay> way =
+      FindRefuge(grid, pose.p_m, config_.local.rollout.radius_m,
+                 Prediction(movers, config_.local.prediction), config_.refuge);
+  if (!way || way->points_m.empty()) return;
+  yield_way_ = way->points_m;
+  yield_since_s_ = t_s;
+  ++yields_;
+  std::ostringstream detail;
+  detail.precision(2);
+  detail << std::fixed << "a mover would reach the robot within " << config_.yield_threat_s
+         << " s: a refuge " << way->length_m << " m away";
+  Log(t_s, "yield", detail.str());
+}
+
+void FusionPlanner::Yield(LocalPlanInput& input, const Twist2& twist, double t_s) {
+  const LocalPlan& plan = last_local_;
+  // Free: the local planner drives on towards its guide (not merely turning where it stands,
+  // which a refuge always allows, nor fleeing the mover) with no predicted contact at all.
+  const Rollout* chosen =
+      plan.chosen >= 0 ? &plan.arcs[static_cast<std::size_t>(plan.chosen)] : nullptr;
+  const bool free = !plan.braking && chosen && chosen->command.v_mps != 0.0 &&
+                    std::isinf(chosen->time_to_moving_contact_s) && !chosen->poses.empty() &&
+                    (chosen->poses.back().p_m - input.guide_point_m).norm() <
+                        (input.pose.p_m - input.guide_point_m).norm();
+  const double held = t_s - yield_since_s_;
+  if ((free && held >= config_.yield_min_s) || held > config_.yield_max_s) {
+    yield_way_.clear();
+    Log(t_s, "yield_end", free ? "a way on free of the movers" : "waited too long");
+    progress_.Restart(t_s);
+    return;  // the local planner's plan stands
+  }
+  // On to the refuge: the way's points from the nearest one on; at the refuge, hold still.
+  const Vec2 refuge = yield_way_.back();
+  if ((input.pose.p_m - refuge).norm() <= kRefugeReachedM) {
+    last_local_ = LocalPlan{};
+    last_local_.command = BrakingCommand(twist, config_.local.limits, config_.local.period_s);
+    last_local_.braking = true;
+    last_local_.brake_reason = "yielding at a refuge";
+    return;
+  }
+  std::size_t nearest = 0;
+  for (std::size_t k = 1; k < yield_way_.size(); ++k) {
+    if ((yield_way_[k] - input.pose.p_m).norm() < (yield_way_[nearest] - input.pose.p_m).norm())
+      nearest = k;
+  }
+  LocalPlanInput way = input;
+  way.path_m.assign(yield_way_.begin() + static_cast<std::ptrdiff_t>(nearest), yield_way_.end());
+  way.guide_point_m = refuge;
+  way.prediction_horizon_s = config_.local.rollout.horizon_s;
+  PlanLocally(way, twist);
 }
 
 double FusionPlanner::RadiusHeld(const Pose2& pose) const {

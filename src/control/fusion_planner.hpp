@@ -44,6 +44,7 @@
 #include "control/path_tracker.hpp"
 #include "control/progress.hpp"
 #include "control/recovery.hpp"
+#include "control/refuge.hpp"
 #include "control/rolling_window.hpp"
 #include "control/scan_tracker.hpp"
 #include "core/geometry.hpp"
@@ -127,6 +128,18 @@ struct FusionConfig {
   int oscillation_flips = 8;                 ///< turn-direction flips within it that count
   double oscillation_radius_m = 0.3;         ///< ... while the robot moved less than this
   int max_recoveries = 6;                    ///< in a row without progress, then stuck()
+  /// Yielding (control/refuge.hpp), for a disc robot with tracked movers: when the local
+  /// planner brakes or drives into a predicted contact within yield_threat_s, and a mover's
+  /// predicted disc would touch the robot where it stands within that time, in a passage too
+  /// narrow for the two side by side (the known map's clearance at the robot under the two
+  /// radii, the prediction's margin and half the refuge's gap), it drives to the nearest
+  /// refuge and waits there (at least yield_min_s, at most yield_max_s) until the local planner
+  /// drives on towards its guide free of predicted contact. False: it stops where it is.
+  bool yield = kYieldByDefault;
+  double yield_threat_s = 3.0;
+  double yield_min_s = 1.0;
+  double yield_max_s = 15.0;
+  RefugeConfig refuge;
   double rotate_max_s = 3.0;                 ///< recovery: rotation in place, at most this long
   double back_off_m = 0.3;                   ///< recovery: move away this far ...
   double back_off_speed_mps = 0.2;           ///< ... at this speed
@@ -204,6 +217,9 @@ class FusionPlanner {
   int non_stoppable_cycles() const { return non_stoppable_cycles_; }
   /// Cycles that moved only because the footprint shrank (see Control()).
   int escapes() const { return escapes_; }
+  /// Yields started (FusionConfig::yield).
+  int yields() const { return yields_; }
+  bool yielding() const { return !yield_way_.empty(); }
   /// The local planner's rejected commands over every cycle so far, by reason (the DWA:
   /// "wheels", "admissible" and each critic's name).
   const std::map<std::string, long>& rejections() const { return rejections_; }
@@ -245,6 +261,14 @@ class FusionPlanner {
   void PlanLocally(LocalPlanInput& input, const Twist2& twist);
   /// TracksNow(t_s) less those slower than moving_track_min_speed_mps.
   std::vector<TrackedObstacle> TracksAt(double t_s) const;
+  /// Whether the robot should yield (FusionConfig::yield) after the local plan last_local_.
+  bool Threatened(const Pose2& pose, const std::vector<TrackedObstacle>& movers) const;
+  /// Starts a yield when threatened and a refuge is within reach (a "yield" event).
+  void MaybeYield(const Pose2& pose, const std::vector<TrackedObstacle>& movers, double t_s);
+  /// While yielding: ends it when the local planner (already run on `input`, the real guide
+  /// and path) found a way free of predicted contact, or the time is up; else last_local_
+  /// becomes the way to the refuge, or holding still there.
+  void Yield(LocalPlanInput& input, const Twist2& twist, double t_s);
 
   map::OccupancyGrid known_;
   Vec2 goal_m_;
@@ -282,6 +306,10 @@ class FusionPlanner {
   int escapes_ = 0;
   std::map<std::string, long> rejections_;
   bool stuck_ = false;
+  /// The way to the refuge while yielding (empty: not yielding), and since when.
+  std::vector<Vec2> yield_way_;
+  double yield_since_s_ = 0.0;
+  int yields_ = 0;
 };
 
 }  // namespace navbed::control

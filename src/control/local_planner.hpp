@@ -49,7 +49,17 @@ struct LocalPlanInput {
   /// > 0: this cycle's footprint radius instead of the planner's own (the fusion planner's
   /// escape: a robot already inside its margin may move with the footprint it has).
   double footprint_radius_m = 0.0;
+  /// > 0: how far ahead this cycle checks the tracked obstacles, s, instead of the planner's
+  /// prediction horizon (the fusion planner's yield: its way was planned against the movers,
+  /// the local planner keeps it safe over its own rollouts). PredictionFor() applies it.
+  double prediction_horizon_s = 0.0;
 };
+
+/// `config` with input.prediction_horizon_s applied.
+inline PredictionConfig PredictionFor(const LocalPlanInput& input, PredictionConfig config) {
+  if (input.prediction_horizon_s > 0.0) config.horizon_s = input.prediction_horizon_s;
+  return config;
+}
 
 /// What a local planner decided, and the little the rest of navbed needs to know about it.
 struct LocalPlan {

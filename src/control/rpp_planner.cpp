@@ -111,7 +111,7 @@ LocalPlan RppPlanner::Compute(const LocalPlanInput& input) {
   LocalPlan plan;
   // With tracks, the same arc continued over the prediction's horizon against each track's
   // predicted disc: a contact sooner than the robot could stop on it brakes as well.
-  const Prediction prediction(input.obstacles, settings_.prediction);
+  const Prediction prediction(input.obstacles, PredictionFor(input, settings_.prediction));
   plan.arcs.push_back(
       Simulate(input.pose, command, ahead, clearance, prediction.empty() ? nullptr : &prediction));
   const bool touches = std::isfinite(plan.arcs.back().distance_to_collision_m);

@@ -41,6 +41,7 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
                          {"recoveries", r.recoveries},
                          {"non_stoppable_cycles", r.non_stoppable_cycles},
                          {"escapes", r.escapes},
+                         {"yields", r.yields},
                          {"local_rejections", r.local_rejections},
                          {"control_overruns", r.control_overruns},
                          {"control_ms_mean", r.control_ms_mean},

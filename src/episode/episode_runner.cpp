@@ -422,6 +422,7 @@ void Episode::Impl::Finish() {
   result_.recoveries = fusion_.recoveries();
   result_.non_stoppable_cycles = fusion_.non_stoppable_cycles();
   result_.escapes = fusion_.escapes();
+  result_.yields = fusion_.yields();
   result_.local_rejections = fusion_.rejections();
   metrics_->Finish(result_);
   if (social_) {

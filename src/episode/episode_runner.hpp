@@ -80,6 +80,7 @@ struct EpisodeResult {
   /// Cycles the robot moved only because the footprint shrank to what it had (the fusion
   /// planner's escape from inside its margin).
   int escapes = 0;
+  int yields = 0;  ///< FusionPlanner::yields()
   /// The local planner's rejected commands summed over the episode, by reason (the DWA:
   /// "wheels", "admissible" and each critic's name; RPP: "collision").
   std::map<std::string, long> local_rejections;

@@ -12,6 +12,7 @@
 #include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
 #include "control/local_planner.hpp"
+#include "control/refuge.hpp"
 #include "core/defaults.hpp"
 #include "core/geometry.hpp"
 #include "crowd/model.hpp"
@@ -335,6 +336,10 @@ struct PlannerConfig {
   /// the plan (no_path at the start). max_plan_time_s makes a run depend on the machine.
   int max_expansions = 0;
   double max_plan_time_s = 0.0;
+  /// A disc robot with tracked movers drives to a refuge out of the way of one that would
+  /// reach it where it stands (control/refuge.hpp, control::FusionConfig::yield); false: it
+  /// stops where it is, as navbed did before yielding.
+  bool yield = control::kYieldByDefault;
 
   template <typename V>
   void Visit(V& v) {
@@ -347,6 +352,7 @@ struct PlannerConfig {
     v("prior", prior, ChoiceRule{"full", "none"});
     v("max_expansions", max_expansions, NumberRule::Between(0, 2000000000));
     v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));
+    v("yield", yield);
   }
 };
 

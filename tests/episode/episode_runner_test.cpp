@@ -128,6 +128,23 @@ TEST(RunEpisode, AWedgedRobotGivesUpTheWayItFailedAtAndArrives) {
     EXPECT_NE(avoid, r.events.end()) << seed;
   }
 }
+
+// A body that does not avoid comes down a 1 m corridor: the robot yields into the alcove,
+// waits, and arrives; told not to yield it stops in the corridor and is walked into.
+TEST(RunEpisode, ABodyComingDownACorridorIsYieldedToInTheAlcove) {
+  const std::string path = kScenarios + "dynamic/yield_alcove.yaml";
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const EpisodeResult yielding = RunEpisode(scenario::LoadScenario(path), seed);
+    EXPECT_EQ(yielding.outcome, "arrived") << seed;
+    EXPECT_EQ(yielding.collisions, 0) << seed;
+    EXPECT_GE(yielding.yields, 1) << seed;
+    const EpisodeResult staying =
+        RunEpisode(scenario::LoadScenario(path, {{"planner.yield=false"}}), seed);
+    EXPECT_EQ(staying.outcome, "collision") << seed;
+    EXPECT_EQ(staying.yields, 0) << seed;
+  }
+}
+
 // NaN arrives.
 TEST(RunEpisode, ANonFiniteValueAnywhereEndsTheRunSimInvalid) {
   const std::string path = kScenarios + "paper/static_20x20.yaml";

@@ -105,9 +105,11 @@ std::vector<std::string> ScenarioFiles() {
 /// Every scenario with the DWA; with Regulated Pure Pursuit every scenario but those where
 /// walkers cross the robot's path: a path tracker does not avoid moving bodies, it only stops
 /// for them (crossing_paths: 13 of 20 seeds collide, 1 of them at the robot's fault; in the
-/// others the walkers walk into it).
+/// others the walkers walk into it; yield_alcove: it yields, but does not turn into the alcove
+/// before the body reaches it, standing, not at fault, as without yielding).
 std::vector<Case> Cases() {
-  const std::vector<std::string> rpp_not_expected{"dynamic/crossing_paths.yaml"};
+  const std::vector<std::string> rpp_not_expected{"dynamic/crossing_paths.yaml",
+                                                  "dynamic/yield_alcove.yaml"};
   std::vector<Case> cases;
   for (const std::string& file : ScenarioFiles()) cases.push_back({file, "dwa"});
   for (const std::string& file : ScenarioFiles()) {
