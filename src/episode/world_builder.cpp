@@ -68,7 +68,7 @@ std::unique_ptr<crowd::Crowd> BuildCrowd(const scenario::LoadedScenario& loaded,
       Rng rng = Rng::ForStream(seed, "crowd/" + std::to_string(agents.size()));
       std::optional<std::vector<crowd::AgentSpec>> drawn = draw(agents, clear, rng);
       if (!drawn) {
-        throw InputError(Problem{SourceLocation{loaded.path, 0, 0}, field, std::to_string(count),
+        throw InputError(Problem{loaded.Where(field), field, std::to_string(count),
                                  "no room for agent " + std::to_string(k) +
                                      " in 1000 draws for seed " + std::to_string(seed) +
                                      "; fewer agents or more room"});

@@ -5,6 +5,7 @@
 /// metres, angles in radians, rates in hertz, unless a key says otherwise.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "control/local_planner.hpp"
 #include "control/refuge.hpp"
 #include "core/defaults.hpp"
+#include "core/error.hpp"
 #include "core/geometry.hpp"
 #include "crowd/model.hpp"
 #include "map/occupancy_grid.hpp"
@@ -656,6 +658,15 @@ struct LoadedScenario {
   /// The known map (what the global planner sees); for a random map, the one drawn for the
   /// scenario's own seed (KnownMapForSeed gives any other).
   map::OccupancyGrid grid;
+  /// Where each field read from the file (dotted path, "crowd.circle.count") was: its line, or
+  /// the --set that gave it.
+  std::map<std::string, SourceLocation> locations;
+  /// Where `field` was, or the whole file (line 0) when it was left at its default: for checks
+  /// made after loading (an episode's spawn rules) to name the line.
+  SourceLocation Where(const std::string& field) const {
+    const auto found = locations.find(field);
+    return found != locations.end() ? found->second : SourceLocation{path, 0, 0};
+  }
 };
 
 }  // namespace navbed::scenario

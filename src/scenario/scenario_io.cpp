@@ -886,6 +886,7 @@ LoadedScenario ReadScenario(const map::YamlDocument& document,
   problems.ThrowIfAny();
   CheckGeometry(loaded, context, problems);
   problems.ThrowIfAny();
+  loaded.locations = std::move(context.locations);
   return loaded;
 }
 

@@ -96,3 +96,40 @@ TEST_F(RunOutputs, InterruptedRunLeavesNoFile) {
 }
 
 }  // namespace
+
+namespace navbed {
+namespace {
+
+// A crowd the spawn rules cannot place (200 pedestrians on CrowdNav's 4 m circle) is bad
+// input found when the episode starts: exit 2, one line naming the file, the line of the
+// field, the field, its value and the rule; from --set, the --set.
+TEST(RunInput, ACrowdWithNoRoomNamesTheLineOfItsCount) {
+  const std::string circle =
+      std::string(NAVBED_SOURCE_DIR) + "/scenarios/crowd/circle_crossing.yaml";
+  const auto r = testing_support::RunNavbed("run '" + circle + "' --set crowd.circle.count=200");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output.rfind("--set crowd.circle.count=200: crowd.circle.count = 200: no room", 0),
+            0u)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  // The same count in a file: its line.
+  std::ifstream in(circle);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("circle: {count: 5");
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  text.replace(at, std::string("circle: {count: 5").size(), "circle: {count: 200");
+  const std::string copy = (std::filesystem::temp_directory_path() /
+                            ("navbed_crowd_" + std::to_string(::getpid()) + ".yaml"))
+                               .string();
+  std::ofstream(copy) << text;
+  const auto f = testing_support::RunNavbed("run '" + copy + "'");
+  std::filesystem::remove(copy);
+  EXPECT_EQ(f.exit_code, 2) << f.output;
+  EXPECT_EQ(f.output.rfind(copy + ":" + std::to_string(line) + ":", 0), 0u) << f.output;
+  EXPECT_NE(f.output.find(": crowd.circle.count = 200: no room for agent"), std::string::npos)
+      << f.output;
+}
+
+}  // namespace
+}  // namespace navbed
