@@ -20,16 +20,14 @@ import sys
 from collections import defaultdict
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tools"))
+from table_stats import wilson  # noqa: E402
 BARN = REPO / "scenarios/barn"
 
 
-def wilson(k, n, z=1.959964):
-    if n == 0:
-        return (math.nan, math.nan, math.nan)
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return (p, max(0.0, centre - half), min(1.0, centre + half))
+def rate(k, n):
+    """(k / n, and its Wilson interval); nans for n = 0."""
+    return (k / n if n else math.nan,) + wilson(k, n)
 
 
 def bootstrap_mean(values, resamples=2000, seed=1):
@@ -57,9 +55,9 @@ def summarise(trials):
     row = {
         "episodes": n,
         "worlds": len(by_world),
-        "success": wilson(sum(t[1] for t in trials), n),
-        "collision": wilson(sum(t[2] for t in trials), n),
-        "timeout": wilson(sum(t[3] for t in trials), n),
+        "success": rate(sum(t[1] for t in trials), n),
+        "collision": rate(sum(t[2] for t in trials), n),
+        "timeout": rate(sum(t[3] for t in trials), n),
         "score": bootstrap_mean([statistics.fmean(v) for v in by_world.values()]),
     }
     if trials[0][5] is not None:

@@ -7,16 +7,11 @@ Usage: tools/crowd/social.py FILE.jsonl..."""
 import json
 import math
 import statistics
+import pathlib
 import sys
 
-
-def wilson(k, n, z=1.959964):
-    if n == 0:
-        return (0.0, 0.0)
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return (max(0.0, centre - half), min(1.0, centre + half))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from table_stats import wilson  # noqa: E402
 
 
 def main(paths):
