@@ -494,11 +494,9 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
 bool FusionPlanner::Threatened(const Pose2& pose,
                                const std::vector<TrackedObstacle>& movers) const {
   if (!config_.yield || config_.local.rollout.polygon || movers.empty()) return false;
-  const LocalPlan& plan = last_local_;
+  const Rollout* chosen = last_local_.chosen_arc();
   const bool into_contact =
-      plan.braking || plan.chosen < 0 ||
-      plan.arcs[static_cast<std::size_t>(plan.chosen)].time_to_moving_contact_s <
-          config_.yield_threat_s;
+      last_local_.braking || !chosen || chosen->time_to_moving_contact_s < config_.yield_threat_s;
   if (!into_contact) return false;
   // Only where the mover cannot be passed: the known map's clearance at the robot (half a
   // passage's width where the robot keeps to its middle) under the robot's disc and the
@@ -539,12 +537,10 @@ void FusionPlanner::MaybeYield(const Pose2& pose, const std::vector<TrackedObsta
 }
 
 void FusionPlanner::Yield(LocalPlanInput& input, const Twist2& twist, double t_s) {
-  const LocalPlan& plan = last_local_;
   // Free: the local planner drives on towards its guide (not merely turning where it stands,
   // which a refuge always allows, nor fleeing the mover) with no predicted contact at all.
-  const Rollout* chosen =
-      plan.chosen >= 0 ? &plan.arcs[static_cast<std::size_t>(plan.chosen)] : nullptr;
-  const bool free = !plan.braking && chosen && chosen->command.v_mps != 0.0 &&
+  const Rollout* chosen = last_local_.chosen_arc();
+  const bool free = !last_local_.braking && chosen && chosen->command.v_mps != 0.0 &&
                     std::isinf(chosen->time_to_moving_contact_s) && !chosen->poses.empty() &&
                     (chosen->poses.back().p_m - input.guide_point_m).norm() <
                         (input.pose.p_m - input.guide_point_m).norm();

@@ -79,6 +79,11 @@ struct LocalPlan {
   bool can_translate = false;
   /// Commands rejected this cycle, by reason (the DWA: "wheels", "admissible", a critic's name).
   std::vector<std::pair<std::string, int>> rejected;
+
+  /// The chosen arc, or null when braking with none chosen.
+  const Rollout* chosen_arc() const {
+    return chosen >= 0 ? &arcs[static_cast<std::size_t>(chosen)] : nullptr;
+  }
 };
 
 class LocalPlanner {

@@ -105,6 +105,14 @@ inline double FieldLowerBound(const double* distances_m, int width, int height,
   return std::max(0.0, best);
 }
 
+/// The same for `field`, the field of `grid`.
+inline double FieldLowerBound(const OccupancyGrid& grid, const DistanceField& field,
+                              const Vec2& p_m, double outside,
+                              double enough = std::numeric_limits<double>::infinity()) {
+  return FieldLowerBound(field.distances_m().data(), grid.width(), grid.height(), grid.origin_m(),
+                         grid.resolution_m(), 1.0 / grid.resolution_m(), p_m, outside, enough);
+}
+
 /// Exact distance from world point p to the nearest blocked cell (or the outside, which is
 /// blocked), m, searched out to `search_radius_m`: the result is min(true distance,
 /// search_radius_m). Cost O((search_radius / resolution)^2); meant for one-off checks.

@@ -651,6 +651,14 @@ struct Scenario {
 };
 
 /// A scenario as loaded: the structs, where they came from, and the known map they describe.
+/// Where `field` was by `locations` (dotted path -> where its value is), or the whole file
+/// `path` (line 0) when it is not there: left at its default.
+inline SourceLocation FieldLocation(const std::map<std::string, SourceLocation>& locations,
+                                    const std::string& path, const std::string& field) {
+  const auto found = locations.find(field);
+  return found != locations.end() ? found->second : SourceLocation{path, 0, 0};
+}
+
 struct LoadedScenario {
   Scenario scenario;
   std::string path;           ///< the scenario file as given
@@ -664,8 +672,7 @@ struct LoadedScenario {
   /// Where `field` was, or the whole file (line 0) when it was left at its default: for checks
   /// made after loading (an episode's spawn rules) to name the line.
   SourceLocation Where(const std::string& field) const {
-    const auto found = locations.find(field);
-    return found != locations.end() ? found->second : SourceLocation{path, 0, 0};
+    return FieldLocation(locations, path, field);
   }
 };
 

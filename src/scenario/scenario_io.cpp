@@ -46,8 +46,7 @@ struct ReadContext {
   }
   /// Where a field's value was, or the whole file when it was left at its default.
   SourceLocation WhereField(const std::string& field) const {
-    const auto found = locations.find(field);
-    return found != locations.end() ? found->second : SourceLocation{document.path, 0, 0};
+    return FieldLocation(locations, document.path, field);
   }
 };
 

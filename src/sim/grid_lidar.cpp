@@ -26,12 +26,9 @@ double FreeRun(const map::OccupancyGrid& grid, const map::DistanceField* field,
                const Vec2& origin_m, const Vec2& direction, double max_range_m) {
   if (field == nullptr) return 0.0;
   const double res = grid.resolution_m();
-  const double* distances = field->distances_m().data();
   double t = 0.0;
   while (t <= max_range_m) {
-    const double clear =
-        map::FieldLowerBound(distances, grid.width(), grid.height(), grid.origin_m(), res,
-                             1.0 / res, origin_m + t * direction, 0.0);
+    const double clear = map::FieldLowerBound(grid, *field, origin_m + t * direction, 0.0);
     if (clear < kLeapCells * res) break;
     t += clear - res;
   }

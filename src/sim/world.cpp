@@ -482,11 +482,7 @@ struct World::Impl {
 
   /// The footprint's outline against the static grid (map::FieldLowerBound), m.
   double FootprintStaticClearance(const Pose2& pose) const {
-    const double res = grid.resolution_m();
-    const auto lookup = [&](const Vec2& p) {
-      return map::FieldLowerBound(field->distances_m().data(), grid.width(), grid.height(),
-                                  grid.origin_m(), res, 1.0 / res, p, 0.0);
-    };
+    const auto lookup = [&](const Vec2& p) { return map::FieldLowerBound(grid, *field, p, 0.0); };
     return footprint->SurfaceLowerBound(pose.p_m, std::cos(pose.yaw_rad), std::sin(pose.yaw_rad),
                                         0.0, lookup, kExactClearanceMarginM);
   }
