@@ -87,6 +87,14 @@ void ScanTracker::Correct(Track& track, const Detection& d) const {
   track.misses = 0;
 }
 
+bool ScanTracker::Standing(const Track& track) const {
+  if (config_.standing_s <= 0.0 || last_t_s_ - track.born_t_s < config_.standing_s) return false;
+  const Vec2 now = track.x.head<2>();
+  return std::all_of(track.recent.begin(), track.recent.end(), [&](const auto& seen) {
+    return (seen.second - now).norm() <= track.radius_m;
+  });
+}
+
 void ScanTracker::Update(const ScanView& scan, const map::OccupancyGrid& known, double t_s) {
   const double dt = started_ ? t_s - last_t_s_ : 0.0;
   started_ = true;
@@ -121,10 +129,15 @@ void ScanTracker::Update(const ScanView& scan, const map::OccupancyGrid& known, 
     if (detection_taken[d]) continue;
     Track track;
     track.id = next_id_++;
+    track.born_t_s = t_s;
     track.x << detections[d].centre_m, 0.0, 0.0;
     track.p = Eigen::Vector4d(0.01, 0.01, 1.0, 1.0).asDiagonal();  // 10 cm; 1 m/s unknown
     Correct(track, detections[d]);
     tracks_.push_back(track);
+  }
+  for (Track& track : tracks_) {
+    track.recent.emplace_back(t_s, track.x.head<2>());
+    while (track.recent.front().first < t_s - config_.standing_s) track.recent.pop_front();
   }
 }
 
@@ -135,7 +148,7 @@ std::vector<TrackedObstacle> ScanTracker::tracks() const {
     TrackedObstacle o;
     o.id = track.id;
     o.p_m = track.x.head<2>();
-    o.v_mps = track.x.tail<2>();
+    o.v_mps = Standing(track) ? Vec2::Zero() : Vec2(track.x.tail<2>());
     o.radius_m = track.radius_m;
     o.position_std_m = std::sqrt(0.5 * (track.p(0, 0) + track.p(1, 1)));
     o.velocity_std_mps = std::sqrt(0.5 * (track.p(2, 2) + track.p(3, 3)));

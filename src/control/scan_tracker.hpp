@@ -7,12 +7,18 @@
 /// within `gate_m`, and filtered by a constant-velocity Kalman filter (white acceleration of
 /// `accel_std_mps2`, position measurements of `measurement_std_m`). A cluster no track takes
 /// starts a tentative track, confirmed after `confirm_hits` updates; a track is dropped after
-/// `max_misses` scans without a cluster (a tentative one after its first miss). Ids count up
-/// from 1 and are never reused. Deterministic; no Bullet, no clock: it can run on a robot.
-
-#include <vector>
+/// `max_misses` scans without a cluster (a tentative one after its first miss). A track that
+/// has kept within its own radius of where it is now for the last `standing_s` is reported
+/// standing (velocity zero): the filter's velocity for it is then the drift of a wide object's
+/// centroid as the robot's view of it changes (an obstacle the map lacks, seen from a moving
+/// robot, reads 0.1-0.2 m/s), not a motion. A body walking slower than its radius over
+/// `standing_s` counts as standing too. Ids count up from 1 and are never reused. Deterministic; no
+/// Bullet, no clock: it can run on a robot.
 
 #include <Eigen/Core>
+#include <deque>
+#include <utility>
+#include <vector>
 
 #include "control/rolling_window.hpp"
 #include "core/tracked_obstacle.hpp"
@@ -31,6 +37,8 @@ struct ScanTrackerConfig {
   int max_misses = 5;
   double accel_std_mps2 = 2.0;
   double measurement_std_m = 0.05;
+  /// How long a track must keep within its radius to be standing, s (0: never standing).
+  double standing_s = 2.0;
 };
 
 class ScanTracker {
@@ -55,7 +63,11 @@ class ScanTracker {
     Eigen::Matrix4d p;
     double radius_m = 0.0;
     int hits = 0, misses = 0;
+    double born_t_s = 0.0;
+    std::deque<std::pair<double, Vec2>> recent;  ///< corrected positions within standing_s
   };
+  /// Whether `track` kept within its radius of its position for the last standing_s.
+  bool Standing(const Track& track) const;
   void Predict(Track& track, double dt_s) const;
   void Correct(Track& track, const Detection& d) const;
 

@@ -12,6 +12,8 @@
 #include <map>
 
 #include "crowd/orca.hpp"
+#include "sim/grid_lidar.hpp"
+#include "sim/lidar.hpp"
 #include "sim/world.hpp"
 
 namespace navbed::control {
@@ -96,6 +98,75 @@ TEST(ScanTracker, TheKnownMapExplainsItsWalls) {
                    0.1 * cycle);
   }
   EXPECT_TRUE(tracker.tracks().empty());
+}
+
+/// One scan of `truth` from `pose`: the grid lidar's rays, no noise.
+ScanView ScanOf(const map::OccupancyGrid& truth, const Pose2& pose,
+                const std::vector<double>& angles, std::vector<double>& ranges, double range_m) {
+  ranges.clear();
+  for (const double a : angles)
+    ranges.push_back(sim::CastRay(truth, pose.p_m, pose.yaw_rad + a, range_m));
+  return ScanView{pose, &angles, &ranges, range_m};
+}
+
+TEST(ScanTracker, AnObstacleTheMapLacksStandsWhileTheRobotDrivesPast) {
+  // A 1 m box the known map lacks, passed by a robot driving at 0.8 m/s 1.5 m from it: its
+  // visible faces change, its cluster's centroid drifts (the filter reads a velocity), yet it
+  // has not moved: once it has kept within its radius for standing_s, it is reported standing.
+  const map::OccupancyGrid known(100, 60, 0.1);
+  map::OccupancyGrid truth = known;
+  for (int i = 45; i < 55; ++i)
+    for (int j = 35; j < 45; ++j) truth.SetBlocked(Cell{i, j}, true);  // x 4.5-5.5, y 3.5-4.5
+  sim::LidarConfig lidar;
+  const std::vector<double> angles = sim::BeamAngles(lidar);
+  std::vector<double> ranges;
+  ScanTracker tracker;
+  double drift = 0.0;  // the largest speed reported while the box was young
+  int standing_reports = 0;
+  for (int cycle = 0; cycle <= 60; ++cycle) {
+    const double t = 0.1 * cycle;
+    tracker.Update(ScanOf(truth, Pose2{Vec2(2.5 + 0.8 * t, 2.0), 0.0}, angles, ranges, 6.0), known,
+                   t);
+    const std::vector<TrackedObstacle> tracks = tracker.tracks();
+    ASSERT_LE(tracks.size(), 1u) << t;
+    if (tracks.empty()) continue;
+    EXPECT_LT((tracks[0].p_m - Vec2(5.0, 4.0)).norm(), 0.75) << t;  // on the box
+    if (t < ScanTrackerConfig{}.standing_s) drift = std::max(drift, tracks[0].v_mps.norm());
+    if (t >= ScanTrackerConfig{}.standing_s + 0.05) {
+      EXPECT_EQ(tracks[0].v_mps, Vec2::Zero()) << t;
+      ++standing_reports;
+    }
+  }
+  EXPECT_GT(drift, 0.0);  // what the rule is for: the filter alone reads the box moving
+  EXPECT_GT(standing_reports, 30);
+}
+
+TEST(ScanTracker, AWalkerIsNeverStanding) {
+  // A 0.25 m body walking at 0.3 m/s past a robot at rest: it leaves its own disc every
+  // 1.7 s, so it is never reported standing: its velocity stays the filter's.
+  const map::OccupancyGrid known(100, 60, 0.1);
+  sim::LidarConfig lidar;
+  const std::vector<double> angles = sim::BeamAngles(lidar);
+  std::vector<double> ranges;
+  ScanTracker tracker;
+  int reports = 0;
+  for (int cycle = 0; cycle <= 80; ++cycle) {
+    const double t = 0.1 * cycle;
+    map::OccupancyGrid truth = known;
+    const Vec2 body(2.0 + 0.3 * t, 4.0);
+    for (int i = 0; i < 100; ++i)
+      for (int j = 0; j < 60; ++j)
+        if ((truth.CellCenter(Cell{i, j}) - body).norm() <= 0.25)
+          truth.SetBlocked(Cell{i, j}, true);
+    tracker.Update(ScanOf(truth, Pose2{Vec2(4.0, 1.5), 0.0}, angles, ranges, 6.0), known, t);
+    for (const TrackedObstacle& track : tracker.tracks()) {
+      ++reports;
+      if (t > 1.0) {
+        EXPECT_GT(track.v_mps.x(), 0.1) << t;  // moving on (a grid-rasterised body: a rough 0.3)
+      }
+    }
+  }
+  EXPECT_GT(reports, 60);
 }
 
 TEST(ScanTracker, APartialScanHasNoSeam) {
