@@ -100,18 +100,20 @@ DwaPlanner::DwaPlanner(DwaConfig config, std::string name)
 DwaResult DwaPlanner::Plan(const Pose2& pose, const Twist2& current, const CriticContext& context,
                            const ClearanceFunction& clearance, double footprint_radius_m,
                            const Prediction* prediction) {
-  return PlanWith(pose, current, context, clearance, footprint_radius_m, prediction);
+  return PlanWith(pose, current, context, clearance, footprint_radius_m, prediction,
+                  config_.limits);
 }
 
 template <typename Clearance>
 DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
                                const CriticContext& context, const Clearance& clearance,
-                               double footprint_radius_m, const Prediction* prediction) {
+                               double footprint_radius_m, const Prediction* prediction,
+                               const RobotLimits& limits) {
   RolloutConfig rollout_config = config_.rollout;
   if (footprint_radius_m > 0.0) rollout_config.radius_m = footprint_radius_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n_critics = critics_.size();
-  const VelocityWindow window = ReachableWindow(config_.limits, current, config_.window.period_s);
+  const VelocityWindow window = ReachableWindow(limits, current, config_.window.period_s);
   const std::vector<Twist2> samples = SampleWindow(window, config_.window);
   for (const auto& critic : critics_) critic->Prepare(context);
   DwaResult result;
@@ -125,7 +127,7 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
   std::vector<std::pair<double, double>> step_trig(step_w.size());
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Twist2& sample = samples[k];
-    if (!WheelFeasible(sample, current, config_.limits, config_.window.period_s)) {
+    if (!WheelFeasible(sample, current, limits, config_.window.period_s)) {
       ++result.dropped[0].second;
       Rollout unreachable;  // not simulated: no poses
       unreachable.command = sample;
@@ -144,10 +146,9 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
     const Rollout& rollout = result.candidates.back();
     // A polygon sweeps when it turns: its admissibility is in time as well.
     bool ok =
-        Admissible(sample, rollout.distance_to_collision_m, config_.limits,
-                   config_.window.period_s) &&
-        (!rollout_config.polygon || AdmissibleInTime(sample, rollout.time_to_collision_s,
-                                                     config_.limits, config_.window.period_s));
+        Admissible(sample, rollout.distance_to_collision_m, limits, config_.window.period_s) &&
+        (!rollout_config.polygon ||
+         AdmissibleInTime(sample, rollout.time_to_collision_s, limits, config_.window.period_s));
     if (!ok) ++result.dropped[1].second;
     for (std::size_t c = 0; c < n_critics && ok; ++c) {
       const std::optional<double> score = critics_[c]->Score(rollout, context);
@@ -163,7 +164,7 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
   if (prediction && !prediction->empty()) {
     // The time to stop from the current twist, and the period before braking starts.
     const double brake_s =
-        std::abs(current.v_mps) / config_.limits.max_brake_mps2 + config_.window.period_s;
+        std::abs(current.v_mps) / limits.max_brake_mps2 + config_.window.period_s;
     result.dropped.emplace_back("moving", KeepLatestMovingContact(result.candidates, alive,
                                                                   rollout_config.step_s, brake_s));
   }
@@ -181,9 +182,9 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
   }
   // Every candidate dropped: brake along the current arc (same curvature), never speeding up.
   result.braking = true;
-  result.command = BrakingCommand(current, config_.limits, config_.window.period_s);
+  result.command = BrakingCommand(current, limits, config_.window.period_s);
   result.stoppable = CanStop(pose, current, result.command, rollout_config, config_.robot_radius_m,
-                             config_.limits, ClearanceFunction(clearance));
+                             limits, ClearanceFunction(clearance));
   return result;
 }
 
@@ -198,8 +199,9 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   const RollingWindow& window = *input.window;
   const Prediction prediction(input.obstacles, PredictionFor(input, config_.prediction));
   const auto clearance = [&window](const Vec2& p) { return window.Clearance(p); };
-  DwaResult r =
-      PlanWith(input.pose, input.twist, context, clearance, input.footprint_radius_m, &prediction);
+  const RobotLimits limits = LimitsFor(input, config_.limits, config_.window.period_s);
+  DwaResult r = PlanWith(input.pose, input.twist, context, clearance, input.footprint_radius_m,
+                         &prediction, limits);
   LocalPlan plan;
   plan.command = r.command;
   plan.chosen = r.chosen;

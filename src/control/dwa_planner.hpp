@@ -92,7 +92,7 @@ class DwaPlanner : public LocalPlanner {
   template <typename Clearance>
   DwaResult PlanWith(const Pose2& pose, const Twist2& current, const CriticContext& context,
                      const Clearance& clearance, double footprint_radius_m,
-                     const Prediction* prediction);
+                     const Prediction* prediction, const RobotLimits& limits);
 
   DwaConfig config_;
   std::string name_;

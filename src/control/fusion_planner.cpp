@@ -103,14 +103,17 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const In
   }
   const auto search = planning::MakeGridPlanner(planner);
   planning::PlanResult result;
+  double used_m = 0.0;
   for (const double radius : inflation_radii_m) {
     result = planning::PlanOnInflated(*search, map, inflated(radius), *start, *goal, budget);
+    used_m = radius;
     if (result.status == planning::PlanStatus::kSuccess) break;
   }
   if (status) *status = result.status;
   if (result.status != planning::PlanStatus::kSuccess) return std::nullopt;
   const planning::SmoothPath smooth = planning::SmoothCells(map, result.cells, smoothing);
   GlobalPath path;
+  path.inflation_m = used_m;
   path.points_m = smooth.Sample(spacing_m);
   path.key_points = planning::KeyPoints(smooth);
   // The path ends at the goal cell's centre; the goal itself may lie elsewhere in that cell.
@@ -128,14 +131,52 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const In
   return path;
 }
 
-std::vector<double> FusionPlanner::inflation_radii_m() const {
+double FusionPlanner::footprint_inflation_m() const {
   // At least the local planner's footprint: a passage the planner takes must be one it accepts.
-  const double footprint =
-      config_.passage_radius_m > 0.0
-          ? config_.passage_radius_m
-          : std::max(config_.local.robot_radius_m, config_.local.rollout.radius_m);
-  if (config_.preferred_inflation_m > footprint) return {config_.preferred_inflation_m, footprint};
-  return {footprint};
+  return config_.passage_radius_m > 0.0
+             ? config_.passage_radius_m
+             : std::max(config_.local.robot_radius_m, config_.local.rollout.radius_m);
+}
+
+std::vector<double> FusionPlanner::inflation_radii_m() const {
+  const double footprint = footprint_inflation_m();
+  std::vector<double> radii;
+  if (config_.preferred_inflation_m > footprint) radii.push_back(config_.preferred_inflation_m);
+  radii.push_back(footprint);
+  // A tight passage: the footprint less its margin, plus the tight margin.
+  const double margin = config_.local.rollout.radius_m - config_.local.robot_radius_m;
+  const double tight = footprint - margin + config_.tight_margin_m;
+  if (config_.tight_margin_m > 0.0 && tight < footprint) radii.push_back(tight);
+  return radii;
+}
+
+std::vector<double> FusionPlanner::ReplanRadii() const {
+  std::vector<double> radii = inflation_radii_m();
+  // Among tracked movers a tight gap is most likely one between people, who move: no passage.
+  // (With it, the dense lobby lost 2 of 50 arrivals, the robot creeping between walkers.)
+  if (!tracks_.empty() && radii.back() < footprint_inflation_m()) radii.pop_back();
+  return radii;
+}
+
+void FusionPlanner::MarkTightCells(const GlobalPath& path) {
+  tight_cells_.clear();
+  const double footprint = footprint_inflation_m();
+  if (path.inflation_m >= footprint) return;
+  const map::OccupancyGrid keeps = inflation_.Inflated(sensed_blocked_, footprint);
+  for (const Cell& c : path.cells) {
+    if (keeps.IsBlocked(c)) tight_cells_.push_back(c);
+  }
+}
+
+bool FusionPlanner::InTightPassage(const Pose2& pose) const {
+  if (tight_cells_.empty()) return false;
+  for (const Vec2& p : tracker_.PathAhead()) {
+    if ((p - pose.p_m).norm() > config_.tight_reach_m) return false;
+    const auto cell = planning_map_.CellContaining(p);
+    if (cell && std::find(tight_cells_.begin(), tight_cells_.end(), *cell) != tight_cells_.end())
+      return true;
+  }
+  return false;
 }
 
 std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
@@ -197,8 +238,8 @@ bool FusionPlanner::Plan(const Pose2& pose) {
     const auto search = [&](const map::OccupancyGrid& map, const std::vector<Cell>& blocked) {
       return PlanGlobalPath(
           map, [&](double r) { return inflation_.Inflated(blocked, r); }, pose.p_m, goal_m_,
-          config_.global_planner, inflation_radii_m(), config_.smoothing,
-          config_.tracking.spacing_m, config_.plan_budget, &last_plan_status_);
+          config_.global_planner, ReplanRadii(), config_.smoothing, config_.tracking.spacing_m,
+          config_.plan_budget, &last_plan_status_);
     };
     // The cells given up (AvoidAhead) are blocked for each search, not on the planning map.
     const auto replan = [&]() {
@@ -217,6 +258,7 @@ bool FusionPlanner::Plan(const Pose2& pose) {
       path = replan();
     }
     if (!path) return false;
+    MarkTightCells(*path);
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);
   }
@@ -477,6 +519,10 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   input.path_spacing_m = config_.tracking.spacing_m;
   input.goal_m = goal_m_;
   input.obstacles = obstacles.empty() ? TracksAt(t_s) : obstacles;
+  if (InTightPassage(pose)) {
+    input.footprint_radius_m = config_.local.robot_radius_m + config_.tight_margin_m;
+    input.max_speed_mps = config_.tight_speed_mps;
+  }
   PlanLocally(input, twist);
   if (yielding()) {
     Yield(input, twist, t_s);
@@ -520,7 +566,7 @@ bool FusionPlanner::Threatened(const Pose2& pose,
 void FusionPlanner::MaybeYield(const Pose2& pose, const std::vector<TrackedObstacle>& movers,
                                double t_s) {
   if (!Threatened(pose, movers)) return;
-  const double radius = inflation_radii_m().back();  // the passage: the footprint's own
+  const double radius = footprint_inflation_m();  // the passage: the footprint's own
   const map::OccupancyGrid grid = inflation_.Inflated(sensed_blocked_, radius);
   const std::optional<RefugeWay> way =
       FindRefuge(grid, pose.p_m, config_.local.rollout.radius_m,
@@ -594,7 +640,8 @@ void FusionPlanner::PlanLocally(LocalPlanInput& input, const Twist2& twist) {
   // then, the footprint shrinks for this cycle to what the robot has now (never below the
   // robot itself), so that any move that gets no closer is allowed.
   if (last_local_.can_translate || std::abs(twist.v_mps) >= 0.05) return;
-  const double margin_radius = config_.local.rollout.radius_m;
+  const double margin_radius =
+      input.footprint_radius_m > 0.0 ? input.footprint_radius_m : config_.local.rollout.radius_m;
   const double footprint = std::clamp(RadiusHeld(input.pose) - kEscapeSlackM,
                                       config_.local.robot_radius_m, margin_radius);
   if (footprint >= margin_radius) return;

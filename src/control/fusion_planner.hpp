@@ -56,7 +56,14 @@
 namespace navbed::control {
 
 /// A global path as the fusion planner follows it.
+/// The margin the footprint keeps in a tight passage, m (FusionPlannerConfig::tight_margin_m).
+inline constexpr double kTightMarginM = 0.005;
+/// The top speed in a tight passage, m/s: slow enough that the robot's arc between two control
+/// cycles keeps to the rollouts' (its wheels ramp to each command).
+inline constexpr double kTightSpeedMps = 0.25;
+
 struct GlobalPath {
+  double inflation_m = 0.0;                     ///< the radius the map was inflated by
   std::vector<Vec2> points_m;                   ///< sampled every spacing_m; ends at the goal
   std::vector<planning::KeyPoint> key_points;   ///< the last is the goal
   std::vector<Cell> cells;                      ///< the map cells the points pass through
@@ -103,6 +110,17 @@ struct FusionConfig {
   /// checks the polygon itself. So a polygon robot's path is guaranteed only to keep the
   /// inscribed disc (plus margin) clear, not the whole polygon at every heading.
   double passage_radius_m = 0.0;
+  /// Tight passages: where no path keeps the footprint's margin, the global planner takes one
+  /// that keeps only `tight_margin_m` (its last radius less the margin, plus this), and near
+  /// the path's cells that need it (within `tight_reach_m` ahead) the local planner checks the
+  /// footprint with this margin instead of its own, at no more than `tight_speed_mps`: a gap
+  /// the robot fits with 2 cm to spare is passed slowly rather than not at all. 0: none (a path
+  /// keeps the whole margin). The window's clearance is a lower bound (exact at its cell
+  /// centres), so a gap is passed only when the bound leaves this margin: with 0.01 m window
+  /// cells it is at most a cell short.
+  double tight_margin_m = kTightMarginM;
+  double tight_speed_mps = kTightSpeedMps;
+  double tight_reach_m = 1.0;
   planning::SmoothingConfig smoothing;       ///< safety_distance_m: radius + kSafetyMarginM
   PathTrackerConfig tracking;                ///< path spacing, key point radius, lookahead
   /// Limits on each global search (0: none). An exhausted budget is a failed plan: no_path at
@@ -227,6 +245,9 @@ class FusionPlanner {
   double remaining_m() const { return tracker_.remaining_m(); }
   /// The radii the global planner tries (preferred first), for callers planning alike.
   std::vector<double> inflation_radii_m() const;
+  /// The radius a path keeps the footprint's margin with (inflation_radii_m()'s last but a
+  /// tight passage's).
+  double footprint_inflation_m() const;
 
  private:
   /// Clears every cell a beam passes through before its return (or to its maximum range):
@@ -249,6 +270,11 @@ class FusionPlanner {
   std::optional<GlobalPath> FirstPlan(const Vec2& from_m);
   /// Plans from `pose` on planning_map_; on success replaces the path. Returns success.
   bool Plan(const Pose2& pose);
+  /// The radii a replan tries: inflation_radii_m(), without a tight passage while there are
+  /// tracks.
+  std::vector<double> ReplanRadii() const;
+  /// tight_cells_ for a new path.
+  void MarkTightCells(const GlobalPath& path);
   void Log(double t_s, std::string kind, std::string detail);
   void StartRecovery(const Pose2& pose, double t_s, const std::string& reason);
   /// Gives up the stretch of path just ahead of `pose` (beyond the planner's inflation of the
@@ -285,6 +311,10 @@ class FusionPlanner {
   /// every later plan keeps off them while one exists without them. Not on planning_map_, so
   /// beams never clear them.
   std::vector<Cell> avoided_cells_;
+  /// The path's cells that keep less than the footprint's margin (a tight passage's; empty
+  /// when the path keeps it everywhere), and whether the robot is near one ahead.
+  std::vector<Cell> tight_cells_;
+  bool InTightPassage(const Pose2& pose) const;
   /// Where the last replanning recovery found the robot (NaN before the first).
   Vec2 last_replan_stall_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   PathTracker tracker_;

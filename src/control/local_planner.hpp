@@ -12,6 +12,8 @@
 /// No Bullet and no clock: poses, twists, grids and times in, a twist out. A planner may keep
 /// state between cycles; it must be deterministic.
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -53,7 +55,21 @@ struct LocalPlanInput {
   /// prediction horizon (the fusion planner's yield: its way was planned against the movers,
   /// the local planner keeps it safe over its own rollouts). PredictionFor() applies it.
   double prediction_horizon_s = 0.0;
+  /// > 0: this cycle's top speed, m/s, below the planner's own (the fusion planner's tight
+  /// passages). A robot faster than it brakes to it at its braking limit.
+  double max_speed_mps = 0.0;
 };
+
+/// `limits` with input.max_speed_mps applied: the top speed lowered to it, or to what the robot
+/// (at input.twist) can brake to within `period_s` when that is more. The same object when no
+/// cap applies.
+inline RobotLimits LimitsFor(const LocalPlanInput& input, RobotLimits limits, double period_s) {
+  if (input.max_speed_mps <= 0.0 || input.max_speed_mps >= limits.max_speed_mps) return limits;
+  const double can_brake_to = std::abs(input.twist.v_mps) - limits.max_brake_mps2 * period_s;
+  limits.max_speed_mps =
+      std::min(limits.max_speed_mps, std::max(input.max_speed_mps, can_brake_to));
+  return limits;
+}
 
 /// `config` with input.prediction_horizon_s applied.
 inline PredictionConfig PredictionFor(const LocalPlanInput& input, PredictionConfig config) {

@@ -32,25 +32,25 @@ Vec2 RppPlanner::Carrot(const std::vector<Vec2>& path_m, const Vec2& p_m, double
   return path_m.back();
 }
 
-double RppPlanner::RegulatedSpeed(double k, double clearance_m, double to_goal_m) const {
-  double v = settings_.limits.max_speed_mps;
+double RppPlanner::RegulatedSpeed(double k, double clearance_m, double to_goal_m,
+                                  double top_mps) const {
+  double v = top_mps;
   const double radius =
       std::abs(k) > 1e-9 ? 1.0 / std::abs(k) : std::numeric_limits<double>::infinity();
   if (radius < config_.regulated_min_radius_m) v *= radius / config_.regulated_min_radius_m;
   if (clearance_m < config_.proximity_distance_m)
     v *= std::max(0.0, clearance_m) / config_.proximity_distance_m;
-  v = std::max(v, std::min(config_.min_regulated_speed_mps, settings_.limits.max_speed_mps));
+  v = std::max(v, std::min(config_.min_regulated_speed_mps, top_mps));
   if (to_goal_m < config_.approach_distance_m) {
-    v = std::min(
-        v, std::max(config_.min_approach_speed_mps,
-                    settings_.limits.max_speed_mps * to_goal_m / config_.approach_distance_m));
+    v = std::min(v, std::max(config_.min_approach_speed_mps,
+                             top_mps * to_goal_m / config_.approach_distance_m));
   }
   return v;
 }
 
 Twist2 RppPlanner::PursuitCommand(const LocalPlanInput& input, double footprint_radius_m) const {
-  const RobotLimits& limits = settings_.limits;
   const double dt = settings_.period_s;
+  const RobotLimits limits = LimitsFor(input, settings_.limits, dt);
   // The carrot, in the robot frame.
   const std::vector<Vec2> path =
       input.path_m.empty() ? std::vector<Vec2>{input.guide_point_m} : input.path_m;
@@ -77,8 +77,9 @@ Twist2 RppPlanner::PursuitCommand(const LocalPlanInput& input, double footprint_
                      std::clamp(w, input.twist.w_radps - w_step, input.twist.w_radps + w_step)};
   } else {
     const double surface = input.window->Clearance(input.pose.p_m) - footprint_radius_m;
-    double v =
-        std::clamp(RegulatedSpeed(k, surface, (input.goal_m - input.pose.p_m).norm()), v_lo, v_hi);
+    double v = std::clamp(
+        RegulatedSpeed(k, surface, (input.goal_m - input.pose.p_m).norm(), limits.max_speed_mps),
+        v_lo, v_hi);
     if (std::abs(v * k) > limits.max_yaw_rate_radps) v = limits.max_yaw_rate_radps / std::abs(k);
     command = Twist2{v, v * k};
   }

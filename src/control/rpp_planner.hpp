@@ -62,8 +62,8 @@ class RppPlanner : public LocalPlanner {
   /// against obstacles.
   Twist2 PursuitCommand(const LocalPlanInput& input, double footprint_radius_m) const;
   /// The regulated speed for curvature `k` with footprint clearance `clearance_m` and
-  /// `to_goal_m` left to the goal.
-  double RegulatedSpeed(double k, double clearance_m, double to_goal_m) const;
+  /// `to_goal_m` left to the goal, at most `top_mps`.
+  double RegulatedSpeed(double k, double clearance_m, double to_goal_m, double top_mps) const;
 
   LocalPlannerSettings settings_;
   RppConfig config_;

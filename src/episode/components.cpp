@@ -75,6 +75,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
       control::WindowReachFor(local.clearance_horizon_m, local.rollout.radius_m);
   config.plan_budget = planning::PlanBudget{s.planner.max_expansions, s.planner.max_plan_time_s};
   config.yield = s.planner.yield;
+  config.tight_margin_m = s.planner.tight_margin_m;
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window_memory = s.planner.window.memory;

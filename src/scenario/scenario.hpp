@@ -12,6 +12,7 @@
 
 #include "control/critic.hpp"
 #include "control/dynamic_window.hpp"
+#include "control/fusion_planner.hpp"
 #include "control/local_planner.hpp"
 #include "control/refuge.hpp"
 #include "core/defaults.hpp"
@@ -342,6 +343,9 @@ struct PlannerConfig {
   /// reach it where it stands (control/refuge.hpp, control::FusionConfig::yield); false: it
   /// stops where it is, as navbed did before yielding.
   bool yield = control::kYieldByDefault;
+  /// The footprint's margin in a tight passage, where no path keeps the whole margin
+  /// (control::FusionPlannerConfig::tight_margin_m); 0: no tight passages.
+  double tight_margin_m = control::kTightMarginM;
 
   template <typename V>
   void Visit(V& v) {
@@ -355,6 +359,7 @@ struct PlannerConfig {
     v("max_expansions", max_expansions, NumberRule::Between(0, 2000000000));
     v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));
     v("yield", yield);
+    v("tight_margin_m", tight_margin_m, NumberRule::Between(0.0, 0.05));
   }
 };
 

@@ -131,6 +131,29 @@ TEST_P(EveryLocalPlanner, NeverDrivesOnIntoAWall) {
       << "v " << plan.command.v_mps << " w " << plan.command.w_radps;
 }
 
+// A cycle's speed cap (LocalPlanInput::max_speed_mps): from rest the command keeps under it;
+// from above it the robot brakes towards it at its braking limit.
+TEST_P(EveryLocalPlanner, KeepsToThisCyclesSpeedCap) {
+  const map::OccupancyGrid known = Room();
+  const LocalPlannerSettings s = Settings();
+  auto planner = Make();
+  const Pose2 pose{Vec2(4.5, 10.5), 0.0};
+  const RollingWindow window = WindowAt(known, pose);
+  Twist2 twist{0.0, 0.0};
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    LocalPlanInput in = Input(pose, twist, window, Vec2(12.5, 10.5));
+    in.max_speed_mps = 0.25;
+    twist = planner->Compute(in).command;
+    EXPECT_LE(twist.v_mps, 0.25 + 1e-9) << cycle;
+  }
+  EXPECT_GT(twist.v_mps, 0.0);
+  LocalPlanInput fast = Input(pose, Twist2{0.8, 0.0}, window, Vec2(12.5, 10.5));
+  fast.max_speed_mps = 0.25;
+  // Braking as hard as it may: one period's worth below 0.8 m/s.
+  EXPECT_NEAR(planner->Compute(fast).command.v_mps, 0.8 - s.limits.max_brake_mps2 * s.period_s,
+              1e-9);
+}
+
 // Same input, same output, bit for bit.
 TEST_P(EveryLocalPlanner, IsDeterministic) {
   const map::OccupancyGrid known = Room({{9, 9}});

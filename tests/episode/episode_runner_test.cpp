@@ -92,10 +92,17 @@ TEST(RunEpisode, AFootprintRobotPassesAGapItsDiscCannot) {
     EXPECT_EQ(r.outcome, "arrived") << prior << ": " << r.outcome_detail;
     EXPECT_EQ(r.collisions, 0) << prior;
   }
-  // The disc fits (0.534 m) but not with the local planner's 5 cm margin: no path.
-  const EpisodeResult disc =
-      RunEpisode(scenario::ParseScenario(yaml, "gap.yaml", {{"robot.radius_m=0.267"}}), 1);
-  EXPECT_EQ(disc.outcome, "no_path");
+  // The disc fits (0.534 m) but not with the local planner's 5 cm margin: no path keeps it.
+  const std::string disc = "robot.radius_m=0.267";
+  EXPECT_EQ(
+      RunEpisode(scenario::ParseScenario(yaml, "gap.yaml", {{disc}, {"planner.tight_margin_m=0"}}),
+                 1)
+          .outcome,
+      "no_path");
+  // A tight passage plans through it (8 mm to spare on each side); whatever the local planner
+  // makes of that on 0.05 m cells (docs/limits.md), it touches nothing.
+  const EpisodeResult tight = RunEpisode(scenario::ParseScenario(yaml, "gap.yaml", {{disc}}), 1);
+  EXPECT_EQ(tight.collisions, 0) << tight.outcome;
 }
 
 // BARN world 64, mapless, seed 1: the Jackal ends up in a pocket where it can neither turn
@@ -142,6 +149,25 @@ TEST(RunEpisode, ABodyComingDownACorridorIsYieldedToInTheAlcove) {
         RunEpisode(scenario::LoadScenario(path, {{"planner.yield=false"}}), seed);
     EXPECT_EQ(staying.outcome, "collision") << seed;
     EXPECT_EQ(staying.yields, 0) << seed;
+  }
+}
+
+TEST(RunEpisode, AGapWithTwoCentimetresToSpareOnEachSideIsPassed) {
+  // Each wall's gap is the robot's width plus 4 cm (a disc of 0.2 m: 0.44 m; the Jackal's
+  // 0.33 m side: 0.37 m), on 0.01 m cells, so no path keeps the footprint's 5 cm margin.
+  for (const char* file : {"corridor/tight_gap.yaml", "corridor/tight_gap_jackal.yaml"}) {
+    const std::string path = kScenarios + file;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const EpisodeResult r = RunEpisode(scenario::LoadScenario(path), seed);
+      EXPECT_EQ(r.outcome, "arrived") << file << " " << seed;
+      EXPECT_EQ(r.collisions, 0) << file << " " << seed;
+      // Through the gap the footprint cannot keep more than the 2 cm there are.
+      EXPECT_LE(r.min_clearance_m, 0.02 + 1e-6) << file << " " << seed;
+    }
+    // Without tight passages the planner finds no path at all.
+    EXPECT_EQ(RunEpisode(scenario::LoadScenario(path, {{"planner.tight_margin_m=0"}}), 1).outcome,
+              "no_path")
+        << file;
   }
 }
 
