@@ -94,7 +94,7 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const In
                                          const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m, const planning::PlanBudget& budget,
-                                         planning::PlanStatus* status) {
+                                         planning::PlanStatus* status, double band_radius_m) {
   const auto start = map.CellContaining(from_m);
   const auto goal = map.CellContaining(goal_m);
   if (!start || !goal) {
@@ -105,7 +105,10 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const In
   planning::PlanResult result;
   double used_m = 0.0;
   for (const double radius : inflation_radii_m) {
-    result = planning::PlanOnInflated(*search, map, inflated(radius), *start, *goal, budget);
+    result = radius < band_radius_m
+                 ? planning::PlanAcrossBand(map, inflated(radius), inflated(band_radius_m), *start,
+                                            *goal, kTightBandCost, budget)
+                 : planning::PlanOnInflated(*search, map, inflated(radius), *start, *goal, budget);
     used_m = radius;
     if (result.status == planning::PlanStatus::kSuccess) break;
   }
@@ -187,7 +190,7 @@ std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
   const auto plan = [&](planning::PlanStatus* status) {
     return PlanGlobalPath(planning_map_, inflated, from_m, goal_m_, config_.global_planner,
                           inflation_radii_m(), config_.smoothing, config_.tracking.spacing_m,
-                          config_.plan_budget, status);
+                          config_.plan_budget, status, footprint_inflation_m());
   };
   // A time budget makes the plan depend on the machine: such plans are not shared.
   if (config_.plan_budget.max_time_s > 0.0) return plan(&last_plan_status_);
@@ -239,7 +242,7 @@ bool FusionPlanner::Plan(const Pose2& pose) {
       return PlanGlobalPath(
           map, [&](double r) { return inflation_.Inflated(blocked, r); }, pose.p_m, goal_m_,
           config_.global_planner, ReplanRadii(), config_.smoothing, config_.tracking.spacing_m,
-          config_.plan_budget, &last_plan_status_);
+          config_.plan_budget, &last_plan_status_, footprint_inflation_m());
     };
     // The cells given up (AvoidAhead) are blocked for each search, not on the planning map.
     const auto replan = [&]() {

@@ -83,14 +83,21 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
                                          planning::PlanStatus* status = nullptr);
 /// `map` inflated by a radius (one of the radii the caller plans with).
 using InflatedMap = std::function<map::OccupancyGrid(double radius_m)>;
-/// The same with the inflation given: `inflated(r)` must be map::Inflate(map, r).
+/// How much a metre of a tight passage's path within the footprint's margin costs against one
+/// outside it (planning::PlanAcrossBand): enough that the path crosses that band the least.
+inline constexpr double kTightBandCost = 10.0;
+/// The same with the inflation given: `inflated(r)` must be map::Inflate(map, r). With
+/// `band_radius_m` > 0, a radius below it (a tight passage) is searched across the band of
+/// cells `inflated(band_radius_m)` blocks (planning::PlanAcrossBand, kTightBandCost) instead
+/// of with `planner`.
 std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const InflatedMap& inflated,
                                          const Vec2& from_m, const Vec2& goal_m,
                                          const std::string& planner,
                                          const std::vector<double>& inflation_radii_m,
                                          const planning::SmoothingConfig& smoothing,
                                          double spacing_m, const planning::PlanBudget& budget = {},
-                                         planning::PlanStatus* status = nullptr);
+                                         planning::PlanStatus* status = nullptr,
+                                         double band_radius_m = 0.0);
 
 struct FusionConfig {
   std::string global_planner = "improved";  ///< a planning::GlobalPlannerNames() name, or "none"

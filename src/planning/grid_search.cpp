@@ -56,11 +56,16 @@ void GridSearch::Prepare(const map::OccupancyGrid& grid) {
 }
 
 PlanResult GridSearch::Search(const map::OccupancyGrid& grid, const PlanRequest& request,
-                              const SearchPolicy& policy) {
+                              const SearchPolicy& policy, const map::OccupancyGrid* band,
+                              double band_cost) {
   const bool eight = policy.connectivity == Connectivity::kEight;
   NAVBED_CHECK(eight || !policy.five_directions, "five directions need 8-connectivity");
+  NAVBED_CHECK(!band || (band->width() == grid.width() && band->height() == grid.height() &&
+                         band_cost >= 1.0),
+               band_cost);
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* cells = grid.cells().data();
+  const std::uint8_t* banded = band ? band->cells().data() : nullptr;
   const Cell goal = request.goal;
   auto successors = [&](const Expansion& at, auto& relax) {
     int first = 0, last = 7;
@@ -84,7 +89,9 @@ PlanResult GridSearch::Search(const map::OccupancyGrid& grid, const PlanRequest&
                        cells[here + static_cast<std::ptrdiff_t>(kMoveJ[move]) * width])) {
         continue;  // no corner cutting
       }
-      relax(next, ni, nj, at.g + (diagonal ? kSqrt2 : 1.0), static_cast<std::int32_t>(at.index));
+      double cost = diagonal ? kSqrt2 : 1.0;
+      if (banded && banded[next]) cost *= band_cost;
+      relax(next, ni, nj, at.g + cost, static_cast<std::int32_t>(at.index));
     }
   };
   SearchPolicy effective = policy;

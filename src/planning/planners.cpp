@@ -96,6 +96,18 @@ PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
   return PlanOnInflated(planner, map, map::Inflate(map, field, radius_m), start, goal, budget);
 }
 
+PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid inflated,
+                          const map::OccupancyGrid& band, Cell start, Cell goal, double band_cost,
+                          const PlanBudget& budget) {
+  inflated.SetBlocked(start, false);
+  if (map.IsFree(goal)) inflated.SetBlocked(goal, false);
+  GridSearch search;
+  PlanResult result =
+      search.Search(inflated, PlanRequest{start, goal, budget}, SearchPolicy{}, &band, band_cost);
+  if (result.status == PlanStatus::kSuccess) result.length_cells = PathLengthCells(result.cells);
+  return result;
+}
+
 PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
                           map::OccupancyGrid inflated, Cell start, Cell goal,
                           const PlanBudget& budget) {

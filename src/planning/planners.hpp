@@ -87,4 +87,14 @@ PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
                           map::OccupancyGrid inflated, Cell start, Cell goal,
                           const PlanBudget& budget = {});
 
+/// A* (octile, eight directions, no corner cutting) on `inflated` with the ends freed as
+/// PlanOnInflated frees them, each move into a blocked cell of `band` costing `band_cost`
+/// times its length: of the paths, the one that crosses the band least, then the shortest.
+/// Its length_cells is the path's plain length. (A tight passage: the band is the map inflated
+/// by the footprint with its margin, so the path keeps the margin wherever it can and crosses
+/// where it cannot straight, not along a jamb.)
+PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid inflated,
+                          const map::OccupancyGrid& band, Cell start, Cell goal, double band_cost,
+                          const PlanBudget& budget = {});
+
 }  // namespace navbed::planning

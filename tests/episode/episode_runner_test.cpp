@@ -164,6 +164,16 @@ TEST(RunEpisode, AGapWithTwoCentimetresToSpareOnEachSideIsPassed) {
       // Through the gap the footprint cannot keep more than the 2 cm there are.
       EXPECT_LE(r.min_clearance_m, 0.02 + 1e-6) << file << " " << seed;
     }
+    // Come at from 0.5 m off its line, heading away from it: the path crosses the margin's band
+    // straight through the gap (planning::PlanAcrossBand), not along a jamb.
+    if (std::string(file) == "corridor/tight_gap.yaml") {
+      const EpisodeResult offset =
+          RunEpisode(scenario::LoadScenario(
+                         path, {{"start.y_m=1.0"}, {"start.yaw_rad=0.5"}, {"goal.y_m=2.0"}}),
+                     1);
+      EXPECT_EQ(offset.outcome, "arrived");
+      EXPECT_EQ(offset.collisions, 0);
+    }
     // Without tight passages the planner finds no path at all.
     EXPECT_EQ(RunEpisode(scenario::LoadScenario(path, {{"planner.tight_margin_m=0"}}), 1).outcome,
               "no_path")

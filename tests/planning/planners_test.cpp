@@ -310,5 +310,33 @@ TEST(JumpPointSearch, BitScansMatchCellScans) {
   }
 }
 
+// A wall 3 cells thick with a one-cell gap at row 15, and the band of cells within 4 of it
+// (columns 14-24), the ends 10 rows off the gap's row and 8 columns from it: every shortest path
+// takes a diagonal at each column there, so through the band; the path that crosses the band
+// least instead gets to the gap's row before the band and crosses it along that row, one cell a
+// column (4 + 3 + 4), longer.
+TEST(PlanAcrossBand, CrossesTheBandStraightThroughTheGap) {
+  OccupancyGrid grid(40, 30, 1.0), band(40, 30, 1.0);
+  for (int j = 0; j < 30; ++j) {
+    for (int i = 18; i <= 20; ++i) grid.SetBlocked(Cell{i, j}, j != 15);
+    for (int i = 14; i <= 24; ++i) band.SetBlocked(Cell{i, j}, true);
+  }
+  const auto off_row = [&](const PlanResult& r) {
+    return std::count_if(r.cells.begin(), r.cells.end(),
+                         [&](Cell c) { return band.IsBlocked(c) && c.j != 15; });
+  };
+  const PlanResult straight = PlanAcrossBand(grid, grid, band, Cell{10, 25}, Cell{28, 5}, 10.0);
+  ASSERT_EQ(straight.status, PlanStatus::kSuccess);
+  EXPECT_EQ(off_row(straight), 0);
+  EXPECT_EQ(std::count_if(straight.cells.begin(), straight.cells.end(),
+                          [&](Cell c) { return band.IsBlocked(c); }),
+            4 + 3 + 4);
+  EXPECT_DOUBLE_EQ(straight.length_cells, PathLengthCells(straight.cells));
+  const PlanResult shortest = PlanAcrossBand(grid, grid, band, Cell{10, 25}, Cell{28, 5}, 1.0);
+  ASSERT_EQ(shortest.status, PlanStatus::kSuccess);
+  EXPECT_GT(off_row(shortest), 0);
+  EXPECT_LT(shortest.length_cells, straight.length_cells);
+}
+
 }  // namespace
 }  // namespace navbed::planning
