@@ -114,7 +114,12 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const In
   }
   if (status) *status = result.status;
   if (result.status != planning::PlanStatus::kSuccess) return std::nullopt;
-  const planning::SmoothPath smooth = planning::SmoothCells(map, result.cells, smoothing);
+  // A tight passage's path is smoothed keeping the band's radius, not the safety distance: its
+  // shortcuts may reach the band (where it crosses straight) but not cut into it.
+  planning::SmoothingConfig smoothing_used = smoothing;
+  if (used_m < band_radius_m)
+    smoothing_used.safety_distance_m = std::min(smoothing.safety_distance_m, band_radius_m);
+  const planning::SmoothPath smooth = planning::SmoothCells(map, result.cells, smoothing_used);
   GlobalPath path;
   path.inflation_m = used_m;
   path.points_m = smooth.Sample(spacing_m);
