@@ -55,13 +55,13 @@
 
 namespace navbed::control {
 
-/// A global path as the fusion planner follows it.
-/// The margin the footprint keeps in a tight passage, m (FusionPlannerConfig::tight_margin_m).
+/// The margin the footprint keeps in a tight passage, m (FusionConfig::tight_margin_m).
 inline constexpr double kTightMarginM = 0.005;
 /// The top speed in a tight passage, m/s: slow enough that the robot's arc between two control
 /// cycles keeps to the rollouts' (its wheels ramp to each command).
 inline constexpr double kTightSpeedMps = 0.25;
 
+/// A global path as the fusion planner follows it.
 struct GlobalPath {
   double inflation_m = 0.0;                     ///< the radius the map was inflated by
   std::vector<Vec2> points_m;                   ///< sampled every spacing_m; ends at the goal

@@ -61,8 +61,7 @@ struct LocalPlanInput {
 };
 
 /// `limits` with input.max_speed_mps applied: the top speed lowered to it, or to what the robot
-/// (at input.twist) can brake to within `period_s` when that is more. The same object when no
-/// cap applies.
+/// (at input.twist) can brake to within `period_s` when that is more; unchanged without a cap.
 inline RobotLimits LimitsFor(const LocalPlanInput& input, RobotLimits limits, double period_s) {
   if (input.max_speed_mps <= 0.0 || input.max_speed_mps >= limits.max_speed_mps) return limits;
   const double can_brake_to = std::abs(input.twist.v_mps) - limits.max_brake_mps2 * period_s;

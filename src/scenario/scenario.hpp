@@ -344,7 +344,7 @@ struct PlannerConfig {
   /// stops where it is, as navbed did before yielding.
   bool yield = control::kYieldByDefault;
   /// The footprint's margin in a tight passage, where no path keeps the whole margin
-  /// (control::FusionPlannerConfig::tight_margin_m); 0: no tight passages.
+  /// (control::FusionConfig::tight_margin_m); 0: no tight passages.
   double tight_margin_m = control::kTightMarginM;
 
   template <typename V>
