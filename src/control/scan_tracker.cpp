@@ -63,7 +63,7 @@ std::vector<ScanTracker::Detection> ScanTracker::Detect(const ScanView& scan,
 void ScanTracker::Predict(Track& track, double dt_s) const {
   Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
   f(0, 2) = f(1, 3) = dt_s;
-  const double q = config_.accel_std_mps2 * config_.accel_std_mps2;
+  const double q = config_.accel_std_mps2 * config_.accel_std_mps2 * track.noise_scale;
   const double t2 = dt_s * dt_s, t3 = t2 * dt_s, t4 = t3 * dt_s;
   Eigen::Matrix4d noise = Eigen::Matrix4d::Zero();
   noise(0, 0) = noise(1, 1) = q * t4 / 4;
@@ -80,11 +80,25 @@ void ScanTracker::Correct(Track& track, const Detection& d) const {
       Eigen::Matrix2d::Identity() * config_.measurement_std_m * config_.measurement_std_m;
   const Eigen::Matrix2d s = h * track.p * h.transpose() + r;
   const Eigen::Matrix<double, 4, 2> gain = track.p * h.transpose() * s.inverse();
-  track.x += gain * (d.centre_m - h * track.x);
+  const Eigen::Vector2d innovation = d.centre_m - h * track.x;
+  MatchNoise(track, innovation.squaredNorm(), s.trace());
+  track.x += gain * innovation;
   track.p = (Eigen::Matrix4d::Identity() - gain * h) * track.p;
   track.radius_m = track.hits == 0 ? d.radius_m : 0.8 * track.radius_m + 0.2 * d.radius_m;
   ++track.hits;
   track.misses = 0;
+}
+
+void ScanTracker::MatchNoise(Track& track, double innovation_sq, double expected_sq) const {
+  const double rate = config_.noise_matching_rate;
+  if (rate <= 0.0) return;
+  const bool first = track.hits == 0;
+  track.innovation_sq =
+      first ? innovation_sq : (1.0 - rate) * track.innovation_sq + rate * innovation_sq;
+  track.expected_sq = first ? expected_sq : (1.0 - rate) * track.expected_sq + rate * expected_sq;
+  if (track.hits < config_.noise_matching_after) return;
+  track.noise_scale = std::clamp(track.noise_scale * track.innovation_sq / track.expected_sq,
+                                 config_.min_noise_scale, 1.0);
 }
 
 bool ScanTracker::Standing(const Track& track) const {

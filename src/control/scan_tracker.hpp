@@ -7,8 +7,10 @@
 /// within `gate_m`, and filtered by a constant-velocity Kalman filter (white acceleration of
 /// `accel_std_mps2`, position measurements of `measurement_std_m`). A cluster no track takes
 /// starts a tentative track, confirmed after `confirm_hits` updates; a track is dropped after
-/// `max_misses` scans without a cluster (a tentative one after its first miss). A track that
-/// has kept within its own radius of where it is now for the last `standing_s` is reported
+/// `max_misses` scans without a cluster (a tentative one after its first miss). Each track's
+/// process noise follows how it moves (covariance matching, down to a quarter of the variance:
+/// a body walking steadily is predicted with the smaller velocity uncertainty it earns). A track
+/// that has kept within its own radius of where it is now for the last `standing_s` is reported
 /// standing (velocity zero): the filter's velocity for it is then the drift of a wide object's
 /// centroid as the robot's view of it changes (an obstacle the map lacks, seen from a moving
 /// robot, reads 0.1-0.2 m/s), not a motion. A body walking slower than its radius over
@@ -39,6 +41,13 @@ struct ScanTrackerConfig {
   double measurement_std_m = 0.05;
   /// How long a track must keep within its radius to be standing, s (0: never standing).
   double standing_s = 2.0;
+  /// Covariance matching of each track's process noise: the running means (this weight for
+  /// the newest) of its innovations' square and of their predicted variance (the trace of S);
+  /// after `noise_matching_after` updates, each update scales the track's white acceleration
+  /// variance by their ratio, within [min_noise_scale, 1] of accel_std_mps2's. 0: off.
+  double noise_matching_rate = 0.1;
+  int noise_matching_after = 10;
+  double min_noise_scale = 0.25;
 };
 
 class ScanTracker {
@@ -64,8 +73,12 @@ class ScanTracker {
     double radius_m = 0.0;
     int hits = 0, misses = 0;
     double born_t_s = 0.0;
+    double innovation_sq = 0.0, expected_sq = 0.0;  ///< running means (covariance matching)
+    double noise_scale = 1.0;                       ///< of the process noise
     std::deque<std::pair<double, Vec2>> recent;  ///< corrected positions within standing_s
   };
+  /// One step of the covariance matching (ScanTrackerConfig::noise_matching_rate).
+  void MatchNoise(Track& track, double innovation_sq, double expected_sq) const;
   /// Whether `track` kept within its radius of its position for the last standing_s.
   bool Standing(const Track& track) const;
   void Predict(Track& track, double dt_s) const;

@@ -169,6 +169,62 @@ TEST(ScanTracker, AWalkerIsNeverStanding) {
   EXPECT_GT(reports, 60);
 }
 
+/// The steady-state velocity standard deviation of one axis of a constant-velocity Kalman
+/// filter (white acceleration variance q, measurement sigma r, step dt), by iterating the
+/// Riccati recursion: what the tracker's own filter must settle to.
+double SteadyVelocityStd(double q, double r, double dt) {
+  double p00 = 0.01, p01 = 0.0, p11 = 1.0;
+  for (int k = 0; k < 2000; ++k) {
+    // Predict: F P F' + Q.
+    const double a = p00 + 2 * dt * p01 + dt * dt * p11 + q * dt * dt * dt * dt / 4;
+    const double b = p01 + dt * p11 + q * dt * dt * dt / 2;
+    const double c = p11 + q * dt * dt;
+    // Correct with a position measurement.
+    const double s = a + r * r;
+    p00 = a - a * a / s;
+    p01 = b - a * b / s;
+    p11 = c - b * b / s;
+  }
+  return std::sqrt(p11);
+}
+
+TEST(ScanTracker, ASteadyWalkerEarnsASmallerVelocityUncertainty) {
+  // A 0.25 m body walking at 0.3 m/s past a robot at rest for 8 s. Without covariance matching
+  // the track's velocity sigma is the filter's steady state for its 2 m/s^2; with it, lower,
+  // but not below the steady state for a quarter of that variance.
+  const map::OccupancyGrid known(100, 60, 0.1);
+  sim::LidarConfig lidar;
+  const std::vector<double> angles = sim::BeamAngles(lidar);
+  const auto final_std = [&](double rate) {
+    ScanTrackerConfig config;
+    config.noise_matching_rate = rate;
+    ScanTracker tracker(config);
+    std::vector<double> ranges;
+    double std_mps = -1.0;
+    for (int cycle = 0; cycle <= 80; ++cycle) {
+      const double t = 0.1 * cycle;
+      map::OccupancyGrid truth = known;
+      const Vec2 body(2.0 + 0.3 * t, 4.0);
+      for (int i = 0; i < 100; ++i)
+        for (int j = 0; j < 60; ++j)
+          if ((truth.CellCenter(Cell{i, j}) - body).norm() <= 0.25)
+            truth.SetBlocked(Cell{i, j}, true);
+      tracker.Update(ScanOf(truth, Pose2{Vec2(4.0, 1.5), 0.0}, angles, ranges, 6.0), known, t);
+      const std::vector<TrackedObstacle> tracks = tracker.tracks();
+      if (tracks.size() == 1) std_mps = tracks[0].velocity_std_mps;
+    }
+    return std_mps;
+  };
+  const ScanTrackerConfig d;
+  const double q = d.accel_std_mps2 * d.accel_std_mps2;
+  const double full = SteadyVelocityStd(q, d.measurement_std_m, 0.1);
+  const double floor = SteadyVelocityStd(q * d.min_noise_scale, d.measurement_std_m, 0.1);
+  EXPECT_NEAR(final_std(0.0), full, 1e-3);
+  const double matched = final_std(d.noise_matching_rate);
+  EXPECT_LT(matched, full - 0.02);
+  EXPECT_GE(matched, floor - 1e-3);
+}
+
 TEST(ScanTracker, APartialScanHasNoSeam) {
   // A 270-degree scan with returns 0.2 m away on its first two and last two beams, behind the
   // robot on either side: 0.28 m apart across the blind sector, yet two bodies, not one.
