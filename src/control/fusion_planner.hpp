@@ -84,7 +84,8 @@ std::optional<GlobalPath> PlanGlobalPath(const map::OccupancyGrid& map, const Ve
 /// `map` inflated by a radius (one of the radii the caller plans with).
 using InflatedMap = std::function<map::OccupancyGrid(double radius_m)>;
 /// How much a metre of a tight passage's path within the footprint's margin costs against one
-/// outside it (planning::PlanAcrossBand): enough that the path crosses that band the least.
+/// outside it (planning::PlanAcrossBand): the path crosses that band as briefly as it can
+/// unless that costs a detour ten times as long.
 inline constexpr double kTightBandCost = 10.0;
 /// The same with the inflation given: `inflated(r)` must be map::Inflate(map, r). With
 /// `band_radius_m` > 0, a radius below it (a tight passage) is searched across the band of

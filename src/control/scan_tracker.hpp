@@ -17,10 +17,11 @@
 /// `standing_s` counts as standing too. Ids count up from 1 and are never reused. Deterministic; no
 /// Bullet, no clock: it can run on a robot.
 
-#include <Eigen/Core>
 #include <deque>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "control/rolling_window.hpp"
 #include "core/tracked_obstacle.hpp"

@@ -63,8 +63,8 @@ class GridSearch {
   /// Runs one query over the plain neighbourhood of `policy` (8-connected without corner
   /// cutting, or 4-connected; five directions when asked). Path moves are grid moves.
   /// With `band` (a grid of the same size, or null): a move into one of its blocked cells
-  /// costs `band_cost` (>= 1) times its length, so the path crosses the band the least, then
-  /// is the shortest (the heuristic stays admissible).
+  /// costs `band_cost` (>= 1) times its length, so the path stays out of the band unless going
+  /// round is more than band_cost times as long (the heuristic stays admissible).
   PlanResult Search(const map::OccupancyGrid& grid, const PlanRequest& request,
                     const SearchPolicy& policy, const map::OccupancyGrid* band = nullptr,
                     double band_cost = 1.0);

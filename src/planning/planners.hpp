@@ -89,7 +89,8 @@ PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
 
 /// A* (octile, eight directions, no corner cutting) on `inflated` with the ends freed as
 /// PlanOnInflated frees them, each move into a blocked cell of `band` costing `band_cost`
-/// times its length: of the paths, the one that crosses the band least, then the shortest.
+/// times its length: the path keeps out of the band unless going round is more than band_cost
+/// times as long, and where it must cross it, crosses it shortest.
 /// Its length_cells is the path's plain length. (A tight passage: the band is the map inflated
 /// by the footprint with its margin, so the path keeps the margin wherever it can and crosses
 /// where it cannot straight, not along a jamb.)
