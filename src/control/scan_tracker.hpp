@@ -17,11 +17,10 @@
 /// `standing_s` counts as standing too. Ids count up from 1 and are never reused. Deterministic; no
 /// Bullet, no clock: it can run on a robot.
 
+#include <Eigen/Core>
 #include <deque>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "control/rolling_window.hpp"
 #include "core/tracked_obstacle.hpp"
@@ -76,7 +75,7 @@ class ScanTracker {
     double born_t_s = 0.0;
     double innovation_sq = 0.0, expected_sq = 0.0;  ///< running means (covariance matching)
     double noise_scale = 1.0;                       ///< of the process noise
-    std::deque<std::pair<double, Vec2>> recent;  ///< corrected positions within standing_s
+    std::deque<std::pair<double, Vec2>> recent;     ///< corrected positions within standing_s
   };
   /// One step of the covariance matching (ScanTrackerConfig::noise_matching_rate).
   void MatchNoise(Track& track, double innovation_sq, double expected_sq) const;
