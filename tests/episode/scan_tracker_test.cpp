@@ -109,6 +109,18 @@ ScanView ScanOf(const map::OccupancyGrid& truth, const Pose2& pose,
   return ScanView{pose, &angles, &ranges, range_m};
 }
 
+/// The scan, from a robot at rest at (4, 1.5), of a 0.25 m body walking from (2, 4) along +x at
+/// 0.3 m/s, `t_s` after it set off (the body's disc rasterised onto `known`'s cells).
+ScanView ScanOfSteadyWalker(const map::OccupancyGrid& known, double t_s,
+                            const std::vector<double>& angles, std::vector<double>& ranges) {
+  map::OccupancyGrid truth = known;
+  const Vec2 body(2.0 + 0.3 * t_s, 4.0);
+  for (int i = 0; i < known.width(); ++i)
+    for (int j = 0; j < known.height(); ++j)
+      if ((truth.CellCenter(Cell{i, j}) - body).norm() <= 0.25) truth.SetBlocked(Cell{i, j}, true);
+  return ScanOf(truth, Pose2{Vec2(4.0, 1.5), 0.0}, angles, ranges, 6.0);
+}
+
 TEST(ScanTracker, AnObstacleTheMapLacksStandsWhileTheRobotDrivesPast) {
   // A 1 m box the known map lacks, passed by a robot driving at 0.8 m/s 1.5 m from it: its
   // visible faces change, its cluster's centroid drifts (the filter reads a velocity), yet it
@@ -152,13 +164,7 @@ TEST(ScanTracker, AWalkerIsNeverStanding) {
   int reports = 0;
   for (int cycle = 0; cycle <= 80; ++cycle) {
     const double t = 0.1 * cycle;
-    map::OccupancyGrid truth = known;
-    const Vec2 body(2.0 + 0.3 * t, 4.0);
-    for (int i = 0; i < 100; ++i)
-      for (int j = 0; j < 60; ++j)
-        if ((truth.CellCenter(Cell{i, j}) - body).norm() <= 0.25)
-          truth.SetBlocked(Cell{i, j}, true);
-    tracker.Update(ScanOf(truth, Pose2{Vec2(4.0, 1.5), 0.0}, angles, ranges, 6.0), known, t);
+    tracker.Update(ScanOfSteadyWalker(known, t, angles, ranges), known, t);
     for (const TrackedObstacle& track : tracker.tracks()) {
       ++reports;
       if (t > 1.0) {
@@ -203,13 +209,7 @@ TEST(ScanTracker, ASteadyWalkerEarnsASmallerVelocityUncertainty) {
     double std_mps = -1.0;
     for (int cycle = 0; cycle <= 80; ++cycle) {
       const double t = 0.1 * cycle;
-      map::OccupancyGrid truth = known;
-      const Vec2 body(2.0 + 0.3 * t, 4.0);
-      for (int i = 0; i < 100; ++i)
-        for (int j = 0; j < 60; ++j)
-          if ((truth.CellCenter(Cell{i, j}) - body).norm() <= 0.25)
-            truth.SetBlocked(Cell{i, j}, true);
-      tracker.Update(ScanOf(truth, Pose2{Vec2(4.0, 1.5), 0.0}, angles, ranges, 6.0), known, t);
+      tracker.Update(ScanOfSteadyWalker(known, t, angles, ranges), known, t);
       const std::vector<TrackedObstacle> tracks = tracker.tracks();
       if (tracks.size() == 1) std_mps = tracks[0].velocity_std_mps;
     }
