@@ -187,6 +187,33 @@ bool FusionPlanner::InTightPassage(const Pose2& pose) const {
   return false;
 }
 
+Vec2 FusionPlanner::GuideFrom(const Pose2& pose, double ahead_m) const {
+  // Near a tight passage the line test would hide the way through (the window's clearance
+  // bound is up to a cell short on a gap's ridge, more than the passage spares): the guide
+  // stands.
+  if (!config_.guide_in_sight || InTightPassage(pose)) return tracker_.guide_point_m();
+  // The robot's radius (a polygon's: what it is planned for), or what the path keeps where that
+  // is less (a tight passage's).
+  const double radius =
+      std::min({config_.local.robot_radius_m, footprint_inflation_m(), path_inflation_m_});
+  // Sphere tracing along the line on the window's clearance (a lower bound, so a leap of
+  // clearance - radius never passes over an obstacle), at least 2 cm a step: a line that
+  // grazes the radius by less than a centimetre may count as clear. The guide steers; it does
+  // not keep the robot off anything (the local planner does).
+  constexpr double kMinLeapM = 0.02;
+  const auto in_sight = [&](const Vec2& from, const Vec2& to) {
+    const double length = (to - from).norm();
+    const Vec2 along = length > 0.0 ? Vec2((to - from) / length) : Vec2::Zero();
+    for (double s = 0.0;;) {
+      const double clearance = window_.Clearance(from + std::min(s, length) * along);
+      if (clearance < radius) return false;
+      if (s >= length) return true;
+      s += std::max(clearance - radius, kMinLeapM);
+    }
+  };
+  return tracker_.GuideInSight(pose.p_m, in_sight, ahead_m);
+}
+
 std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
   // The map before any sensing: its field is the one the world and the metrics ask for too.
   const auto inflated = [this](double radius_m) {
@@ -267,6 +294,7 @@ bool FusionPlanner::Plan(const Pose2& pose) {
     }
     if (!path) return false;
     MarkTightCells(*path);
+    path_inflation_m_ = path->inflation_m;
     tracker_.SetPath(std::move(path->points_m), std::move(path->key_points));
     if (first_path_cells_.empty()) first_path_cells_ = std::move(path->cells);
   }
@@ -277,6 +305,7 @@ bool FusionPlanner::Plan(const Pose2& pose) {
 bool FusionPlanner::Start(const Pose2& pose, double t_s) {
   progress_.Restart(t_s);
   tracker_.set_guide_point_m(goal_m_);
+  guide_m_ = goal_m_;
   if (!Plan(pose)) {
     Log(t_s, "no_path", last_plan_status_ == planning::PlanStatus::kBudgetExhausted
                             ? "the planning budget ran out before a path from the start was found"
@@ -495,9 +524,16 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   tracker_.Update(pose, [&](std::size_t key) {
     Log(t_s, "key_point", "reached key point " + std::to_string(key));
   });
+  guide_m_ = GuideFrom(pose);
   if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) recoveries_in_a_row_ = 0;
   const int manoeuvres = recovery_.manoeuvres();
-  const std::optional<Twist2> command = recovery_.Drive(pose, t_s, guide_point_m(), window_);
+  // A recovery turns the robot to the way the path goes from here (a key point ahead may lie
+  // off that way: the local planner would then be turned against the path it follows).
+  const std::optional<Twist2> command =
+      recovery_.active()
+          ? recovery_.Drive(pose, t_s, GuideFrom(pose, config_.tracking.key_point_radius_m),
+                            window_)
+          : std::nullopt;
   if (recovery_.manoeuvres() > manoeuvres) {
     Log(t_s, "manoeuvre",
         "backing off got nowhere: " + std::to_string(recovery_.manoeuvre_steps().size()) +

@@ -131,6 +131,12 @@ struct FusionConfig {
   double tight_reach_m = 1.0;
   planning::SmoothingConfig smoothing;       ///< safety_distance_m: radius + kSafetyMarginM
   PathTrackerConfig tracking;                ///< path spacing, key point radius, lookahead
+  /// The guide the local planner and the recoveries head for is in sight: a key point hidden
+  /// behind a corner from where the robot is gives way to the farthest point of the path
+  /// before it that a straight line reaches with the robot's radius clear (for a polygon, the
+  /// radius it is planned for) in the rolling window (PathTracker::GuideInSight). False: the
+  /// key point, wherever it is (the paper's rule).
+  bool guide_in_sight = true;
   /// Limits on each global search (0: none). An exhausted budget is a failed plan: no_path at
   /// the start, "no other path" on a replan. A time budget makes runs machine-dependent.
   planning::PlanBudget plan_budget;
@@ -224,7 +230,9 @@ class FusionPlanner {
   const std::vector<Cell>& first_path_cells() const { return first_path_cells_; }
   const std::vector<planning::KeyPoint>& key_points() const { return tracker_.key_points(); }
   std::size_t next_key_point() const { return tracker_.next_key_point(); }
-  const Vec2& guide_point_m() const { return tracker_.guide_point_m(); }
+  /// What the robot heads for this cycle: the path tracker's guide, or with
+  /// FusionConfig::guide_in_sight the point of the path before it that is in sight.
+  const Vec2& guide_point_m() const { return guide_m_; }
   const RollingWindow& window() const { return window_; }
   const LocalPlanner& local_planner() const { return *local_; }
   /// The latest local planner cycle (no arcs while a recovery drives).
@@ -326,6 +334,11 @@ class FusionPlanner {
   /// Where the last replanning recovery found the robot (NaN before the first).
   Vec2 last_replan_stall_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   PathTracker tracker_;
+  /// The guide for this cycle from `pose` (FusionConfig::guide_in_sight); with `ahead_m`, no
+  /// farther than that along the path.
+  Vec2 GuideFrom(const Pose2& pose, double ahead_m = std::numeric_limits<double>::infinity()) const;
+  Vec2 guide_m_ = Vec2::Zero();    ///< guide_point_m()
+  double path_inflation_m_ = 0.0;  ///< the followed path's GlobalPath::inflation_m
   ScanTracker scan_tracker_;  ///< with config_.scan_tracking
   ProgressChecker progress_;
   OscillationDetector oscillation_;

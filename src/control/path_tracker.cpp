@@ -37,10 +37,12 @@ void PathTracker::Update(const Pose2& pose, const std::function<void(std::size_t
   const planning::KeyPoint& key = key_points_[next_key_];
   if (key.s_m <= s_here + config_.lookahead_m || path_m_.size() == 1) {
     guide_m_ = key.p_m;
+    guide_end_ = static_cast<std::size_t>(std::floor(key.s_m / config_.spacing_m)) + 1;
   } else {
     const auto ahead =
         static_cast<std::size_t>(std::lround((s_here + config_.lookahead_m) / config_.spacing_m));
-    guide_m_ = path_m_[std::min(ahead, path_m_.size() - 1)];
+    guide_end_ = std::min(ahead, path_m_.size() - 1) + 1;
+    guide_m_ = path_m_[guide_end_ - 1];
   }
 }
 

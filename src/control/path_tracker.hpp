@@ -4,8 +4,11 @@
 /// one or past it along the path) and the guide point (the key point, but no farther than
 /// lookahead_m along the path). Pure; deterministic.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,7 +39,30 @@ class PathTracker {
   std::size_t next_key_point() const { return next_key_; }
   std::size_t closest() const { return closest_; }
   const Vec2& guide_point_m() const { return guide_m_; }
-  void set_guide_point_m(const Vec2& p_m) { guide_m_ = p_m; }
+  /// A guide of the caller's own (until the next Update): GuideInSight() returns it as it is.
+  void set_guide_point_m(const Vec2& p_m) {
+    guide_m_ = p_m;
+    guide_end_ = 0;
+  }
+  /// The guide as seen from `from_m`: the guide itself when `in_sight(from_m, guide)` holds (a
+  /// straight line clear for the robot, say), else the farthest path sample between the robot's
+  /// closest point and the guide that is in sight, else the guide. A key point past a corner
+  /// (an arc's midpoint) can hide behind it: heading for it then turns the robot against the
+  /// corner while the path critic pulls it along the path, and the two can hold it at rest.
+  /// With `ahead_m`, no farther than that along the path from the closest point (the path
+  /// sample there stands for a guide beyond it). At most one test per path sample.
+  template <typename InSight>
+  Vec2 GuideInSight(const Vec2& from_m, const InSight& in_sight,
+                    double ahead_m = std::numeric_limits<double>::infinity()) const {
+    std::size_t end = std::min(guide_end_, path_m_.size());
+    if (std::isfinite(ahead_m))
+      end = std::min(end, closest_ + 1 + static_cast<std::size_t>(ahead_m / config_.spacing_m));
+    if (end == guide_end_ && in_sight(from_m, guide_m_)) return guide_m_;
+    for (std::size_t k = end; k-- > closest_;) {
+      if (in_sight(from_m, path_m_[k])) return path_m_[k];
+    }
+    return guide_m_;
+  }
   /// Length of the path left from the robot's closest point on it, m.
   double remaining_m() const;
   /// remaining_m() plus the distance from `p_m` to that closest point.
@@ -54,6 +80,7 @@ class PathTracker {
   std::size_t closest_ = 0;   ///< index into path_m_ of the robot's closest point
   std::size_t next_key_ = 0;  ///< index into key_points_
   Vec2 guide_m_ = Vec2::Zero();
+  std::size_t guide_end_ = 0;  ///< one past the path sample at (or just before) the guide
 };
 
 }  // namespace navbed::control

@@ -346,6 +346,9 @@ struct PlannerConfig {
   /// The footprint's margin in a tight passage, where no path keeps the whole margin
   /// (control::FusionConfig::tight_margin_m); 0: no tight passages.
   double tight_margin_m = control::kTightMarginM;
+  /// Head for the guide's last point in sight when the key point hides behind a corner
+  /// (control::FusionConfig::guide_in_sight); false: the key point always (the paper's rule).
+  bool guide_in_sight = true;
 
   template <typename V>
   void Visit(V& v) {
@@ -360,6 +363,7 @@ struct PlannerConfig {
     v("max_plan_time_s", max_plan_time_s, NumberRule::Between(0.0, 3600.0));
     v("yield", yield);
     v("tight_margin_m", tight_margin_m, NumberRule::Between(0.0, 0.05));
+    v("guide_in_sight", guide_in_sight);
   }
 };
 

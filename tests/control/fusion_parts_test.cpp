@@ -65,6 +65,77 @@ TEST(PathTracker, PathAheadIsEverySecondSampleOfTheSpan) {
   for (std::size_t k = 1; k < ahead.size(); ++k) EXPECT_LE(ahead[k].x() - ahead[k - 1].x(), 0.2 + 1e-12);
 }
 
+/// Whether the segment a-b keeps more than `r` from the open box [lo, hi] (exact: the
+/// segment clipped against the box grown by r, Liang-Barsky, then the rounded corners).
+bool SegmentClearOfBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi, double r) {
+  const auto point_to_segment = [&](const Vec2& p) {
+    const Vec2 d = b - a;
+    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    return (a + t * d - p).norm();
+  };
+  // The segment meets the box grown by r on each axis (a cross of two slabs)?
+  const auto meets_slabs = [&](const Vec2& l, const Vec2& h) {
+    double t0 = 0.0, t1 = 1.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double d = b[axis] - a[axis];
+      if (std::abs(d) < 1e-15) {
+        if (a[axis] <= l[axis] || a[axis] >= h[axis]) return false;
+        continue;
+      }
+      double u = (l[axis] - a[axis]) / d, v = (h[axis] - a[axis]) / d;
+      if (u > v) std::swap(u, v);
+      t0 = std::max(t0, u), t1 = std::min(t1, v);
+    }
+    return t0 < t1;
+  };
+  if (meets_slabs(lo - Vec2(r, 0.0), hi + Vec2(r, 0.0)) ||
+      meets_slabs(lo - Vec2(0.0, r), hi + Vec2(0.0, r)))
+    return false;
+  for (const Vec2& corner : {lo, hi, Vec2(lo.x(), hi.y()), Vec2(hi.x(), lo.y())}) {
+    if (point_to_segment(corner) <= r) return false;
+  }
+  return true;
+}
+
+// An L-shaped path, east along y = 0 to x = 2.2 and then north, round a block [1.0, 1.9] x
+// [0.3, 1.5] inside its bend; the key point (2.2, 1.0) is on the north leg. From (0.5, 0) a line
+// to (2.2, y) passes the block's corner (1.9, 0.3) at y * 1.4 / 1.7 there, so with 5 cm to keep
+// the farthest sample in sight is (2.2, 0.3) (0.052 m from the corner; (2.2, 0.4): inside).
+TEST(PathTracker, AGuideBehindACornerGivesWayToTheFarthestPointInSight) {
+  PathTracker tracker(PathTrackerConfig{0.1, 0.5, 5.0});
+  std::vector<Vec2> points;
+  for (int k = 0; k <= 22; ++k) points.emplace_back(0.1 * k, 0.0);
+  for (int k = 1; k <= 20; ++k) points.emplace_back(2.2, 0.1 * k);
+  const double key_s = 2.2 + 1.0;
+  tracker.SetPath(points, {planning::KeyPoint{Vec2(2.2, 1.0), key_s},
+                           planning::KeyPoint{points.back(), 2.2 + 2.0}});
+  tracker.Update(Pose2{Vec2(0.5, 0.0), 0.0}, [](std::size_t) {});
+  ASSERT_NEAR(tracker.guide_point_m().y(), 1.0, 1e-12);
+  const Vec2 lo(1.0, 0.3), hi(1.9, 1.5);
+  int tests = 0;
+  const auto in_sight = [&](const Vec2& a, const Vec2& b) {
+    ++tests;
+    return SegmentClearOfBox(a, b, lo, hi, 0.05);
+  };
+  const Vec2 guide = tracker.GuideInSight(Vec2(0.5, 0.0), in_sight);
+  EXPECT_NEAR(guide.x(), 2.2, 1e-12);
+  EXPECT_NEAR(guide.y(), 0.3, 1e-12);
+  EXPECT_EQ(tests, 1 + 8);  // the key point, then (2.2, 1.0) down to (2.2, 0.3)
+  // No farther than 1 m along the path: the sample there, x = 1.5, which is in sight.
+  const Vec2 near = tracker.GuideInSight(Vec2(0.5, 0.0), in_sight, 1.0);
+  EXPECT_NEAR(near.x(), 1.5, 1e-12);
+  EXPECT_NEAR(near.y(), 0.0, 1e-12);
+  // In sight: the guide itself, at one test. Nothing in sight: the guide as it is.
+  tests = 0;
+  EXPECT_EQ(tracker.GuideInSight(Vec2(2.2, 0.0), in_sight), tracker.guide_point_m());
+  EXPECT_EQ(tests, 1);
+  const auto never = [](const Vec2&, const Vec2&) { return false; };
+  EXPECT_EQ(tracker.GuideInSight(Vec2(0.5, 0.0), never), tracker.guide_point_m());
+  // A guide set by hand is returned as it is until the next Update.
+  tracker.set_guide_point_m(Vec2(9.0, 9.0));
+  EXPECT_EQ(tracker.GuideInSight(Vec2(0.5, 0.0), never), Vec2(9.0, 9.0));
+}
+
 TEST(ProgressChecker, ProgressIsAStepBelowTheBestSoFar) {
   ProgressChecker progress(0.1, 6.0);
   progress.Restart(0.0);

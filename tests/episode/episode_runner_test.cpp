@@ -105,11 +105,15 @@ TEST(RunEpisode, AFootprintRobotPassesAGapItsDiscCannot) {
   EXPECT_EQ(tight.collisions, 0) << tight.outcome;
 }
 
-// BARN world 64, mapless, seed 1: the Jackal ends up in a pocket where it can neither turn
-// nor back off along the clearance; it plans a manoeuvre of straight drives and turns (a
-// "manoeuvre" event), drives it and arrives (at commit b9f7df3, without it: stuck).
+// BARN world 64, mapless, seed 1, heading for the key point wherever it is: the Jackal ends up
+// in a pocket where it can neither turn nor back off along the clearance; it plans a manoeuvre
+// of straight drives and turns (a "manoeuvre" event), drives it and arrives (at commit
+// b9f7df3, without it: stuck). With the guide in sight (the default) it does not end up there.
 TEST(RunEpisode, ARectangleThatBackingOffGotNowhereManoeuvresAndArrives) {
-  const EpisodeResult r = RunEpisode(scenario::LoadScenario(kScenarios + "barn/world_64.yaml"), 1);
+  const std::string path = kScenarios + "barn/world_64.yaml";
+  EXPECT_EQ(RunEpisode(scenario::LoadScenario(path), 1).outcome, "arrived");
+  const EpisodeResult r =
+      RunEpisode(scenario::LoadScenario(path, {{"planner.guide_in_sight=false"}}), 1);
   EXPECT_EQ(r.outcome, "arrived") << r.outcome_detail;
   EXPECT_EQ(r.collisions, 0);
   EXPECT_TRUE(std::any_of(r.events.begin(), r.events.end(),
@@ -119,14 +123,18 @@ TEST(RunEpisode, ARectangleThatBackingOffGotNowhereManoeuvresAndArrives) {
 // A NaN in a scan, a command or the robot's state ends the episode sim_invalid at the moment
 // it appears, naming where, and never becomes another outcome; the same run without the
 
-// BARN world 100, mapless: the Jackal's first way north is a gap it fits but cannot turn into;
-// wedged there at two replanning recoveries in a row, it gives that stretch of path up (an
-// "avoid" event), takes another way and arrives (without the avoidance, commit 4352ab9, both
-// seeds end stuck).
+// BARN world 100, mapless, heading for the key point wherever it is: the Jackal's first way
+// north is a gap it fits but cannot turn into; wedged there at two replanning recoveries in a
+// row, it gives that stretch of path up (an "avoid" event), takes another way and arrives
+// (without the avoidance, commit 4352ab9, both seeds end stuck). With the guide in sight (the
+// default) it is not wedged there at all.
 TEST(RunEpisode, AWedgedRobotGivesUpTheWayItFailedAtAndArrives) {
+  const std::string path = kScenarios + "barn/world_100.yaml";
   const scenario::LoadedScenario loaded =
-      scenario::LoadScenario(kScenarios + "barn/world_100.yaml");
+      scenario::LoadScenario(path, {{"planner.guide_in_sight=false"}});
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const EpisodeResult in_sight = RunEpisode(scenario::LoadScenario(path), seed);
+    EXPECT_EQ(in_sight.outcome, "arrived") << seed << ": " << in_sight.outcome_detail;
     const EpisodeResult r = RunEpisode(loaded, seed);
     EXPECT_EQ(r.outcome, "arrived") << seed << ": " << r.outcome_detail;
     EXPECT_EQ(r.collisions, 0) << seed;
@@ -149,6 +157,22 @@ TEST(RunEpisode, ABodyComingDownACorridorIsYieldedToInTheAlcove) {
         RunEpisode(scenario::LoadScenario(path, {{"planner.yield=false"}}), seed);
     EXPECT_EQ(staying.outcome, "collision") << seed;
     EXPECT_EQ(staying.yields, 0) << seed;
+  }
+}
+
+// The paper family's only failures before the guide in sight (seeds 1-500): in each the robot,
+// stopped in a pocket, faced a key point behind a corner; heading for it turned the robot
+// against the corner while the path critic held it to the path, and at rest it stayed (stuck
+// after six recoveries). Heading for the path's last point in sight, it arrives.
+TEST(RunEpisode, AKeyPointBehindACornerDoesNotHoldTheRobotAtRest) {
+  const std::string path = kScenarios + "paper/random_20x20.yaml";
+  for (const std::uint64_t seed : {181, 336, 362}) {
+    const EpisodeResult r = RunEpisode(scenario::LoadScenario(path), seed);
+    EXPECT_EQ(r.outcome, "arrived") << seed << ": " << r.outcome_detail;
+    EXPECT_EQ(r.collisions, 0) << seed;
+    const EpisodeResult key_point =
+        RunEpisode(scenario::LoadScenario(path, {{"planner.guide_in_sight=false"}}), seed);
+    EXPECT_EQ(key_point.outcome, "stuck") << seed;
   }
 }
 
