@@ -358,6 +358,7 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
   // or none near a beam, that beam clears nothing.
   if (sensed_blocked_.empty()) return;
   const std::vector<BeamSpan> spans = SensedReach(scan);
+  const std::vector<Cell>& hit_cells = window_.unknown_cells();  // sorted
   // A beam may start its walk a cell short of the nearest sensed cell it can meet when no
   // known obstacle (which would end it) is that near the scan's origin.
   const double res = known_.resolution_m();
@@ -377,7 +378,11 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
           if (hit && end_cell && c == *end_cell) return false;  // the cell of the return stays
           if (!known_.InBounds(c) || known_.IsBlocked(c))
             return false;  // a known wall ends the beam
-          if (planning_map_.IsBlocked(c)) {
+          // A cell another beam of this scan ends in stays: a body that covers part of a cell
+          // (a mover) is hit by some beams and passed by others, and cleared here and marked
+          // again after, the cell would be a fresh one on every scan, a replan each time.
+          if (planning_map_.IsBlocked(c) &&
+              !std::binary_search(hit_cells.begin(), hit_cells.end(), c)) {
             // A cell blocked on the planning map and free on the known one is a sensed one.
             const auto sensed = std::find(sensed_blocked_.begin(), sensed_blocked_.end(), c);
             NAVBED_CHECK(sensed != sensed_blocked_.end(), c.i, c.j);

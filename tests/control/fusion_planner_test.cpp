@@ -57,6 +57,31 @@ TEST(FusionPlanner, ReplansAroundASensedCellAndClearsItWhenSeenFree) {
   EXPECT_FALSE(fusion.planning_map().IsBlocked(blocker));
 }
 
+// A body that covers part of a cell (a mover, say) is hit by one beam and passed by another
+// in the same scan: the cell stays blocked from scan to scan, and the planner tries to replan
+// once, not on every scan (the beam that passes would clear it and the return mark it fresh
+// again). The cell is the only way through a wall, so every try finds no other path.
+TEST(FusionPlanner, ACellHitAndPassedInOneScanStaysAndIsReplannedForOnce) {
+  Room room;
+  const Cell blocker{8, 5};
+  for (int j = 0; j < room.known.height(); ++j) {
+    if (j != blocker.j) room.known.SetBlocked(Cell{blocker.i, j}, true);
+  }
+  FusionPlanner fusion(room.known, room.goal, room.config);
+  ASSERT_TRUE(fusion.Start(room.start, 0.0));
+  const Pose2 sensor{Vec2(3.5, 5.5), 0.0};
+  // Through the cell's upper part to the maximum range (leaving it at x = 9, y = 5.86), and a
+  // return from its lower part at (8.5, 5.3).
+  const std::vector<double> angles{std::atan2(0.3, 5.0), std::atan2(-0.2, 5.0)};
+  const std::vector<double> ranges{6.0, std::hypot(5.0, 0.2)};
+  for (int k = 0; k < 5; ++k) {
+    fusion.OnScan(ScanView{sensor, &angles, &ranges, 6.0}, 1.0 + 0.1 * k);
+    EXPECT_TRUE(fusion.planning_map().IsBlocked(blocker)) << k;
+  }
+  EXPECT_EQ(fusion.replans(), 0);
+  EXPECT_EQ(Count(fusion.events(), "replan"), 1u);  // "no other path, keeping it"
+}
+
 // With the robot held still the progress checker starts a recovery every progress_timeout_s,
 // taking its two behaviours in turn, and gives up after max_recoveries in a row.
 TEST(FusionPlanner, RecoversThenGivesUpWithoutProgress) {
