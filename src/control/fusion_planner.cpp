@@ -211,7 +211,9 @@ Vec2 FusionPlanner::GuideFrom(const Pose2& pose, double ahead_m) const {
       s += std::max(clearance - radius, kMinLeapM);
     }
   };
-  return tracker_.GuideInSight(pose.p_m, in_sight, ahead_m);
+  // The path keeps within the robot's own radius of the line to the guide: heading straight for
+  // it keeps the robot over the path.
+  return tracker_.GuideInSight(pose.p_m, in_sight, ahead_m, config_.local.robot_radius_m);
 }
 
 std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {

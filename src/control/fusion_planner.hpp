@@ -132,10 +132,11 @@ struct FusionConfig {
   planning::SmoothingConfig smoothing;       ///< safety_distance_m: radius + kSafetyMarginM
   PathTrackerConfig tracking;                ///< path spacing, key point radius, lookahead
   /// The guide the local planner and the recoveries head for is in sight: a key point hidden
-  /// behind a corner from where the robot is gives way to the farthest point of the path
-  /// before it that a straight line reaches with the robot's radius clear (for a polygon, the
-  /// radius it is planned for) in the rolling window (PathTracker::GuideInSight). False: the
-  /// key point, wherever it is (the paper's rule).
+  /// behind a corner from where the robot is, or one the path bends away from on the way,
+  /// gives way to the farthest point of the path before it that a straight line reaches with
+  /// the robot's radius clear (for a polygon, the radius it is planned for) in the rolling
+  /// window, the path in between within the robot's radius of that line
+  /// (PathTracker::GuideInSight). False: the key point, wherever it is (the paper's rule).
   bool guide_in_sight = true;
   /// Limits on each global search (0: none). An exhausted budget is a failed plan: no_path at
   /// the start, "no other path" on a replan. A time budget makes runs machine-dependent.

@@ -50,16 +50,32 @@ class PathTracker {
   /// (an arc's midpoint) can hide behind it: heading for it then turns the robot against the
   /// corner while the path critic pulls it along the path, and the two can hold it at rest.
   /// With `ahead_m`, no farther than that along the path from the closest point (the path
-  /// sample there stands for a guide beyond it). At most one test per path sample.
+  /// sample there stands for a guide beyond it). With `max_deviation_m`, a point counts only
+  /// when the path from the closest point to it keeps within that of the straight line to it
+  /// (a guide in sight across a bend turns the robot off the path it must follow: the same
+  /// pull between the heading and path critics). At most one test per path sample; the
+  /// deviation costs a point-to-segment distance per sample between.
   template <typename InSight>
   Vec2 GuideInSight(const Vec2& from_m, const InSight& in_sight,
-                    double ahead_m = std::numeric_limits<double>::infinity()) const {
+                    double ahead_m = std::numeric_limits<double>::infinity(),
+                    double max_deviation_m = std::numeric_limits<double>::infinity()) const {
     std::size_t end = std::min(guide_end_, path_m_.size());
     if (std::isfinite(ahead_m))
       end = std::min(end, closest_ + 1 + static_cast<std::size_t>(ahead_m / config_.spacing_m));
-    if (end == guide_end_ && in_sight(from_m, guide_m_)) return guide_m_;
+    const auto follows = [&](std::size_t k, const Vec2& to) {
+      if (!std::isfinite(max_deviation_m)) return true;
+      const Vec2 d = to - from_m;
+      const double length2 = d.squaredNorm();
+      for (std::size_t q = closest_; q < k; ++q) {
+        const Vec2& p = path_m_[q];
+        const double t = length2 > 0.0 ? std::clamp((p - from_m).dot(d) / length2, 0.0, 1.0) : 0.0;
+        if ((from_m + t * d - p).norm() > max_deviation_m) return false;
+      }
+      return true;
+    };
+    if (end == guide_end_ && follows(end, guide_m_) && in_sight(from_m, guide_m_)) return guide_m_;
     for (std::size_t k = end; k-- > closest_;) {
-      if (in_sight(from_m, path_m_[k])) return path_m_[k];
+      if (follows(k, path_m_[k]) && in_sight(from_m, path_m_[k])) return path_m_[k];
     }
     return guide_m_;
   }

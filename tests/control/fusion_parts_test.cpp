@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -121,6 +122,12 @@ TEST(PathTracker, AGuideBehindACornerGivesWayToTheFarthestPointInSight) {
   EXPECT_NEAR(guide.x(), 2.2, 1e-12);
   EXPECT_NEAR(guide.y(), 0.3, 1e-12);
   EXPECT_EQ(tests, 1 + 8);  // the key point, then (2.2, 1.0) down to (2.2, 0.3)
+  // The path within 0.2 m of the line as well: the corner (2.2, 0) is 1.7 y / |(1.7, y)| from
+  // the line to (2.2, y): 0.199 m for y = 0.2, 0.295 m for y = 0.3.
+  const Vec2 along =
+      tracker.GuideInSight(Vec2(0.5, 0.0), in_sight, std::numeric_limits<double>::infinity(), 0.2);
+  EXPECT_NEAR(along.x(), 2.2, 1e-12);
+  EXPECT_NEAR(along.y(), 0.2, 1e-12);
   // No farther than 1 m along the path: the sample there, x = 1.5, which is in sight.
   const Vec2 near = tracker.GuideInSight(Vec2(0.5, 0.0), in_sight, 1.0);
   EXPECT_NEAR(near.x(), 1.5, 1e-12);
