@@ -24,7 +24,7 @@ namespace navbed::control {
 /// What the critics may look at in one cycle.
 struct CriticContext {
   Pose2 pose;                     ///< the robot now, world frame
-  Vec2 guide_point_m;             ///< the key point (or goal) the robot heads for
+  Vec2 guide_point_m;             ///< what the robot heads for (LocalPlanInput)
   std::vector<Vec2> path_m;       ///< the global path ahead, world frame (may be empty)
   double max_speed_mps = 1.0;
   double clearance_horizon_m = 2.0;  ///< clearances beyond this count as this (saturation)

@@ -41,7 +41,9 @@ struct LocalPlanInput {
   double t_s = 0.0;
   /// The rolling window: its grid and its clearance (RollingWindow::Clearance, m).
   const RollingWindow* window = nullptr;
-  Vec2 guide_point_m = Vec2::Zero();  ///< the key point (or goal) to head for
+  /// The point to head for: the key point (or goal), or the path's farthest point in sight
+  /// before it (FusionConfig::guide_in_sight).
+  Vec2 guide_point_m = Vec2::Zero();
   /// The global path ahead of the robot, world frame, from its closest point (may be empty:
   /// no global planner).
   std::vector<Vec2> path_m;

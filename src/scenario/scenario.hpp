@@ -346,8 +346,9 @@ struct PlannerConfig {
   /// The footprint's margin in a tight passage, where no path keeps the whole margin
   /// (control::FusionConfig::tight_margin_m); 0: no tight passages.
   double tight_margin_m = control::kTightMarginM;
-  /// Head for the guide's last point in sight when the key point hides behind a corner
-  /// (control::FusionConfig::guide_in_sight); false: the key point always (the paper's rule).
+  /// Head for the path's farthest point in sight when the key point hides behind a corner or
+  /// the path bends away from the line to it (control::FusionConfig::guide_in_sight); false:
+  /// the key point always (the paper's rule).
   bool guide_in_sight = true;
 
   template <typename V>
