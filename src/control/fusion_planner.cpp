@@ -187,11 +187,11 @@ bool FusionPlanner::InTightPassage(const Pose2& pose) const {
   return false;
 }
 
-Vec2 FusionPlanner::GuideFrom(const Pose2& pose, double ahead_m) const {
+Vec2 FusionPlanner::GuideFrom(const Pose2& pose, bool in_tight_passage, double ahead_m) const {
   // Near a tight passage the line test would hide the way through (the window's clearance
   // bound is up to a cell short on a gap's ridge, more than the passage spares): the guide
   // stands.
-  if (!config_.guide_in_sight || InTightPassage(pose)) return tracker_.guide_point_m();
+  if (!config_.guide_in_sight || in_tight_passage) return tracker_.guide_point_m();
   // The robot's radius (a polygon's: what it is planned for), or what the path keeps where that
   // is less (a tight passage's).
   const double radius =
@@ -531,14 +531,15 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   tracker_.Update(pose, [&](std::size_t key) {
     Log(t_s, "key_point", "reached key point " + std::to_string(key));
   });
-  guide_m_ = GuideFrom(pose);
+  const bool tight = InTightPassage(pose);
+  guide_m_ = GuideFrom(pose, tight);
   if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) recoveries_in_a_row_ = 0;
   const int manoeuvres = recovery_.manoeuvres();
   // A recovery turns the robot to the way the path goes from here (a key point ahead may lie
   // off that way: the local planner would then be turned against the path it follows).
   const std::optional<Twist2> command =
       recovery_.active()
-          ? recovery_.Drive(pose, t_s, GuideFrom(pose, config_.tracking.key_point_radius_m),
+          ? recovery_.Drive(pose, t_s, GuideFrom(pose, tight, config_.tracking.key_point_radius_m),
                             window_)
           : std::nullopt;
   if (recovery_.manoeuvres() > manoeuvres) {
@@ -570,7 +571,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   input.path_spacing_m = config_.tracking.spacing_m;
   input.goal_m = goal_m_;
   input.obstacles = obstacles.empty() ? TracksAt(t_s) : obstacles;
-  if (InTightPassage(pose)) {
+  if (tight) {
     input.footprint_radius_m = config_.local.robot_radius_m + config_.tight_margin_m;
     input.max_speed_mps = config_.tight_speed_mps;
   }

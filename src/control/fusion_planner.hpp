@@ -335,9 +335,11 @@ class FusionPlanner {
   /// Where the last replanning recovery found the robot (NaN before the first).
   Vec2 last_replan_stall_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   PathTracker tracker_;
-  /// The guide for this cycle from `pose` (FusionConfig::guide_in_sight); with `ahead_m`, no
-  /// farther than that along the path.
-  Vec2 GuideFrom(const Pose2& pose, double ahead_m = std::numeric_limits<double>::infinity()) const;
+  /// The guide for this cycle from `pose` (FusionConfig::guide_in_sight; the tracker's own
+  /// guide `in_tight_passage`, InTightPassage(pose)); with `ahead_m`, no farther than that
+  /// along the path.
+  Vec2 GuideFrom(const Pose2& pose, bool in_tight_passage,
+                 double ahead_m = std::numeric_limits<double>::infinity()) const;
   Vec2 guide_m_ = Vec2::Zero();    ///< guide_point_m()
   double path_inflation_m_ = 0.0;  ///< the followed path's GlobalPath::inflation_m
   ScanTracker scan_tracker_;  ///< with config_.scan_tracking

@@ -57,6 +57,13 @@ std::unique_ptr<GlobalPlanner> MakeImproved(Connectivity) {
 std::unique_ptr<GlobalPlanner> MakeJps(Connectivity) { return std::make_unique<JumpPointSearch>(); }
 std::unique_ptr<GlobalPlanner> MakeTheta(Connectivity) { return std::make_unique<ThetaStar>(); }
 
+/// The ends of a search on an inflated map: the start is freed (the robot stands there), the
+/// goal where the map itself leaves it free.
+void FreeEnds(const map::OccupancyGrid& map, map::OccupancyGrid& inflated, Cell start, Cell goal) {
+  inflated.SetBlocked(start, false);
+  if (map.IsFree(goal)) inflated.SetBlocked(goal, false);
+}
+
 }  // namespace
 
 const std::vector<GlobalPlannerInfo>& GlobalPlannerTable() {
@@ -99,8 +106,7 @@ PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
 PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid inflated,
                           const map::OccupancyGrid& band, Cell start, Cell goal, double band_cost,
                           const PlanBudget& budget) {
-  inflated.SetBlocked(start, false);
-  if (map.IsFree(goal)) inflated.SetBlocked(goal, false);
+  FreeEnds(map, inflated, start, goal);
   GridSearch search;
   PlanResult result =
       search.Search(inflated, PlanRequest{start, goal, budget}, SearchPolicy{}, &band, band_cost);
@@ -111,8 +117,7 @@ PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid infl
 PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
                           map::OccupancyGrid inflated, Cell start, Cell goal,
                           const PlanBudget& budget) {
-  inflated.SetBlocked(start, false);
-  if (map.IsFree(goal)) inflated.SetBlocked(goal, false);
+  FreeEnds(map, inflated, start, goal);
   return planner.Plan(inflated, PlanRequest{start, goal, budget});
 }
 
