@@ -19,10 +19,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // In half-cell units cell q spans [2q, 2q + 2] with centre 2q + 1, so the minimum is attained
 // at one of the lattice sites k = 0 .. 2n (edges even, centres odd) and the problem is the
 // classic lower envelope of parabolas (x - k)^2 + g[k] evaluated at x = 2p + 1.
+// Every finite input is an integer (the first pass's, or a sum of integer squares), so the
+// envelope is found in exact integer arithmetic: the breakpoint of two parabolas is a fraction
+// kept as numerator and denominator, and compared by cross-multiplying (no division; values
+// stay below 2^32 and their products below 2^48 on grids up to kMaxGridSide = 2^14 a side).
 class LineTransform {
  public:
   explicit LineTransform(int max_n)
-      : site_value_(2 * max_n + 1), roots_(2 * max_n + 1), bounds_(2 * max_n + 2) {}
+      : site_value_(2 * max_n + 1),
+        roots_(2 * max_n + 1),
+        numerators_(2 * max_n + 2),
+        denominators_(2 * max_n + 2) {
+    NAVBED_CHECK(max_n <= kMaxGridSide, max_n);  // the integers' bound above
+  }
 
   void Run(const double* f, std::ptrdiff_t stride, int n, bool closed_ends, double* out,
            std::ptrdiff_t out_stride) {
@@ -39,20 +48,26 @@ class LineTransform {
       site_value_[0] = 0.0;          // the outside cell at -1 touches the left edge
       site_value_[sites - 1] = 0.0;  // and the one at n the right edge
     }
-    int count = 0;  // parabolas in the envelope
+    // Parabola k's height at 0 (g[k] + k^2): the breakpoint of r and k (r < k) is
+    // (lift(k) - lift(r)) / (2 (k - r)).
+    const auto lift = [this](int k) {
+      return static_cast<std::int64_t>(site_value_[k]) + std::int64_t{k} * k;
+    };
+    int count = 0;  // parabolas in the envelope; breakpoint 0 is -infinity
     for (int k = 0; k < sites; ++k) {
       if (site_value_[k] == kInf) continue;
-      const double value = site_value_[k] + double(k) * k;
-      double s = -kInf;
+      std::int64_t num = 0, den = 1;
       while (count > 0) {
         const int r = roots_[count - 1];
-        s = (value - (site_value_[r] + double(r) * r)) / (2.0 * (k - r));
-        if (s > bounds_[count - 1]) break;
+        num = lift(k) - lift(r);
+        den = 2 * std::int64_t{k - r};
+        // Keep r when the new breakpoint lies beyond r's own (r's first is -infinity).
+        if (count == 1 || num * denominators_[count - 1] > numerators_[count - 1] * den) break;
         --count;
       }
-      if (count == 0) s = -kInf;
       roots_[count] = k;
-      bounds_[count] = s;
+      numerators_[count] = num;
+      denominators_[count] = den;
       ++count;
     }
     if (count == 0) {
@@ -61,17 +76,19 @@ class LineTransform {
     }
     int segment = 0;
     for (int p = 0; p < n; ++p) {
-      const double x = 2.0 * p + 1.0;
-      while (segment + 1 < count && bounds_[segment + 1] < x) ++segment;
+      const std::int64_t x = 2 * std::int64_t{p} + 1;
+      while (segment + 1 < count && numerators_[segment + 1] < x * denominators_[segment + 1])
+        ++segment;
       const int r = roots_[segment];
-      out[p * out_stride] = (x - r) * (x - r) + site_value_[r];
+      const double dx = static_cast<double>(x - r);
+      out[p * out_stride] = dx * dx + site_value_[r];
     }
   }
 
  private:
   std::vector<double> site_value_;
   std::vector<int> roots_;
-  std::vector<double> bounds_;
+  std::vector<std::int64_t> numerators_, denominators_;  ///< each breakpoint, den > 0
 };
 
 // The first pass, along the columns, of a grid's blocked cells: there the input is 0 or
