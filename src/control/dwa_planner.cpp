@@ -21,19 +21,36 @@ std::vector<CriticEntry> TraditionalCritics(const std::vector<CriticEntry>& crit
   return out;
 }
 
+namespace {
+
+/// The smallest of the live candidates' costs costs[k * stride] and the span they are
+/// normalised over (NormaliseCosts); `costs` strided so that a critic's column of the
+/// candidate-major table needs no copy.
+struct CostScale {
+  double lo = 0.0, span = 0.0;
+  double Normalised(double cost) const { return span > 0.0 ? (cost - lo) / span : 0.0; }
+};
+CostScale ScaleOf(const double* costs, std::size_t stride, const std::vector<bool>& alive,
+                  double min_span) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < alive.size(); ++k) {
+    if (!alive[k]) continue;
+    lo = std::min(lo, costs[k * stride]);
+    hi = std::max(hi, costs[k * stride]);
+  }
+  return CostScale{lo, std::max(hi - lo, min_span)};
+}
+
+}  // namespace
+
 std::vector<double> NormaliseCosts(const std::vector<double>& costs, const std::vector<bool>& alive,
                                    double min_span) {
-  NAVBED_CHECK(costs.size() == alive.size() && min_span >= 0.0, costs.size(), alive.size(), min_span);
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t k = 0; k < costs.size(); ++k) {
-    if (!alive[k]) continue;
-    lo = std::min(lo, costs[k]);
-    hi = std::max(hi, costs[k]);
-  }
-  const double span = std::max(hi - lo, min_span);
+  NAVBED_CHECK(costs.size() == alive.size() && min_span >= 0.0, costs.size(), alive.size(),
+               min_span);
+  const CostScale scale = ScaleOf(costs.data(), 1, alive, min_span);
   std::vector<double> out(costs.size(), std::numeric_limits<double>::infinity());
   for (std::size_t k = 0; k < costs.size(); ++k) {
-    if (alive[k]) out[k] = span > 0.0 ? (costs[k] - lo) / span : 0.0;
+    if (alive[k]) out[k] = scale.Normalised(costs[k]);
   }
   return out;
 }
@@ -47,12 +64,13 @@ std::vector<double> WeightedTotals(const std::vector<double>& costs, const std::
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n_critics = critics.size(), n = alive.size();
   std::vector<double> totals(n, 0.0);
-  std::vector<double> column(n);
   for (std::size_t c = 0; c < n_critics; ++c) {
-    for (std::size_t k = 0; k < n; ++k) column[k] = costs[k * n_critics + c];
-    const std::vector<double> normalised = NormaliseCosts(column, alive, critics[c].min_span);
-    for (std::size_t k = 0; k < n; ++k)
-      totals[k] = alive[k] ? totals[k] + critics[c].weight * normalised[k] : kInf;
+    const double* column = costs.data() + c;
+    const CostScale scale = ScaleOf(column, n_critics, alive, critics[c].min_span);
+    for (std::size_t k = 0; k < n; ++k) {
+      totals[k] =
+          alive[k] ? totals[k] + critics[c].weight * scale.Normalised(column[k * n_critics]) : kInf;
+    }
   }
   if (n_critics == 0) {
     for (std::size_t k = 0; k < n; ++k) totals[k] = alive[k] ? 0.0 : kInf;
@@ -121,6 +139,7 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
   for (const auto& critic : critics_) result.dropped.emplace_back(std::string(critic->name()), 0);
   result.costs.assign(samples.size() * n_critics, 0.0);
   std::vector<bool> alive(samples.size(), false);
+  result.candidates.reserve(samples.size());
   const double cos_yaw = std::cos(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
   std::vector<double> step_w(static_cast<std::size_t>(config_.window.angular_samples),
                              std::numeric_limits<double>::quiet_NaN());
