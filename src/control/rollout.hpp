@@ -32,9 +32,10 @@ struct RolloutConfig {
   std::shared_ptr<const ConvexFootprint> polygon = nullptr;
   /// Footprint clearances of at least this are all alike to the caller (its critic saturates
   /// there), m. The clearance is a distance, so it falls by at most the distance travelled:
-  /// after a query that reads `saturation_m + e`, the next `e` metres of arc need no query.
-  /// Only min(min_clearance_m, saturation_m) is then exact; distance_to_collision_m always is.
-  /// Infinity (the default) queries every step.
+  /// after a query that reads `floor + e`, the next `e` metres of arc need no query, the floor
+  /// being the smaller of this and the rollout's lowest clearance so far (nothing in those
+  /// metres can lower either). Only min(min_clearance_m, saturation_m) is then exact. With
+  /// infinity (the default) the floor is the lowest so far.
   double saturation_m = std::numeric_limits<double>::infinity();
 };
 
@@ -67,12 +68,15 @@ template <typename Clearance>
 double FootprintSurface(const Pose2& pose, double cos_yaw, double sin_yaw, double at_centre,
                         const RolloutConfig& config, const Clearance& clearance, double enough,
                         double between_m = 0.0) {
-  // The disc around the footprint: a lower bound for the polygon too, and all a disc needs.
+  // The disc around the footprint: all a disc needs, and for a polygon a lower bound too once
+  // lowered, like the outline, by the motion between the checked poses.
   const double disc = at_centre - config.radius_m;
-  if (!config.polygon || disc >= enough) return disc;
+  if (!config.polygon) return disc;
+  const double moving_disc = disc - between_m;
+  if (moving_disc >= enough) return moving_disc;
   const double padding = config.radius_m - config.polygon->circumscribed_m() + between_m;
-  return std::max(disc, config.polygon->SurfaceLowerBound(pose.p_m, cos_yaw, sin_yaw, padding,
-                                                          clearance, enough));
+  return std::max(moving_disc, config.polygon->SurfaceLowerBound(pose.p_m, cos_yaw, sin_yaw,
+                                                                 padding, clearance, enough));
 }
 
 /// Simulates `command` from `start` (exact arcs, not Euler steps); with `prediction`, as below.
@@ -152,16 +156,22 @@ Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutCon
     const double travelled = sweep_mps * t;
     if (moving) centres->push_back(pose.p_m);
     if (k > steps) continue;         // beyond the rollout's own horizon: the moving obstacles only
-    if (travelled < skip_until_m) {  // the last query guarantees saturation up to here
+    if (travelled < skip_until_m) {  // the last query guarantees the floor up to here
       rollout.poses.push_back(pose);
       continue;
     }
+    // A footprint clearance at or above the lowest so far (or the saturation) changes nothing:
+    // a polygon's outline is not refined past it, ...
+    const double floor_m = std::min(enough, rollout.min_clearance_m);
     const double surface =
         still ? still_clearance - config.radius_m
-              : FootprintSurface(pose, c, s, clearance(pose.p_m), config, clearance, enough,
+              : FootprintSurface(pose, c, s, clearance(pose.p_m), config, clearance, floor_m,
                                  0.5 * sweep_mps * config.step_s);
-    if (surface > config.saturation_m) skip_until_m = travelled + (surface - config.saturation_m);
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
+    // ... and as the clearance falls by at most the distance travelled, the poses before the
+    // footprint can have come down to the floor need no query.
+    const double new_floor_m = std::min(enough, rollout.min_clearance_m);
+    if (surface > new_floor_m) skip_until_m = travelled + (surface - new_floor_m);
     rollout.poses.push_back(pose);
     if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way
       rollout.distance_to_collision_m = std::abs(v) * (k - 1) * config.step_s;

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 
 #include "control/critics/clearance_critic.hpp"
 #include "control/critics/heading_critic.hpp"
@@ -159,35 +162,121 @@ TEST(Admissible, AngularBrakingLengthensTheStopOnArcs) {
   }
 }
 
-// Skipping queries where the clearance guarantees saturation changes nothing a caller reads:
-// against the true distance to random point obstacles (a 1-Lipschitz field), every command
-// gives the same distance to collision and the same clearance capped at the saturation as
-// querying every step, with fewer queries.
-TEST(Simulate, SaturationSkipsOnlyQueriesThatCannotMatter) {
+// The true distance to a few random points: a 1-Lipschitz field, counting its queries.
+struct PointField {
+  std::vector<Vec2> points;
+  int* queries = nullptr;
+  double operator()(const Vec2& p) const {
+    if (queries) ++*queries;
+    double d = std::numeric_limits<double>::infinity();
+    for (const Vec2& q : points) d = std::min(d, (p - q).norm());
+    return d;
+  }
+};
+PointField RandomPoints(Rng& rng, int n, double half_side) {
+  PointField field;
+  for (int k = 0; k < n; ++k)
+    field.points.emplace_back(rng.Uniform(-half_side, half_side),
+                              rng.Uniform(-half_side, half_side));
+  return field;
+}
+
+// Skipping queries changes nothing a caller reads: against the true distance to random point
+// obstacles, every command gives the distance to collision and the lowest clearance (capped at
+// the saturation) that the same field read at every pose of the rollout gives, with fewer
+// queries where a saturation is set.
+TEST(Simulate, SkipsOnlyQueriesThatCannotMatter) {
   Rng rng(7);
-  int full_queries = 0, skipping_queries = 0;
+  int poses = 0, queries = 0, saturated_queries = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    std::vector<Vec2> points;
-    for (int k = 0; k < 5; ++k) points.emplace_back(rng.Uniform(-2.0, 2.0), rng.Uniform(-2.0, 2.0));
-    int* counter = &full_queries;
-    const ClearanceFunction field = [&](const Vec2& p) {
-      ++*counter;
-      double d = std::numeric_limits<double>::infinity();
-      for (const Vec2& q : points) d = std::min(d, (p - q).norm());
-      return d;
-    };
+    PointField field = RandomPoints(rng, 5, 2.0);
     const Pose2 start{Vec2::Zero(), rng.Uniform(-kPi, kPi)};
     const Twist2 command{rng.Uniform(0.0, 1.0), rng.Uniform(-2.0, 2.0)};
-    RolloutConfig config{1.5, 0.05, 0.2};
-    const Rollout full = Simulate(start, command, config, field);
-    config.saturation_m = 0.1;
-    counter = &skipping_queries;
-    const Rollout skipping = Simulate(start, command, config, field);
-    EXPECT_EQ(skipping.poses.size(), full.poses.size()) << trial;
-    EXPECT_EQ(skipping.distance_to_collision_m, full.distance_to_collision_m) << trial;
-    EXPECT_EQ(std::min(skipping.min_clearance_m, 0.1), std::min(full.min_clearance_m, 0.1)) << trial;
+    for (const double saturation : {std::numeric_limits<double>::infinity(), 0.1}) {
+      RolloutConfig config{1.5, 0.05, 0.2};
+      config.saturation_m = saturation;
+      field.queries = std::isinf(saturation) ? &queries : &saturated_queries;
+      const Rollout r = Simulate(start, command, config, ClearanceFunction(field));
+      field.queries = nullptr;
+      // Every pose read, in order, to the first that touches.
+      double lowest = std::numeric_limits<double>::infinity();
+      double to_collision = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < r.poses.size(); ++k) {
+        const double surface = field(r.poses[k].p_m) - config.radius_m;
+        lowest = std::min(lowest, surface);
+        if (surface <= 0.0) {
+          to_collision = command.v_mps * static_cast<double>(k) * config.step_s;
+          EXPECT_EQ(k + 1, r.poses.size()) << trial;
+          break;
+        }
+      }
+      if (std::isinf(saturation)) poses += static_cast<int>(r.poses.size());
+      // (The same to rounding: a skipped pose's clearance is above the floor, not at it.)
+      const auto near = [](double a, double b) { return a == b || std::abs(a - b) <= 1e-12; };
+      EXPECT_PRED2(near, r.distance_to_collision_m, to_collision) << trial;
+      EXPECT_PRED2(near, std::min(r.min_clearance_m, saturation), std::min(lowest, saturation))
+          << trial;
+    }
   }
-  EXPECT_LT(skipping_queries, full_queries / 2);
+  EXPECT_LT(queries, poses);
+  EXPECT_LT(saturated_queries, queries / 2);
+}
+
+// Where the unicycle is after t seconds of `command` from `start` (the exact arc).
+Pose2 ArcPose(const Pose2& start, const Twist2& command, double t) {
+  const double yaw = start.yaw_rad + command.w_radps * t;
+  if (std::abs(command.w_radps) < 1e-9)
+    return Pose2{start.p_m + command.v_mps * t * Vec2(std::cos(yaw), std::sin(yaw)), yaw};
+  const double r = command.v_mps / command.w_radps;
+  return Pose2{start.p_m + r * Vec2(std::sin(yaw) - std::sin(start.yaw_rad),
+                                    std::cos(start.yaw_rad) - std::cos(yaw)),
+               yaw};
+}
+
+// A polygon's rollout never claims more than its motion allows: at every instant up to its
+// time of collision (sampled 8 times a step, from half a step on), the Jackal's rectangle
+// grown by the margin keeps clear of random point obstacles it starts clear of, by the exact
+// point-to-rectangle distance. With and without a saturation, whose skips and early
+// returns must cover the motion between the checked poses too.
+TEST(Simulate, APolygonsRolloutIsSafeBetweenItsPoses) {
+  const auto jackal = std::make_shared<const ConvexFootprint>(std::vector<Vec2>{
+      Vec2(-0.21, -0.165), Vec2(0.21, -0.165), Vec2(0.21, 0.165), Vec2(-0.21, 0.165)});
+  const double margin = 0.05;
+  // Distance from q to the rectangle at `pose` (0 inside): in its frame, the box's distance.
+  const auto rectangle_distance = [](const Pose2& pose, const Vec2& q) {
+    const Vec2 d = q - pose.p_m;
+    const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+    const double x = std::abs(c * d.x() + s * d.y()) - 0.21;
+    const double y = std::abs(-s * d.x() + c * d.y()) - 0.165;
+    return std::hypot(std::max(x, 0.0), std::max(y, 0.0));
+  };
+  Rng rng(11);
+  int checked = 0;
+  for (int trial = 0; trial < 30000; ++trial) {
+    const PointField field = RandomPoints(rng, 3, 0.7);
+    const Pose2 start{Vec2::Zero(), rng.Uniform(-kPi, kPi)};
+    const Twist2 command{rng.Uniform(0.0, 2.0), rng.Uniform(-2.0, 2.0)};
+    // The robot starts clear (the outline is what is checked: a point inside stays unseen).
+    if (std::any_of(field.points.begin(), field.points.end(),
+                    [&](const Vec2& q) { return rectangle_distance(start, q) <= margin; }))
+      continue;
+    for (const double saturation : {std::numeric_limits<double>::infinity(), 0.05}) {
+      RolloutConfig config{1.5, 0.05, jackal->circumscribed_m() + margin};
+      config.polygon = jackal;
+      config.saturation_m = saturation;
+      const Rollout r = Simulate(start, command, config, ClearanceFunction(field));
+      const double until_s = std::min(r.time_to_collision_s, config.horizon_s);
+      for (double t = 0.5 * config.step_s; t <= until_s; t += config.step_s / 8.0) {
+        const Pose2 at = ArcPose(start, command, t);
+        for (const Vec2& q : field.points) {
+          ASSERT_GT(rectangle_distance(at, q), margin)
+              << "trial " << trial << ", saturation " << saturation << ", t " << t;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
 }
 
 // Rollouts follow the exact arc: a quarter turn of radius 1 ends at (1, 1) facing +y.
