@@ -349,8 +349,11 @@ std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& 
       }
     };
     mark(bearing - half, bearing + half);
-    mark(bearing - half - 2.0 * kPi, bearing + half - 2.0 * kPi);  // the interval's wrapped ends
-    mark(bearing - half + 2.0 * kPi, bearing + half + 2.0 * kPi);
+    // The interval's wrapped ends, where they reach the beams.
+    if (bearing + half - 2.0 * kPi >= first)
+      mark(bearing - half - 2.0 * kPi, bearing + half - 2.0 * kPi);
+    if (bearing - half + 2.0 * kPi <= angles.back())
+      mark(bearing - half + 2.0 * kPi, bearing + half + 2.0 * kPi);
   }
   return spans;
 }

@@ -264,8 +264,8 @@ void RollingWindow::Remember(const std::vector<Cell>& known_cells) {
     }
   }
   if (sensed_fine_.size() == before) return;
-  std::sort(sensed_fine_.begin(), sensed_fine_.end());
-  sensed_fine_.erase(std::unique(sensed_fine_.begin(), sensed_fine_.end()), sensed_fine_.end());
+  // Neither sorted nor unique: the field, its box and the drawing are the same for a cell
+  // listed twice, and the next Update() starts the list again.
   has_sensed_ = true;
   BuildSensedField(sensed_fine_);
   grid_stale_ = true;
