@@ -230,7 +230,10 @@ void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
 }
 
 void RollingWindow::RefreshSensedField() const {
-  sensed_field_.Compute(sensed_, map::DistanceFieldOptions{false});
+  // Clearance() reads no farther than reach_m: a lookup's bound takes a cell's distance less
+  // at most 1.5 cells (FieldLowerBound), so cells beyond reach + 2 cells need no distance.
+  sensed_field_.Compute(
+      sensed_, map::DistanceFieldOptions{false, config_.reach_m + 2.0 * sensed_.resolution_m()});
   sensed_lookup_ = LookupOf(sensed_, sensed_field_);
   sensed_field_stale_ = false;
 }

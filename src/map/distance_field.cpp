@@ -33,7 +33,8 @@ class LineTransform {
     NAVBED_CHECK(max_n <= kMaxGridSide, max_n);  // the integers' bound above
   }
 
-  void Run(const double* f, std::ptrdiff_t stride, int n, bool closed_ends, double* out,
+  /// Sites above `cap` (same units) are left out: every output they could give is above it.
+  void Run(const double* f, std::ptrdiff_t stride, int n, bool closed_ends, double cap, double* out,
            std::ptrdiff_t out_stride) {
     const int sites = 2 * n + 1;
     for (int k = 0; k < sites; ++k) site_value_[k] = kInf;
@@ -55,7 +56,7 @@ class LineTransform {
     };
     int count = 0;  // parabolas in the envelope; breakpoint 0 is -infinity
     for (int k = 0; k < sites; ++k) {
-      if (site_value_[k] == kInf) continue;
+      if (site_value_[k] == kInf || site_value_[k] > cap) continue;
       std::int64_t num = 0, den = 1;
       while (count > 0) {
         const int r = roots_[count - 1];
@@ -138,15 +139,19 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
   squared.resize(cells);
   ColumnPass(grid, options.outside_is_blocked, squared, column_pass);
   LineTransform transform(std::max(width_, height_));
+  // The cap in half cells squared (distance = res * sqrt(squared) / 2).
+  const double scale = 0.5 * grid.resolution_m();
+  const double cap = options.cap_m / scale * (options.cap_m / scale);
   // Then along each row (into scratch, then into the distances).
   for (int j = 0; j < height_; ++j) {
     const std::size_t row = static_cast<std::size_t>(j) * width_;
-    transform.Run(squared.data() + row, 1, width_, options.outside_is_blocked,
+    transform.Run(squared.data() + row, 1, width_, options.outside_is_blocked, cap,
                   column_pass.data() + row, 1);
   }
-  // In half cells squared: distance = res * sqrt(squared) / 2.
-  const double scale = 0.5 * grid.resolution_m();
-  for (std::size_t index = 0; index < cells; ++index) squared[index] = scale * std::sqrt(column_pass[index]);
+  for (std::size_t index = 0; index < cells; ++index) {
+    const double value = column_pass[index];
+    squared[index] = value > cap ? kInf : scale * std::sqrt(value);
+  }
 }
 
 double DistanceField::Distance(Cell c) const {
@@ -194,16 +199,16 @@ std::shared_ptr<const DistanceField> SharedDistanceField(const OccupancyGrid& gr
                                                          DistanceFieldOptions options) {
   struct Key {
     OccupancyGrid grid;
-    bool outside_is_blocked;
+    DistanceFieldOptions options;
     bool operator==(const Key& o) const {
-      return outside_is_blocked == o.outside_is_blocked && grid == o.grid;
+      return options.outside_is_blocked == o.options.outside_is_blocked &&
+             options.cap_m == o.options.cap_m && grid == o.grid;
     }
   };
   static SharedCache<Key, DistanceField> cache(
       8, std::size_t{512} << 20,
       [](const DistanceField& f) { return f.distances_m().size() * sizeof(double); });
-  return cache.Get(Key{grid, options.outside_is_blocked},
-                   [&] { return DistanceField(grid, options); });
+  return cache.Get(Key{grid, options}, [&] { return DistanceField(grid, options); });
 }
 
 }  // namespace navbed::map

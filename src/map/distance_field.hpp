@@ -26,6 +26,9 @@ struct DistanceFieldOptions {
   /// Treat everything outside the grid as blocked (a closed border). When false, a grid with
   /// no blocked cell gives +inf everywhere.
   bool outside_is_blocked = true;
+  /// Distances up to this are exact, m; a cell farther from every blocked cell reads +inf
+  /// (for callers that cap the clearance: the row pass leaves out what cannot come below it).
+  double cap_m = std::numeric_limits<double>::infinity();
 };
 
 class DistanceField {

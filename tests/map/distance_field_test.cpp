@@ -63,6 +63,35 @@ TEST(DistanceField, EqualsBruteForceOnRandomGrids) {
   }
 }
 
+// A capped field: on random grids (sparse ones too, where the cap leaves most of the row
+// pass out), every cell within the cap reads the brute-force distance and every other +inf.
+TEST(DistanceField, ACappedFieldIsExactUpToItsCapAndInfiniteBeyond) {
+  Rng rng(77);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int width = static_cast<int>(rng.UniformInt(1, 64));
+    const int height = static_cast<int>(rng.UniformInt(1, 64));
+    const double res = rng.Uniform(0.05, 1.0);
+    const OccupancyGrid grid = testing::RandomGrid(rng, width, height, rng.Uniform(0.0, 0.1), res);
+    const double cap = rng.Uniform(0.0, 10.0) * res;
+    for (const bool closed : {true, false}) {
+      const DistanceField field(grid, DistanceFieldOptions{closed, cap});
+      for (int j = 0; j < height; ++j) {
+        for (int i = 0; i < width; ++i) {
+          const double expected = BruteDistance(grid, grid.CellCenter(Cell{i, j}), closed);
+          const double actual = field.Distance(Cell{i, j});
+          if (expected > cap + 1e-9) {
+            ASSERT_TRUE(std::isinf(actual)) << trial << " " << i << "," << j << " " << expected;
+          } else if (expected >= cap - 1e-9) {  // at the cap itself: either
+            ASSERT_TRUE(std::isinf(actual) || std::abs(actual - expected) <= 1e-9) << trial;
+          } else {
+            ASSERT_NEAR(actual, expected, 1e-9) << "trial " << trial << " cell " << i << "," << j;
+          }
+        }
+      }
+    }
+  }
+}
+
 // The shared field: one object for equal grids and options, another for a grid that differs
 // in one cell or for other options, and each equal to the brute force.
 TEST(SharedDistanceField, OneFieldPerGridAndOptions) {
