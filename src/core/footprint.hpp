@@ -6,8 +6,9 @@
 /// SurfaceLowerBound checks the outline's edges, not the inside: an obstacle can only be inside
 /// a footprint that crossed it, and collision checks along a motion step at a spacing that an
 /// obstacle cell cannot cross whole (the rollouts' 0.05 s; a cell is 0.05 m or more). Each edge
-/// is split in halves while it matters: a segment of length l whose midpoint has clearance d is
-/// at least d - l/2 from every obstacle (the triangle inequality). A segment is accepted once
+/// is split in halves while it matters: a segment of length l whose ends have clearances ca and
+/// cb is at least (ca + cb - l) / 2 from every obstacle (the triangle inequality), and a split
+/// costs one query, its midpoint's, shared by both halves. A segment is accepted once
 /// that bound reaches `enough` (the caller's saturation) or the segment is at most
 /// kFootprintMinSegmentM long, so the result is the true clearance of the outline less at most
 /// kFootprintMinSegmentM / 2 (against an exact distance function; plus the function's own
@@ -52,28 +53,42 @@ class ConvexFootprint {
       return Vec2(p_m.x() + cos_yaw * v.x() - sin_yaw * v.y(),
                   p_m.y() + sin_yaw * v.x() + cos_yaw * v.y());
     };
+    // Each vertex is read once and shared by its two edges.
+    const Vec2 first = world(vertices_[0]);
+    const double first_clearance = clearance(first);
+    Vec2 a = first;
+    double a_clearance = first_clearance;
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < vertices_.size(); ++k) {
-      lowest = std::min(lowest,
-                        EdgeBound(world(vertices_[k]), world(vertices_[(k + 1) % vertices_.size()]),
-                                  padding_m, clearance, enough, lowest));
+      const bool last = k + 1 == vertices_.size();
+      const Vec2 b = last ? first : world(vertices_[k + 1]);
+      const double b_clearance = last ? first_clearance : clearance(b);
+      lowest = std::min(
+          lowest, EdgeBound(a, a_clearance, b, b_clearance, padding_m, clearance, enough, lowest));
+      a = b;
+      a_clearance = b_clearance;
     }
     return lowest;
   }
 
  private:
-  /// The bound of the segment [a, b], split while it matters (`lowest`: the footprint's bound
-  /// so far; a segment cannot lower it below what it is already known to be above).
+  /// The bound of the segment [a, b] whose ends' clearances are given: a point s along it is
+  /// at least max(ca - s, cb - (l - s)) >= (ca + cb - l) / 2 from every obstacle (the triangle
+  /// inequality). Split at its midpoint (one more query, shared by both halves) while it
+  /// matters (`lowest`: the footprint's bound so far; a segment cannot lower it below what it
+  /// is already known to be above). Once it is at most kFootprintMinSegmentM long the bound is
+  /// at most half its length below the segment's true clearance (ca, cb >= the least).
   template <typename Clearance>
-  static double EdgeBound(const Vec2& a, const Vec2& b, double padding_m,
+  static double EdgeBound(const Vec2& a, double ca, const Vec2& b, double cb, double padding_m,
                           const Clearance& clearance, double enough, double lowest) {
-    const double half = 0.5 * (b - a).norm();
-    const double bound = clearance(0.5 * (a + b)) - half - padding_m;
-    if (bound >= enough || bound >= lowest || 2.0 * half <= kFootprintMinSegmentM) return bound;
+    const double length = (b - a).norm();
+    const double bound = 0.5 * (ca + cb - length) - padding_m;
+    if (bound >= enough || bound >= lowest || length <= kFootprintMinSegmentM) return bound;
     const Vec2 mid = 0.5 * (a + b);
-    const double first = EdgeBound(a, mid, padding_m, clearance, enough, lowest);
-    return std::min(first,
-                    EdgeBound(mid, b, padding_m, clearance, enough, std::min(lowest, first)));
+    const double cm = clearance(mid);
+    const double first = EdgeBound(a, ca, mid, cm, padding_m, clearance, enough, lowest);
+    return std::min(
+        first, EdgeBound(mid, cm, b, cb, padding_m, clearance, enough, std::min(lowest, first)));
   }
 
   std::vector<Vec2> vertices_;
