@@ -191,10 +191,16 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
     // cells (for the DWA's clearance) stay where the return is, the cautious side.
     const Vec2 behind = end + behind_m * directions_[b];
     const auto known_cell = CellBeyond(known_, behind, directions_[b], &on_edge);
-    if (known_cell) (on_edge ? edge_hits : unknown_cells_).push_back(*known_cell);
+    // (Neighbouring beams often end in the same cell: listed once, the sort below has less.
+    // An edge hit is listed for each return: it counts with a second.)
+    if (known_cell && on_edge) {
+      edge_hits.push_back(*known_cell);
+    } else if (known_cell && (unknown_cells_.empty() || !(unknown_cells_.back() == *known_cell))) {
+      unknown_cells_.push_back(*known_cell);
+    }
     const Cell in_window{fine->i - i0_, fine->j - j0_};
     if (in_window.i < 0 || in_window.j < 0 || in_window.i >= cells || in_window.j >= cells) continue;
-    sensed.push_back(*fine);
+    if (sensed.empty() || !(sensed.back() == *fine)) sensed.push_back(*fine);
   }
   // A return on a cell's edge or corner is as likely its neighbour's: such a cell counts only
   // with a second return in this scan.
@@ -204,8 +210,7 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
   }
   std::sort(unknown_cells_.begin(), unknown_cells_.end());
   unknown_cells_.erase(std::unique(unknown_cells_.begin(), unknown_cells_.end()), unknown_cells_.end());
-  std::sort(sensed.begin(), sensed.end());
-  sensed.erase(std::unique(sensed.begin(), sensed.end()), sensed.end());
+  // The fine cells need no order and may repeat (BuildSensedField: the same field and box).
   return sensed;
 }
 

@@ -148,7 +148,7 @@ class RollingWindow {
   void PlaceWindow(const Pose2& pose);
   /// directions_: each beam's world-frame unit vector.
   void UpdateDirections(const ScanView& scan);
-  /// unknown_cells_ and the window's fine cells the returns mark (sorted, unique).
+  /// unknown_cells_ and the window's fine cells the returns mark (in beam order, unsorted).
   std::vector<Cell> MarkReturns(const ScanView& scan);
   /// The sensed cells' grid (sensed_, its field made lazily) and sensed_points_m_.
   void BuildSensedField(const std::vector<Cell>& sensed);
