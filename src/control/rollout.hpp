@@ -33,9 +33,9 @@ struct RolloutConfig {
   /// Footprint clearances of at least this are all alike to the caller (its critic saturates
   /// there), m. The clearance is a distance, so it falls by at most the distance travelled:
   /// after a query that reads `floor + e`, the next `e` metres of arc need no query, the floor
-  /// being the smaller of this and the rollout's lowest clearance so far (nothing in those
-  /// metres can lower either). Only min(min_clearance_m, saturation_m) is then exact. With
-  /// infinity (the default) the floor is the lowest so far.
+  /// being this for a disc and, for a polygon, the smaller of this and the rollout's lowest
+  /// clearance so far (nothing in those metres can lower either). Only min(min_clearance_m,
+  /// saturation_m) is then exact. Infinity (the default) queries a disc at every step.
   double saturation_m = std::numeric_limits<double>::infinity();
 };
 
@@ -169,8 +169,11 @@ Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutCon
                                  0.5 * sweep_mps * config.step_s);
     rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
     // ... and as the clearance falls by at most the distance travelled, the poses before the
-    // footprint can have come down to the floor need no query.
-    const double new_floor_m = std::min(enough, rollout.min_clearance_m);
+    // footprint can have come down to the floor need no query. (A disc's floor is the
+    // saturation alone: the window's lookup is a bound that may step down by a little where a
+    // pose crosses into another cell, so a floor at the lowest so far would change some of
+    // its runs, for no measurable speed: 7 of 500 moving paper worlds, 0.7 % fewer queries.)
+    const double new_floor_m = config.polygon ? std::min(enough, rollout.min_clearance_m) : enough;
     if (surface > new_floor_m) skip_until_m = travelled + (surface - new_floor_m);
     rollout.poses.push_back(pose);
     if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way

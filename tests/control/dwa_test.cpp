@@ -184,7 +184,7 @@ PointField RandomPoints(Rng& rng, int n, double half_side) {
 // Skipping queries changes nothing a caller reads: against the true distance to random point
 // obstacles, every command gives the distance to collision and the lowest clearance (capped at
 // the saturation) that the same field read at every pose of the rollout gives, with fewer
-// queries where a saturation is set.
+// queries where a saturation is set. (A polygon's floor: APolygonsRolloutIsSafeBetweenItsPoses.)
 TEST(Simulate, SkipsOnlyQueriesThatCannotMatter) {
   Rng rng(7);
   int poses = 0, queries = 0, saturated_queries = 0;
@@ -218,7 +218,7 @@ TEST(Simulate, SkipsOnlyQueriesThatCannotMatter) {
           << trial;
     }
   }
-  EXPECT_LT(queries, poses);
+  EXPECT_EQ(queries, poses);  // a disc without a saturation is read at every pose
   EXPECT_LT(saturated_queries, queries / 2);
 }
 
