@@ -130,6 +130,7 @@ DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions opt
 }
 
 void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions options) {
+  NAVBED_CHECK(options.cap_m >= 0.0, options.cap_m);
   width_ = grid.width();
   height_ = grid.height();
   const std::size_t cells = grid.cell_count();
