@@ -26,70 +26,72 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class LineTransform {
  public:
   explicit LineTransform(int max_n)
-      : site_value_(2 * max_n + 1),
-        roots_(2 * max_n + 1),
-        numerators_(2 * max_n + 2),
-        denominators_(2 * max_n + 2) {
+      : roots_(2 * max_n + 1),
+        root_values_(2 * max_n + 1),
+        numerators_(2 * max_n + 1),
+        denominators_(2 * max_n + 1) {
     NAVBED_CHECK(max_n <= kMaxGridSide, max_n);  // the integers' bound above
   }
 
   /// Sites above `cap` (same units) are left out: every output they could give is above it.
   void Run(const double* f, std::ptrdiff_t stride, int n, bool closed_ends, double cap, double* out,
            std::ptrdiff_t out_stride) {
-    const int sites = 2 * n + 1;
-    for (int k = 0; k < sites; ++k) site_value_[k] = kInf;
-    for (int q = 0; q < n; ++q) {
-      const double value = f[q * stride];
-      // The closed interval of cell q holds its left edge, centre and right edge.
-      site_value_[2 * q] = std::min(site_value_[2 * q], value);
-      site_value_[2 * q + 1] = value;
-      site_value_[2 * q + 2] = std::min(site_value_[2 * q + 2], value);
-    }
-    if (closed_ends) {
-      site_value_[0] = 0.0;          // the outside cell at -1 touches the left edge
-      site_value_[sites - 1] = 0.0;  // and the one at n the right edge
-    }
-    // Parabola k's height at 0 (g[k] + k^2): the breakpoint of r and k (r < k) is
-    // (lift(k) - lift(r)) / (2 (k - r)).
-    const auto lift = [this](int k) {
-      return static_cast<std::int64_t>(site_value_[k]) + std::int64_t{k} * k;
-    };
+    // Only the grid's ends and the edges between cells of different values are sites: inside a
+    // run of equal values the cell's own centre gives its value (f[p], taken below), and a
+    // site inside another run is no lower than that run's edge on p's side, which is nearer.
+    // (Maps subdivided into finer cells have runs as long as the subdivision.)
     int count = 0;  // parabolas in the envelope; breakpoint 0 is -infinity
-    for (int k = 0; k < sites; ++k) {
-      if (site_value_[k] == kInf || site_value_[k] > cap) continue;
+    const auto add = [&](int k, double value) {
+      if (value == kInf || value > cap) return;
+      // Parabola k's height at 0 (g[k] + k^2): the breakpoint of r and k (r < k) is
+      // (lift(k) - lift(r)) / (2 (k - r)).
+      const std::int64_t lift = Lift(k, value);
       std::int64_t num = 0, den = 1;
       while (count > 0) {
         const int r = roots_[count - 1];
-        num = lift(k) - lift(r);
+        num = lift - Lift(r, root_values_[count - 1]);
         den = 2 * std::int64_t{k - r};
         // Keep r when the new breakpoint lies beyond r's own (r's first is -infinity).
         if (count == 1 || num * denominators_[count - 1] > numerators_[count - 1] * den) break;
         --count;
       }
       roots_[count] = k;
+      root_values_[count] = value;
       numerators_[count] = num;
       denominators_[count] = den;
       ++count;
+    };
+    // In half cells cell q spans [2q, 2q + 2]; an edge has the smaller of its two cells'
+    // values, and with closed ends the outside cells at -1 and n touch the grid's ends.
+    add(0, closed_ends ? 0.0 : f[0]);
+    for (int q = 1; q < n; ++q) {
+      const double left = f[(q - 1) * stride], right = f[q * stride];
+      if (left != right) add(2 * q, std::min(left, right));
     }
-    if (count == 0) {
-      for (int p = 0; p < n; ++p) out[p * out_stride] = kInf;
-      return;
-    }
+    add(2 * n, closed_ends ? 0.0 : f[(n - 1) * stride]);
     int segment = 0;
     for (int p = 0; p < n; ++p) {
       const std::int64_t x = 2 * std::int64_t{p} + 1;
-      while (segment + 1 < count && numerators_[segment + 1] < x * denominators_[segment + 1])
-        ++segment;
-      const int r = roots_[segment];
-      const double dx = static_cast<double>(x - r);
-      out[p * out_stride] = dx * dx + site_value_[r];
+      double value = f[p * stride];  // the cell's own centre
+      if (count > 0) {
+        while (segment + 1 < count && numerators_[segment + 1] < x * denominators_[segment + 1])
+          ++segment;
+        const double dx = static_cast<double>(x - roots_[segment]);
+        value = std::min(value, dx * dx + root_values_[segment]);
+      }
+      out[p * out_stride] = value;
     }
   }
 
  private:
-  std::vector<double> site_value_;
+  static std::int64_t Lift(int k, double value) {
+    return static_cast<std::int64_t>(value) + std::int64_t{k} * k;
+  }
+  // The envelope's parabolas in order: site and value, and the breakpoint where each begins
+  // (numerator / denominator, den > 0; the first's is -infinity).
   std::vector<int> roots_;
-  std::vector<std::int64_t> numerators_, denominators_;  ///< each breakpoint, den > 0
+  std::vector<double> root_values_;
+  std::vector<std::int64_t> numerators_, denominators_;
 };
 
 // The first pass, along the columns, of a grid's blocked cells: there the input is 0 or

@@ -63,6 +63,38 @@ TEST(DistanceField, EqualsBruteForceOnRandomGrids) {
   }
 }
 
+// A map subdivided into finer cells (the rolling window's fine map) has rows of long runs of
+// equal values, where the row pass takes only the runs' edges: on 100 random coarse grids
+// subdivided 2 to 9 times, the field still equals the brute force at every cell.
+TEST(DistanceField, EqualsBruteForceOnSubdividedGrids) {
+  Rng rng(31);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = static_cast<int>(rng.UniformInt(2, 9));
+    const OccupancyGrid coarse =
+        testing::RandomGrid(rng, static_cast<int>(rng.UniformInt(1, 8)),
+                            static_cast<int>(rng.UniformInt(1, 8)), rng.Uniform(0.0, 0.4), 1.0);
+    OccupancyGrid grid(coarse.width() * n, coarse.height() * n, 1.0 / n, Vec2::Zero());
+    for (int j = 0; j < grid.height(); ++j) {
+      for (int i = 0; i < grid.width(); ++i)
+        grid.SetBlocked(Cell{i, j}, coarse.IsBlocked(Cell{i / n, j / n}));
+    }
+    for (const bool closed : {true, false}) {
+      const DistanceField field(grid, DistanceFieldOptions{closed});
+      for (int j = 0; j < grid.height(); ++j) {
+        for (int i = 0; i < grid.width(); ++i) {
+          const double expected = BruteDistance(grid, grid.CellCenter(Cell{i, j}), closed);
+          const double actual = field.Distance(Cell{i, j});
+          if (std::isinf(expected)) {
+            ASSERT_TRUE(std::isinf(actual)) << trial << " " << i << "," << j;
+          } else {
+            ASSERT_NEAR(actual, expected, 1e-9) << "trial " << trial << " cell " << i << "," << j;
+          }
+        }
+      }
+    }
+  }
+}
+
 // A capped field: on random grids (sparse ones too, where the cap leaves most of the row
 // pass out), every cell within the cap reads the brute-force distance and every other +inf.
 TEST(DistanceField, ACappedFieldIsExactUpToItsCapAndInfiniteBeyond) {
