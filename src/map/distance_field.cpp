@@ -171,13 +171,21 @@ double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_
   const int ci = static_cast<int>(std::floor(local.x()));
   const int cj = static_cast<int>(std::floor(local.y()));
   double best = search_radius_m;
+  // A square whose squared distance (in cells) is above the best's by more than hypot's
+  // rounding cannot be nearer: it takes no hypot (the same minimum to the bit).
+  double beyond = best / res * (best / res) * (1.0 + 1e-12);
   // Cells outside the grid count as blocked, so the window may extend past the border.
   for (int j = cj - reach; j <= cj + reach; ++j) {
+    const double dy = std::max({j - local.y(), local.y() - (j + 1), 0.0});
+    if (dy * dy > beyond) continue;
     for (int i = ci - reach; i <= ci + reach; ++i) {
-      if (!grid.IsBlocked(Cell{i, j})) continue;
       const double dx = std::max({i - local.x(), local.x() - (i + 1), 0.0});
-      const double dy = std::max({j - local.y(), local.y() - (j + 1), 0.0});
-      best = std::min(best, res * std::hypot(dx, dy));
+      if (dx * dx + dy * dy > beyond || !grid.IsBlocked(Cell{i, j})) continue;
+      const double d = res * std::hypot(dx, dy);
+      if (d < best) {
+        best = d;
+        beyond = best / res * (best / res) * (1.0 + 1e-12);
+      }
     }
   }
   return best;
