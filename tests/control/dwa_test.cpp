@@ -239,15 +239,17 @@ Pose2 ArcPose(const Pose2& start, const Twist2& command, double t) {
 // point-to-rectangle distance. With and without a saturation, whose skips and early
 // returns must cover the motion between the checked poses too.
 TEST(Simulate, APolygonsRolloutIsSafeBetweenItsPoses) {
-  const auto jackal = std::make_shared<const ConvexFootprint>(std::vector<Vec2>{
-      Vec2(-0.21, -0.165), Vec2(0.21, -0.165), Vec2(0.21, 0.165), Vec2(-0.21, 0.165)});
+  const double half_length = 0.21, half_width = 0.165;
+  const auto jackal = std::make_shared<const ConvexFootprint>(
+      std::vector<Vec2>{Vec2(-half_length, -half_width), Vec2(half_length, -half_width),
+                        Vec2(half_length, half_width), Vec2(-half_length, half_width)});
   const double margin = 0.05;
   // Distance from q to the rectangle at `pose` (0 inside): in its frame, the box's distance.
-  const auto rectangle_distance = [](const Pose2& pose, const Vec2& q) {
+  const auto rectangle_distance = [&](const Pose2& pose, const Vec2& q) {
     const Vec2 d = q - pose.p_m;
     const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-    const double x = std::abs(c * d.x() + s * d.y()) - 0.21;
-    const double y = std::abs(-s * d.x() + c * d.y()) - 0.165;
+    const double x = std::abs(c * d.x() + s * d.y()) - half_length;
+    const double y = std::abs(-s * d.x() + c * d.y()) - half_width;
     return std::hypot(std::max(x, 0.0), std::max(y, 0.0));
   };
   Rng rng(11);
