@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -27,6 +28,13 @@ using Clock = std::chrono::steady_clock;
 
 double MillisecondsSince(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+/// CPU time of the calling thread, s (POSIX).
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 /// The shortest collision-free path on `truth` for a disc of `radius_m`: Theta* on the map
@@ -130,6 +138,7 @@ class Episode::Impl {
   render::SceneInput SceneInputNow(const std::string& outcome) const;
 
   const Clock::time_point wall_started_ = Clock::now();
+  const double cpu_started_s_ = ThreadCpuSeconds();
   /// A random map's draw for this seed (every other map is the file's).
   std::optional<scenario::LoadedScenario> drawn_;
   const scenario::LoadedScenario& loaded_;
@@ -564,6 +573,7 @@ const EpisodeResult& Episode::Finish() {
     EpisodeResult& r = impl_->result_;
     r.wall_s = std::chrono::duration<double>(Clock::now() - impl_->wall_started_).count();
     r.real_time_factor = r.wall_s > 0 ? r.time_s / r.wall_s : 0.0;
+    r.cpu_s = ThreadCpuSeconds() - impl_->cpu_started_s_;
   }
   return impl_->result_;
 }

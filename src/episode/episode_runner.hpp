@@ -92,6 +92,9 @@ struct EpisodeResult {
   /// real robot these would have missed their deadline. Machine-dependent, like the above.
   int control_overruns = 0;
   double wall_s = 0.0;
+  /// CPU time of the thread that built and ran the episode, s: what the episode cost with other
+  /// processes' share of the machine left out (a shared host's noise is in wall_s, not here).
+  double cpu_s = 0.0;
   double real_time_factor = 0.0;
   std::vector<Cell> unknown_cells;  ///< where the unknown obstacles were placed
   std::vector<EpisodeEvent> events;

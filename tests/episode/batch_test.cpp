@@ -39,7 +39,9 @@ std::map<int, Json> Records(const std::vector<fs::path>& files) {
     std::ifstream in(file);
     for (std::string line; std::getline(in, line);) {
       Json r = Json::parse(line);
-      for (const char* wall : {"wall_s", "real_time_factor", "control_ms_mean", "control_ms_p99"}) r.erase(wall);
+      for (const char* wall :
+           {"wall_s", "real_time_factor", "cpu_s", "control_ms_mean", "control_ms_p99"})
+        r.erase(wall);
       const int job = r["job"].get<int>();
       EXPECT_EQ(out.count(job), 0u) << "job " << job << " twice";
       out[job] = r;

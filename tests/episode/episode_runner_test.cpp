@@ -30,7 +30,7 @@ TEST(RunEpisode, SameSeedSameRun) {
   EXPECT_EQ(a.trace.size(), b.trace.size());
   // The JSON, field for field, once the wall-time fields are blanked.
   const auto without_wall = [](EpisodeResult r) {
-    r.wall_s = r.real_time_factor = r.control_ms_mean = r.control_ms_p99 = 0.0;
+    r.wall_s = r.real_time_factor = r.cpu_s = r.control_ms_mean = r.control_ms_p99 = 0.0;
     return EpisodeJson(r);
   };
   EXPECT_EQ(without_wall(a), without_wall(b));
