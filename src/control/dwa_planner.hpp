@@ -86,6 +86,7 @@ class DwaPlanner : public LocalPlanner {
   std::string_view name() const override { return name_; }
   LocalPlan Compute(const LocalPlanInput& input) override;
   double clearance_reach_m() const override { return config_.clearance_horizon_m; }
+  bool memoryless() const override { return true; }
 
  private:
   /// Plan with any callable clearance (Compute passes the rolling window's, inlined).

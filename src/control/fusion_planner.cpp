@@ -8,6 +8,7 @@
 #include "core/angles.hpp"
 #include "core/check.hpp"
 #include "core/shared_cache.hpp"
+#include "core/text.hpp"
 #include "map/distance_field.hpp"
 #include "map/grid_traversal.hpp"
 #include "planning/planners.hpp"
@@ -64,6 +65,7 @@ FusionPlanner::FusionPlanner(const map::OccupancyGrid& known, const Vec2& goal_m
       progress_(config_.progress_step_m, config_.progress_timeout_s),
       oscillation_(config_.oscillation_window_s, config_.oscillation_flips,
                    config_.oscillation_radius_m),
+      rest_(config_.rest_timeout_s),
       recovery_(RecoveryConfigFor(config_)) {
   NAVBED_CHECK(config_.tracking.spacing_m > 0.0 && config_.tracking.lookahead_m > 0.0 &&
                config_.max_recoveries >= 0);
@@ -465,6 +467,7 @@ void FusionPlanner::StartRecovery(const Pose2& pose, double t_s, const std::stri
   ++recoveries_;
   ++recoveries_in_a_row_;
   oscillation_.Clear();
+  rest_.Clear();
   progress_.Restart(t_s);  // give the recovery time to work
   if (recoveries_in_a_row_ > config_.max_recoveries) {
     stuck_ = true;
@@ -536,7 +539,10 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   });
   const bool tight = InTightPassage(pose);
   guide_m_ = GuideFrom(pose, tight);
-  if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) recoveries_in_a_row_ = 0;
+  if (progress_.Update(tracker_.RemainingFrom(pose.p_m), t_s)) {
+    recoveries_in_a_row_ = 0;
+    rested_since_progress_ = false;
+  }
   const int manoeuvres = recovery_.manoeuvres();
   // A recovery turns the robot to the way the path goes from here (a key point ahead may lie
   // off that way: the local planner would then be turned against the path it follows).
@@ -554,6 +560,7 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   if (yielding()) {
     progress_.Restart(t_s);  // waiting for a mover is not a lack of progress
     oscillation_.Clear();
+    rest_.Clear();
   }
   if (progress_.Stalled(t_s)) {
     StartRecovery(
@@ -562,6 +569,12 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
     if (stuck_ || recovery_.active()) return Twist2{0.0, 0.0};
   } else if (oscillation_.Oscillating(t_s, pose.p_m)) {
     StartRecovery(pose, t_s, "oscillation");
+    if (stuck_ || recovery_.active()) return Twist2{0.0, 0.0};
+  } else if (local_->memoryless() && config_.rest_timeout_s > 0.0 && !rested_since_progress_ &&
+             rest_.Resting(t_s)) {
+    rested_since_progress_ = true;
+    StartRecovery(pose, t_s,
+                  "at rest by choice for " + FormatNumber(config_.rest_timeout_s) + " s");
     if (stuck_ || recovery_.active()) return Twist2{0.0, 0.0};
   }
   LocalPlanInput input;
@@ -589,6 +602,11 @@ Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s
   if (!last_local_.stoppable) ++non_stoppable_cycles_;
   for (const auto& [reason, count] : last_local_.rejected) rejections_[reason] += count;
   oscillation_.Record(t_s, pose.p_m, last_local_.command.w_radps);
+  // Resting by choice: with nothing tracked (a mover standing still may be waited for) and a
+  // command that drives to be had.
+  rest_.Record(t_s, input.obstacles.empty() && tracks_.empty() && !yielding() &&
+                        !last_local_.braking && last_local_.can_translate &&
+                        AtRest(twist, last_local_.command));
   return last_local_.command;
 }
 

@@ -15,8 +15,10 @@
 ///   Control(): track the next key point (advance when within key_point_radius_m of it or
 ///              past it along the path), the guide no farther than lookahead_m along the path;
 ///              the local planner picks (v, w). A progress checker (no progress over
-///              progress_timeout_s) and an oscillation detector (the turn direction flips often
-///              while the robot stays put) start a recovery. A robot at rest that the local planner
+///              progress_timeout_s), an oscillation detector (the turn direction flips often
+///              while the robot stays put) and a rest detector (the local planner keeps the
+///              robot at rest for rest_timeout_s though it could drive, nothing tracked; once
+///              between two progresses) start a recovery. A robot at rest that the local planner
 ///              would leave frozen inside its footprint margin may move with a footprint shrunk to
 ///              what it has (an "escape", counted). The recoveries, in turn: clear the
 ///              sensed cells, replan and rotate towards the (new) guide; back off (replanning
@@ -161,6 +163,12 @@ struct FusionConfig {
   int oscillation_flips = 8;                 ///< turn-direction flips within it that count
   double oscillation_radius_m = 0.3;         ///< ... while the robot moved less than this
   int max_recoveries = 6;                    ///< in a row without progress, then stuck()
+  /// A memoryless local planner (LocalPlanner::memoryless) keeping the robot at rest by choice
+  /// this long (RestDetector: nothing moving tracked, a command that drives there to be had)
+  /// starts a recovery, once between
+  /// two progresses (the recoveries after it wait for the progress timeout, so that
+  /// max_recoveries still spans that much time); 0: never.
+  double rest_timeout_s = 1.0;
   /// Yielding (control/refuge.hpp), for a disc robot with tracked movers: when the local
   /// planner brakes or drives into a predicted contact within yield_threat_s, and a mover's
   /// predicted disc would touch the robot where it stands within that time, in a passage too
@@ -345,6 +353,8 @@ class FusionPlanner {
   ScanTracker scan_tracker_;  ///< with config_.scan_tracking
   ProgressChecker progress_;
   OscillationDetector oscillation_;
+  RestDetector rest_;
+  bool rested_since_progress_ = false;  ///< the rest detector's recovery since the last progress
   RecoveryMotion recovery_;
   std::vector<Cell> first_path_cells_;
   LocalPlan last_local_;

@@ -112,6 +112,11 @@ class LocalPlanner {
   /// beyond it, all clearances may read as this (the window's reach is at least the footprint
   /// radius plus this plus 5 cm).
   virtual double clearance_reach_m() const = 0;
+  /// Whether the command is a function of the input alone (no memory, no waiting on purpose):
+  /// then a planner that keeps the robot at rest while it could drive, with nothing moving,
+  /// would do so for ever, and the fusion planner's rest detector ends that with a recovery
+  /// (FusionConfig::rest_timeout_s). False, the default, for a planner that may mean to wait.
+  virtual bool memoryless() const { return false; }
 };
 
 /// What every local planner is built from (the scenario's robot and timing); each planner's

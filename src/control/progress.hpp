@@ -1,8 +1,9 @@
 #pragma once
-/// The fusion planner's two watchdogs (after Nav2's progress checker and its oscillation
+/// The fusion planner's three watchdogs (after Nav2's progress checker and its oscillation
 /// check): a ProgressChecker that says when the remaining path length has not fallen by a
-/// step for a while, and an OscillationDetector that says when the commanded turn keeps
-/// flipping while the robot stays put. Either starts a recovery. Pure; deterministic.
+/// step for a while, an OscillationDetector that says when the commanded turn keeps flipping
+/// while the robot stays put, and a RestDetector that says when the local planner keeps the
+/// robot at rest though it could drive. Each starts a recovery. Pure; deterministic.
 
 #include <deque>
 
@@ -61,5 +62,34 @@ class OscillationDetector {
   double radius_m_;
   std::deque<CommandSample> history_;
 };
+
+/// The local planner stayed at rest by choice for `hold_s` in a row: each cycle the robot was at
+/// rest and the command kept it so (no translation, a turn slower than 0.1 rad/s) while some
+/// command could have driven it, and nothing moving was tracked (it might be waited for). In a
+/// world that stands still the next cycle sees what this one saw, so the planner is in a minimum of
+/// its costs it will not leave (the DWA from rest beside an obstacle the path goes round: every
+/// forward arc leaves the path, and the path term outweighs the speed term); waiting out the
+/// progress timeout would only cost time.
+class RestDetector {
+ public:
+  explicit RestDetector(double hold_s) : hold_s_(hold_s) {}
+  /// This cycle: whether the robot rests by choice (see above).
+  void Record(double t_s, bool resting_by_choice);
+  bool Resting(double t_s) const { return resting_ && t_s - since_s_ >= hold_s_; }
+  void Clear() { resting_ = false; }
+
+ private:
+  double hold_s_;
+  bool resting_ = false;
+  double since_s_ = 0.0;
+};
+
+/// Turns slower than this are no turn to the watchdogs, rad/s; speeds slower than this no
+/// motion, m/s.
+inline constexpr double kSlowTurnRadps = 0.1;
+inline constexpr double kSlowSpeedMps = 0.01;
+/// Whether `command`, from `twist`, keeps the robot at rest: both slower than kSlowSpeedMps
+/// and kSlowTurnRadps.
+bool AtRest(const Twist2& twist, const Twist2& command);
 
 }  // namespace navbed::control

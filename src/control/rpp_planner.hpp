@@ -50,6 +50,7 @@ class RppPlanner : public LocalPlanner {
   std::string_view name() const override { return "rpp"; }
   LocalPlan Compute(const LocalPlanInput& input) override;
   double clearance_reach_m() const override { return config_.proximity_distance_m; }
+  bool memoryless() const override { return true; }
 
   /// The carrot on `path_m` (world frame) for a robot at `p_m` and lookahead `lookahead_m`:
   /// the first point where the polyline, walked from its start, leaves the circle; the last

@@ -165,6 +165,29 @@ TEST(OscillationDetector, FlipsInPlaceOverTheWindow) {
   EXPECT_FALSE(detector.Oscillating(4.0, Vec2(1.0, 1.0)));
 }
 
+TEST(RestDetector, RestingIsEveryCycleOfTheHoldAtRestByChoice) {
+  RestDetector rest(1.0);
+  for (int k = 0; k <= 9; ++k) rest.Record(2.0 + 0.1 * k, true);
+  EXPECT_FALSE(rest.Resting(2.9));  // 0.9 s of it
+  rest.Record(3.0, true);
+  EXPECT_TRUE(rest.Resting(3.0));
+  rest.Record(3.1, false);  // one cycle that drives (or had no choice) starts it over
+  EXPECT_FALSE(rest.Resting(3.1));
+  for (int k = 2; k <= 11; ++k) rest.Record(3.0 + 0.1 * k, true);
+  EXPECT_FALSE(rest.Resting(4.1));  // from 3.2 s: 0.9 s
+  EXPECT_TRUE(rest.Resting(4.2));
+  rest.Clear();
+  EXPECT_FALSE(rest.Resting(4.2));
+}
+
+TEST(AtRest, BothTheTwistAndTheCommandBelowTheSlowSpeeds) {
+  EXPECT_TRUE(AtRest(Twist2{0.0, 0.0}, Twist2{0.0, 0.0}));
+  EXPECT_TRUE(AtRest(Twist2{1e-17, 0.01}, Twist2{0.0, -0.03}));
+  EXPECT_FALSE(AtRest(Twist2{0.0, 0.0}, Twist2{kSlowSpeedMps, 0.0}));    // it drives off
+  EXPECT_FALSE(AtRest(Twist2{0.0, 0.0}, Twist2{0.0, -kSlowTurnRadps}));  // it turns
+  EXPECT_FALSE(AtRest(Twist2{0.2, 0.0}, Twist2{0.0, 0.0}));              // it is braking
+}
+
 // Rotating towards the guide: the short way at the configured speed, over when facing it.
 TEST(RecoveryMotion, RotatesTheShortWayUntilFacingTheGuide) {
   const map::OccupancyGrid known(10, 10, 1.0);

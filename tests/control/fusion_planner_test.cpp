@@ -120,6 +120,59 @@ TEST(FusionPlanner, RecoversThenGivesUpWithoutProgress) {
   EXPECT_EQ(after.w_radps, 0.0);
 }
 
+// A local planner that keeps the robot where it is although it could drive (can_translate): a
+// minimum of its costs it will not leave, when it is memoryless.
+class RestingPlanner : public LocalPlanner {
+ public:
+  explicit RestingPlanner(bool memoryless) : memoryless_(memoryless) {}
+  std::string_view name() const override { return "resting"; }
+  bool memoryless() const override { return memoryless_; }
+  LocalPlan Compute(const LocalPlanInput&) override {
+    LocalPlan plan;
+    plan.can_translate = true;
+    return plan;
+  }
+  double clearance_reach_m() const override { return 0.05; }
+
+ private:
+  bool memoryless_;
+};
+
+// Resting by choice starts a recovery after rest_timeout_s, not progress_timeout_s, once
+// between two progresses; never with rest_timeout_s 0, with a mover tracked (it may be waited
+// for), or for a planner that may mean to wait (not memoryless).
+TEST(FusionPlanner, RestingByChoiceStartsARecoveryOnceBeforeTheProgressTimeout) {
+  const auto recovery_times = [](double rest_timeout_s, bool tracked, bool memoryless = true) {
+    Room room;
+    room.config.rest_timeout_s = rest_timeout_s;
+    room.config.rotate_max_s = 0.5;
+    FusionPlanner fusion(room.known, room.goal, room.config,
+                         std::make_unique<RestingPlanner>(memoryless));
+    EXPECT_TRUE(fusion.Start(room.start, 0.0));
+    if (tracked) fusion.OnTracks({TrackedObstacle{1, Vec2(15.0, 2.0), Vec2::Zero(), 0.3}}, 0.0);
+    std::vector<double> times;
+    for (double t = 0.0; t < 14.0; t += 0.1) {
+      fusion.Control(room.start, Twist2{0.0, 0.0}, t);
+      for (const FusionEvent& e : fusion.events()) {
+        if (e.kind == "recovery" && (times.empty() || e.t_s > times.back())) times.push_back(e.t_s);
+      }
+    }
+    return times;
+  };
+  const std::vector<double> resting = recovery_times(1.0, false);
+  ASSERT_GE(resting.size(), 2u);
+  EXPECT_GE(resting[0], 1.0);  // ten cycles at rest, then the recovery
+  EXPECT_LE(resting[0], 1.0 + 0.1 + 1e-9);
+  // The next waits for the progress timeout (6 s) from the first.
+  EXPECT_GT(resting[1], resting[0] + 6.0);
+  EXPECT_LE(resting[1], resting[0] + 6.0 + 0.1 + 1e-9);
+  for (const std::vector<double>& none :
+       {recovery_times(0.0, false), recovery_times(1.0, true), recovery_times(1.0, false, false)}) {
+    ASSERT_FALSE(none.empty());
+    EXPECT_GT(none[0], 6.0);  // the progress timeout alone
+  }
+}
+
 // Driving along the path is progress: no recovery.
 TEST(FusionPlanner, ProgressAlongThePathStartsNoRecovery) {
   Room room;
