@@ -172,19 +172,47 @@ double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_
   const int cj = static_cast<int>(std::floor(local.y()));
   double best = search_radius_m;
   // A square whose squared distance (in cells) is above the best's by more than hypot's
-  // rounding cannot be nearer: it takes no hypot (the same minimum to the bit).
+  // rounding cannot be nearer: it takes no hypot (the same minimum to the bit, in any order).
   double beyond = best / res * (best / res) * (1.0 + 1e-12);
-  // Cells outside the grid count as blocked, so the window may extend past the border.
-  for (int j = cj - reach; j <= cj + reach; ++j) {
-    const double dy = std::max({j - local.y(), local.y() - (j + 1), 0.0});
-    if (dy * dy > beyond) continue;
-    for (int i = ci - reach; i <= ci + reach; ++i) {
-      const double dx = std::max({i - local.x(), local.x() - (i + 1), 0.0});
-      if (dx * dx + dy * dy > beyond || !grid.IsBlocked(Cell{i, j})) continue;
-      const double d = res * std::hypot(dx, dy);
-      if (d < best) {
-        best = d;
-        beyond = best / res * (best / res) * (1.0 + 1e-12);
+  const auto consider = [&](int i, double dx, int j, double dy) {
+    // Cells outside the grid count as blocked, so the window may extend past the border.
+    if (!grid.IsBlocked(Cell{i, j})) return;
+    const double d = res * std::hypot(dx, dy);
+    if (d < best) {
+      best = d;
+      beyond = best / res * (best / res) * (1.0 + 1e-12);
+    }
+  };
+  // Rows, and the cells of each row, outward from p's cell: their distances grow outward, so
+  // each direction stops at the first beyond the best so far, which shrinks early this way.
+  const auto row = [&](int j, double dy) {
+    for (int k = 0; k <= reach; ++k) {
+      const double dx = std::max(ci + k - local.x(), 0.0);
+      if (dx * dx + dy * dy > beyond) break;
+      consider(ci + k, dx, j, dy);
+    }
+    for (int k = 1; k <= reach; ++k) {
+      const double dx = std::max(local.x() - (ci - k + 1), 0.0);
+      if (dx * dx + dy * dy > beyond) break;
+      consider(ci - k, dx, j, dy);
+    }
+  };
+  bool up = true, down = true;
+  for (int k = 0; k <= reach && (up || down); ++k) {
+    if (up) {
+      const double dy = std::max(cj + k - local.y(), 0.0);
+      if (dy * dy > beyond) {
+        up = false;
+      } else {
+        row(cj + k, dy);
+      }
+    }
+    if (down && k > 0) {
+      const double dy = std::max(local.y() - (cj - k + 1), 0.0);
+      if (dy * dy > beyond) {
+        down = false;
+      } else {
+        row(cj - k, dy);
       }
     }
   }
