@@ -40,6 +40,30 @@ bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b) {
   return true;
 }
 
+bool LineOfSight(const map::OccupancyGrid& grid, const map::DistanceField& field, Cell a, Cell b) {
+  if (grid.IsBlocked(a) || grid.IsBlocked(b)) return false;
+  // A point whose distance to every blocked cell is at least L sees the segment's points closer
+  // than L with a distance above 0: clear. Each ball's centre lies inside the one before
+  // (shrunk by 1e-9 against rounding), so the balls cover the segment without a gap.
+  // A short walk costs less than the balls, and so does a start within two cells of an
+  // obstacle (the field's exact value at a's centre says so without a square root).
+  constexpr int kShortCells = 8, kMaxBalls = 16;
+  const double res = grid.resolution_m();
+  double free_m = field.distances_m()[grid.Index(a)];
+  if (std::max(std::abs(b.i - a.i), std::abs(b.j - a.j)) < kShortCells || free_m < 2.0 * res)
+    return LineOfSight(grid, a, b);
+  const Vec2 from = grid.CellCenter(a), to = grid.CellCenter(b);
+  const double length = (to - from).norm();
+  const Vec2 along = (to - from) / length;
+  double t = 0.0;
+  for (int k = 0; k < kMaxBalls && free_m >= res; ++k) {  // near an obstacle the cells decide
+    if (t + free_m > length * (1.0 + 1e-9)) return true;
+    t += free_m * (1.0 - 1e-9);
+    free_m = map::FieldLowerBound(grid, field, from + t * along, 0.0);
+  }
+  return LineOfSight(grid, a, b);
+}
+
 namespace {
 
 

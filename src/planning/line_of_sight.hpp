@@ -5,6 +5,7 @@
 /// between two blocked cells that touch at a corner. Cells outside the grid are blocked.
 
 #include "core/geometry.hpp"
+#include "map/distance_field.hpp"
 #include "map/occupancy_grid.hpp"
 
 namespace navbed::planning {
@@ -12,6 +13,11 @@ namespace navbed::planning {
 /// Line of sight between the centres of cells a and b, exact (integer arithmetic on the
 /// half-cell lattice). O(|a - b|) cells visited.
 bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b);
+/// The same answer, with `field` (the grid's, outside blocked) proving a long clear segment
+/// by a few lookups: balls free of every blocked cell (FieldLowerBound) strung along it from a
+/// to b. Where they do not reach (within a cell of an obstacle, or after a few), the walk above
+/// decides.
+bool LineOfSight(const map::OccupancyGrid& grid, const map::DistanceField& field, Cell a, Cell b);
 
 /// The smallest distance from the segment p-q (world frame, m) to a blocked cell or the
 /// outside of the grid, capped at `cap_m`; 0 when the segment enters a blocked cell. Exact

@@ -10,6 +10,8 @@ PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& re
   constexpr double kSqrt2 = 1.41421356237309504880;
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* cells = grid.cells().data();
+  // The grid's field proves long lines of sight in a few lookups (one field per grid, shared).
+  const std::shared_ptr<const map::DistanceField> field = map::SharedDistanceField(grid);
   const auto start_index = static_cast<std::int32_t>(
       grid.InBounds(request.start) ? grid.Index(request.start) : 0);
   // Calls visit(next_index, ni, nj, step_cost) for each legal grid move from (i, j).
@@ -35,7 +37,7 @@ PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& re
   auto settle = [&](Expansion& at) {
     if (at.parent < 0) return;
     const Cell parent = grid.CellAt(static_cast<std::size_t>(at.parent));
-    if (LineOfSight(grid, parent, Cell{at.i, at.j})) return;
+    if (LineOfSight(grid, *field, parent, Cell{at.i, at.j})) return;
     double best = std::numeric_limits<double>::infinity();
     for_each_move(at.i, at.j, [&](std::size_t next, int, int, double cost) {
       const auto n = static_cast<std::uint32_t>(next);

@@ -138,6 +138,30 @@ TEST(LineOfSight, MatchesBruteForceOnRandomGrids) {
   }
 }
 
+// With the grid's field (balls proving long clear segments) the same answers, on grids sparse
+// enough that most segments are long and clear, and dense ones where the cells decide.
+TEST(LineOfSight, WithAFieldMatchesBruteForce) {
+  Rng rng(5);
+  int clear = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const double fill = trial % 2 == 0 ? rng.Uniform(0.0, 0.03) : rng.Uniform(0.05, 0.3);
+    const double res = trial % 3 == 0 ? 1.0 : 0.05;
+    const OccupancyGrid grid = map::testing::RandomGrid(rng, 90, 70, fill, res);
+    const map::DistanceField field(grid);
+    for (int k = 0; k < 200; ++k) {
+      const Cell a{static_cast<int>(rng.UniformInt(0, 89)),
+                   static_cast<int>(rng.UniformInt(0, 69))};
+      const Cell b{static_cast<int>(rng.UniformInt(0, 89)),
+                   static_cast<int>(rng.UniformInt(0, 69))};
+      const bool expected = BruteLineOfSight(grid, a, b);
+      ASSERT_EQ(LineOfSight(grid, field, a, b), expected)
+          << trial << " (" << a.i << "," << a.j << ")-(" << b.i << "," << b.j << ")";
+      clear += expected;
+    }
+  }
+  EXPECT_GT(clear, 1000);  // the balls had long clear segments to prove
+}
+
 // Two blocked cells touching at a corner block a diagonal through that corner; one does not.
 TEST(LineOfSight, CornerRule) {
   const OccupancyGrid both = map::testing::GridFromRows({"#.", ".#"});
