@@ -165,9 +165,8 @@ struct FusionConfig {
   int max_recoveries = 6;                    ///< in a row without progress, then stuck()
   /// A memoryless local planner (LocalPlanner::memoryless) keeping the robot at rest by choice
   /// this long (RestDetector: nothing moving tracked, a command that drives there to be had)
-  /// starts a recovery, once between
-  /// two progresses (the recoveries after it wait for the progress timeout, so that
-  /// max_recoveries still spans that much time); 0: never.
+  /// starts a recovery, once between two progresses (the recoveries after it wait for the
+  /// progress timeout, so that max_recoveries still spans that much time); 0: never.
   double rest_timeout_s = 1.0;
   /// Yielding (control/refuge.hpp), for a disc robot with tracked movers: when the local
   /// planner brakes or drives into a predicted contact within yield_threat_s, and a mover's

@@ -63,13 +63,21 @@ class OscillationDetector {
   std::deque<CommandSample> history_;
 };
 
-/// The local planner stayed at rest by choice for `hold_s` in a row: each cycle the robot was at
-/// rest and the command kept it so (no translation, a turn slower than 0.1 rad/s) while some
-/// command could have driven it, and nothing moving was tracked (it might be waited for). In a
-/// world that stands still the next cycle sees what this one saw, so the planner is in a minimum of
-/// its costs it will not leave (the DWA from rest beside an obstacle the path goes round: every
-/// forward arc leaves the path, and the path term outweighs the speed term); waiting out the
-/// progress timeout would only cost time.
+/// Turns slower than this are no turn to the watchdogs, rad/s; speeds slower than this no
+/// motion, m/s.
+inline constexpr double kSlowTurnRadps = 0.1;
+inline constexpr double kSlowSpeedMps = 0.01;
+/// Whether `command`, from `twist`, keeps the robot at rest: both slower than kSlowSpeedMps
+/// and kSlowTurnRadps.
+bool AtRest(const Twist2& twist, const Twist2& command);
+
+/// The local planner stayed at rest by choice for `hold_s` in a row: each cycle the robot was
+/// at rest and the command kept it so (AtRest) while some command could have driven it, and
+/// nothing moving was tracked (it might be waited for). In a world that stands still the next
+/// cycle sees what this one saw, so a memoryless planner is in a minimum of its costs it will
+/// not leave (the DWA from rest beside an obstacle the path goes round: every forward arc
+/// leaves the path, and the path term outweighs the speed term); waiting out the progress
+/// timeout would only cost time.
 class RestDetector {
  public:
   explicit RestDetector(double hold_s) : hold_s_(hold_s) {}
@@ -83,13 +91,5 @@ class RestDetector {
   bool resting_ = false;
   double since_s_ = 0.0;
 };
-
-/// Turns slower than this are no turn to the watchdogs, rad/s; speeds slower than this no
-/// motion, m/s.
-inline constexpr double kSlowTurnRadps = 0.1;
-inline constexpr double kSlowSpeedMps = 0.01;
-/// Whether `command`, from `twist`, keeps the robot at rest: both slower than kSlowSpeedMps
-/// and kSlowTurnRadps.
-bool AtRest(const Twist2& twist, const Twist2& command);
 
 }  // namespace navbed::control
