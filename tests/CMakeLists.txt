@@ -90,9 +90,9 @@ add_test(NAME lint.layers_checker_rejects_violations
 set_tests_properties(lint.layers_checker_rejects_violations PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(lint.layers lint.layers_checker_rejects_violations PROPERTIES LABELS "unit;lint")
 
-# tools/barn/mirror.py (a BARN world's mirror image) against geometry.
+# tools/barn/mirror.py (a BARN world's mirror image) against geometry; it starts navbed (label cli).
 add_test(NAME tools.barn_mirror COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/barn/mirror_test.py $<TARGET_FILE:navbed>)
-set_tests_properties(tools.barn_mirror PROPERTIES LABELS "unit")
+set_tests_properties(tools.barn_mirror PROPERTIES LABELS "unit;cli")
 
 # Slurm (label slurm): the sweep on a throwaway local cluster equals one navbed batch, and a
 # cancelled task resubmitted resumes (tools/slurm/test; installs slurm-wlm and munge when
