@@ -59,6 +59,8 @@ namespace navbed::control {
 
 /// The margin the footprint keeps in a tight passage, m (FusionConfig::tight_margin_m).
 inline constexpr double kTightMarginM = 0.005;
+/// FusionConfig::rest_timeout_s's default, s.
+inline constexpr double kRestTimeoutS = 1.0;
 /// The top speed in a tight passage, m/s: slow enough that the robot's arc between two control
 /// cycles keeps to the rollouts' (its wheels ramp to each command).
 inline constexpr double kTightSpeedMps = 0.25;
@@ -167,7 +169,7 @@ struct FusionConfig {
   /// this long (RestDetector: nothing moving tracked, a command that drives there to be had)
   /// starts a recovery, once between two progresses (the recoveries after it wait for the
   /// progress timeout, so that max_recoveries still spans that much time); 0: never.
-  double rest_timeout_s = 1.0;
+  double rest_timeout_s = kRestTimeoutS;
   /// Yielding (control/refuge.hpp), for a disc robot with tracked movers: when the local
   /// planner brakes or drives into a predicted contact within yield_threat_s, and a mover's
   /// predicted disc would touch the robot where it stands within that time, in a passage too

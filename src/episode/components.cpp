@@ -77,6 +77,7 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   config.yield = s.planner.yield;
   config.tight_margin_m = s.planner.tight_margin_m;
   config.guide_in_sight = s.planner.guide_in_sight;
+  config.rest_timeout_s = s.planner.rest_timeout_s;
   config.window.size_m = s.planner.window.size_m;
   config.window.resolution_m = s.planner.window.resolution_m;
   config.window_memory = s.planner.window.memory;

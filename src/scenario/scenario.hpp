@@ -350,6 +350,9 @@ struct PlannerConfig {
   /// the path bends away from the line to it (control::FusionConfig::guide_in_sight); false:
   /// the key point always (the paper's rule).
   bool guide_in_sight = true;
+  /// A recovery once the DWA (or RPP) has kept the robot at rest by choice this long, s
+  /// (control::FusionConfig::rest_timeout_s); 0: only after the progress timeout, as before.
+  double rest_timeout_s = control::kRestTimeoutS;
 
   template <typename V>
   void Visit(V& v) {
@@ -365,6 +368,7 @@ struct PlannerConfig {
     v("yield", yield);
     v("tight_margin_m", tight_margin_m, NumberRule::Between(0.0, 0.05));
     v("guide_in_sight", guide_in_sight);
+    v("rest_timeout_s", rest_timeout_s, NumberRule::Between(0.0, 60.0));
   }
 };
 
