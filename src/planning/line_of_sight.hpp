@@ -15,8 +15,9 @@ namespace navbed::planning {
 bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b);
 /// The same answer, with `field` (the grid's, outside blocked) proving a long clear segment
 /// by a few lookups: balls free of every blocked cell (FieldLowerBound) strung along it from a
-/// to b. Where they do not reach (within a cell of an obstacle, or after a few), the walk above
-/// decides.
+/// to b. The walk above decides a segment under 8 cells long, one whose start is within two
+/// cells of an obstacle, and one the balls do not cover (one comes within a cell of an
+/// obstacle, or 16 do not reach b).
 bool LineOfSight(const map::OccupancyGrid& grid, const map::DistanceField& field, Cell a, Cell b);
 
 /// The smallest distance from the segment p-q (world frame, m) to a blocked cell or the
