@@ -135,6 +135,7 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
   NAVBED_CHECK(options.cap_m >= 0.0, options.cap_m);
   width_ = grid.width();
   height_ = grid.height();
+  options_ = options;
   const std::size_t cells = grid.cell_count();
   std::vector<double>& column_pass = scratch_;
   column_pass.resize(cells);
@@ -162,36 +163,47 @@ double DistanceField::Distance(Cell c) const {
   return distances_m_[static_cast<std::size_t>(c.j) * width_ + c.i];
 }
 
-double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_radius_m) {
-  NAVBED_CHECK(p_m.allFinite() && std::isfinite(search_radius_m) && search_radius_m >= 0.0,
-               p_m.x(), p_m.y(), search_radius_m);
+namespace {
+
+/// PointClearance's search (see the header) where the nearest blocked square is known to lie
+/// no nearer than `inner` cells from p (so nearer cells are free and need no look) and no
+/// farther than `outer` cells (the search's first bound): the minimum of the same distances, so
+/// the same value to the bit as a search of every cell.
+double ClearanceSearch(const OccupancyGrid& grid, const Vec2& p_m, double search_radius_m,
+                       double inner, double outer) {
   const double res = grid.resolution_m();
   const Vec2 local = (p_m - grid.origin_m()) / res;  // in cells
   const int reach = static_cast<int>(std::ceil(search_radius_m / res)) + 1;
   const int ci = static_cast<int>(std::floor(local.x()));
   const int cj = static_cast<int>(std::floor(local.y()));
   double best = search_radius_m;
-  // A square whose squared distance (in cells) is above the best's by more than hypot's
+  // A square whose squared distance (in cells) is above the bound's by more than hypot's
   // rounding cannot be nearer: it takes no hypot (the same minimum to the bit, in any order).
-  double beyond = best / res * (best / res) * (1.0 + 1e-12);
+  const auto beyond_of = [](double cells) { return cells * cells * (1.0 + 1e-12); };
+  double beyond = beyond_of(std::min(best / res, outer));
+  const double inner_sq = inner * inner;
   const auto consider = [&](int i, double dx, int j, double dy) {
     // Cells outside the grid count as blocked, so the window may extend past the border.
     if (!grid.IsBlocked(Cell{i, j})) return;
     const double d = res * std::hypot(dx, dy);
     if (d < best) {
       best = d;
-      beyond = best / res * (best / res) * (1.0 + 1e-12);
+      beyond = std::min(beyond, beyond_of(best / res));
     }
   };
   // Rows, and the cells of each row, outward from p's cell: their distances grow outward, so
   // each direction stops at the first beyond the best so far, which shrinks early this way.
+  // A row's cells nearer than `inner` are skipped: the walk starts a cell short of that circle.
+  const double fx = local.x() - ci;  // p within its cell, [0, 1)
   const auto row = [&](int j, double dy) {
-    for (int k = 0; k <= reach; ++k) {
+    const double skip = inner_sq > dy * dy ? std::sqrt(inner_sq - dy * dy) : 0.0;
+    // Right: cell ci + k is dx = k - fx away (k >= 1); left: ci - k is k - 1 + fx away.
+    for (int k = std::max(0, static_cast<int>(fx + skip) - 1); k <= reach; ++k) {
       const double dx = std::max(ci + k - local.x(), 0.0);
       if (dx * dx + dy * dy > beyond) break;
       consider(ci + k, dx, j, dy);
     }
-    for (int k = 1; k <= reach; ++k) {
+    for (int k = std::max(1, static_cast<int>(skip - fx)); k <= reach; ++k) {
       const double dx = std::max(local.x() - (ci - k + 1), 0.0);
       if (dx * dx + dy * dy > beyond) break;
       consider(ci - k, dx, j, dy);
@@ -217,6 +229,34 @@ double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_
     }
   }
   return best;
+}
+
+}  // namespace
+
+double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_radius_m) {
+  NAVBED_CHECK(p_m.allFinite() && std::isfinite(search_radius_m) && search_radius_m >= 0.0, p_m.x(),
+               p_m.y(), search_radius_m);
+  return ClearanceSearch(grid, p_m, search_radius_m, 0.0, kInf);
+}
+
+double PointClearance(const OccupancyGrid& grid, const DistanceField& field, const Vec2& p_m,
+                      double search_radius_m) {
+  NAVBED_CHECK(p_m.allFinite() && std::isfinite(search_radius_m) && search_radius_m >= 0.0, p_m.x(),
+               p_m.y(), search_radius_m);
+  NAVBED_CHECK(field.width() == grid.width() && field.height() == grid.height() &&
+               field.options().outside_is_blocked);
+  const auto cell = grid.CellContaining(p_m);
+  if (!cell || !std::isfinite(field.Distance(*cell)))
+    return ClearanceSearch(grid, p_m, search_radius_m, 0.0, kInf);
+  // The field is exact at the cell's centre and 1-Lipschitz: p's distance is within the
+  // centre's offset of it. The slack (a millionth of a cell, far above the rounding of these
+  // few operations) keeps both bounds on the safe side.
+  const double res = grid.resolution_m();
+  const double offset = (p_m - grid.CellCenter(*cell)).norm() / res;
+  const double at_centre = field.Distance(*cell) / res;
+  const double slack = 1e-6;
+  return ClearanceSearch(grid, p_m, search_radius_m, std::max(0.0, at_centre - offset - slack),
+                         at_centre + offset + slack);
 }
 
 OccupancyGrid Inflate(const OccupancyGrid& grid, const DistanceField& field, double radius_m) {

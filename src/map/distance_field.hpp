@@ -46,10 +46,13 @@ class DistanceField {
   double Distance(Cell c) const;
   /// All distances, row-major from the bottom row, m.
   const std::vector<double>& distances_m() const { return distances_m_; }
+  /// The options it was computed with.
+  const DistanceFieldOptions& options() const { return options_; }
 
  private:
   int width_ = 0;
   int height_ = 0;
+  DistanceFieldOptions options_;
   std::vector<double> distances_m_;
   std::vector<double> scratch_;  ///< the first pass's output
 };
@@ -120,6 +123,14 @@ inline double FieldLowerBound(const OccupancyGrid& grid, const DistanceField& fi
 /// blocked), m, searched out to `search_radius_m`: the result is min(true distance,
 /// search_radius_m). Cost O((search_radius / resolution)^2); meant for one-off checks.
 double PointClearance(const OccupancyGrid& grid, const Vec2& p_m, double search_radius_m);
+/// The same value to the bit with `field`, the grid's field (with the outside blocked, as
+/// the default options have it; with a cap, points beyond it are searched as above): the nearest
+/// blocked square lies within the offset from p's cell centre of that centre's distance, so only
+/// the ring of cells between those two circles is searched (on Stage's 0.02 m cave, a robot's
+/// clearance against walls half a metre away: a ring of about two hundred cells instead of a disc
+/// of some thousand).
+double PointClearance(const OccupancyGrid& grid, const DistanceField& field, const Vec2& p_m,
+                      double search_radius_m);
 
 /// The grid with every cell blocked whose centre lies closer than `radius_m` (strictly) to a
 /// blocked cell or, when the field treats it so, to the outside: the cells where a disc of that

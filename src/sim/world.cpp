@@ -457,7 +457,7 @@ struct World::Impl {
     double nearest = footprint ? FootprintStaticClearance(pose) + robot_spec.radius_m
                      : at_centre - offset > exact_within
                          ? at_centre - offset
-                         : map::PointClearance(grid, pose.p_m, at_centre + res);
+                         : map::PointClearance(grid, *field, pose.p_m, at_centre + res);
     for (const auto& m : moving) {
       if (!m->present) continue;
       const Vec2 from_body = pose.p_m - m->spec.motion.position_m();

@@ -198,5 +198,28 @@ TEST(PointClearance, MatchesBruteForceAtRandomPoints) {
   }
 }
 
+// With the grid's field the search skips the cells the field proves free and stops where it
+// proves the nearest lies: the same value to the bit as the search of every cell, on random
+// grids at random points (some off the grid, some on cell edges) and search radii.
+TEST(PointClearance, WithAFieldMatchesTheFullSearchBitForBit) {
+  Rng rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int width = static_cast<int>(rng.UniformInt(1, 60));
+    const int height = static_cast<int>(rng.UniformInt(1, 60));
+    const double res = rng.Uniform(0.02, 0.5);
+    const OccupancyGrid grid = testing::RandomGrid(rng, width, height, rng.Uniform(0.0, 0.15), res);
+    const DistanceField field(grid);
+    for (int k = 0; k < 200; ++k) {
+      Vec2 local(rng.Uniform(-2.0, width + 2.0), rng.Uniform(-2.0, height + 2.0));
+      if (k % 4 == 0) local.x() = std::round(local.x());  // on a vertical cell edge
+      const Vec2 p = grid.origin_m() + res * local;
+      const double cap = rng.Uniform(0.0, 0.7 * res * std::max(width, height));
+      const double full = PointClearance(grid, p, cap);
+      ASSERT_EQ(PointClearance(grid, field, p, cap), full) << trial << " " << k;
+      ASSERT_NEAR(full, std::min(cap, std::max(0.0, BruteDistance(grid, p, true))), 1e-12);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navbed::map
