@@ -2,7 +2,7 @@ navbed_module(core
   SOURCES core/error.cpp core/file_io.cpp core/footprint.cpp core/rng.cpp core/text.cpp
   DEPS Eigen3::Eigen)
 navbed_module(map
-  SOURCES map/connectivity.cpp map/distance_field.cpp map/incremental_inflation.cpp map/map_io.cpp map/moving_ai_scen.cpp
+  SOURCES map/block_grid.cpp map/connectivity.cpp map/distance_field.cpp map/incremental_inflation.cpp map/map_io.cpp map/moving_ai_scen.cpp
           map/npy.cpp map/occupancy_grid.cpp map/rectangles.cpp map/sdf_world.cpp map/shapes.cpp
           map/yaml_document.cpp
   DEPS navbed_core

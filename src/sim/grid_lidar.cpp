@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "core/check.hpp"
-#include "map/distance_field.hpp"
 #include "map/grid_traversal.hpp"
 
 namespace navbed::sim {
@@ -13,42 +12,23 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A leap costs a field lookup, a walked cell a few additions: the ray leaps only where it skips
-// this many cells (at 2, 4, 6, 8 and 10: Stage's 0.02 m cave 230-244x against 216x walking
-// every cell; BARN's 0.05 m worlds, whose rays are short, 2-6 % slower at 2 to 6).
-constexpr double kLeapCells = 8.0;
-
-// How far along the ray the walk through the cells may start: with the grid's field, the ray
-// leaps while the nearest blocked cell is at least kLeapCells away (by the field's lower bound),
-// each leap a cell short of that distance, so the walk starts in a free cell with no blocked one
-// passed; 0 without a field.
-double FreeRun(const map::OccupancyGrid& grid, const map::DistanceField* field,
-               const Vec2& origin_m, const Vec2& direction, double max_range_m) {
-  if (field == nullptr) return 0.0;
-  const double res = grid.resolution_m();
-  double t = 0.0;
-  while (t <= max_range_m) {
-    const double clear = map::FieldLowerBound(grid, *field, origin_m + t * direction, 0.0);
-    if (clear < kLeapCells * res) break;
-    t += clear - res;
-  }
-  return t;
-}
+// Blocks pay where a ray can cross whole ones: from a range of two blocks' side (measured, ns a
+// ray: Stage's 0.02 m cave 135 against 308 leaping by the distance field as before, BARN's
+// world 120 127 against 189; on the paper's 1 m map, 6-cell rays, the cell walk alone is
+// fastest: 39 against 46 with blocks and 56 leaping).
+constexpr int kBlockWalkCells = 2 << map::BlockGrid::kShift;
 
 // Distance to the first blocked cell along the ray, or infinity past max_range.
-double MarchGrid(const map::OccupancyGrid& grid, const map::DistanceField* field,
-                 const Vec2& origin_m, const Vec2& direction, double max_range_m) {
-  const double from_m = FreeRun(grid, field, origin_m, direction, max_range_m);
-  if (from_m > max_range_m) return kInf;
+double MarchGrid(const map::OccupancyGrid& grid, const map::BlockGrid* blocks, const Vec2& origin_m,
+                 const Vec2& direction, double max_range_m) {
+  if (blocks && max_range_m >= kBlockWalkCells * grid.resolution_m())
+    return map::FirstBlocked(grid, *blocks, origin_m, direction, max_range_m);
   double range = kInf;
-  map::TraverseRay(
-      grid, origin_m, direction, max_range_m,
-      [&](Cell cell, double t_m) {
-        if (!grid.IsBlocked(cell)) return true;
-        range = t_m;
-        return false;
-      },
-      from_m);
+  map::TraverseRay(grid, origin_m, direction, max_range_m, [&](Cell cell, double t_m) {
+    if (!grid.IsBlocked(cell)) return true;
+    range = t_m;
+    return false;
+  });
   return range;
 }
 
@@ -91,12 +71,12 @@ double RayBox(const Vec2& origin, const Vec2& direction, const BoxShape& box) {
 
 double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angle_rad,
                double max_range_m, const std::vector<CircleShape>& circles,
-               const std::vector<BoxShape>& boxes, const map::DistanceField* field) {
+               const std::vector<BoxShape>& boxes, const map::BlockGrid* blocks) {
   NAVBED_CHECK(origin_m.allFinite() && std::isfinite(angle_rad) && max_range_m > 0.0,
                origin_m.x(), origin_m.y(), angle_rad, max_range_m);
-  NAVBED_CHECK(!field || (field->width() == grid.width() && field->height() == grid.height()));
+  NAVBED_CHECK(!blocks || blocks->Covers(grid));
   const Vec2 direction(std::cos(angle_rad), std::sin(angle_rad));
-  double range = MarchGrid(grid, field, origin_m, direction, max_range_m);
+  double range = MarchGrid(grid, blocks, origin_m, direction, max_range_m);
   for (const CircleShape& circle : circles) range = std::min(range, RayCircle(origin_m, direction, circle));
   for (const BoxShape& box : boxes) {
     // Culled by a disc around the box (radius the sum of the half extents, at least the

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "map/distance_field.hpp"
+#include "map/block_grid.hpp"
 #include "map/occupancy_grid.hpp"
 
 namespace navbed::sim {
@@ -24,13 +24,13 @@ struct BoxShape {
 
 /// Distance along the unit ray from `origin_m` at `angle_rad` to the first blocked cell (or
 /// the outside of the grid, which is blocked), circle or box, capped at `max_range_m`. A ray
-/// that starts inside an obstacle returns 0. With `field` (the grid's distance field, the
-/// outside blocked) the ray leaps through open space by the distance to the nearest obstacle
-/// before walking cells (sphere tracing): the same range to the bit, for a few lookups where a
-/// long free ray would walk hundreds of cells.
+/// that starts inside an obstacle returns 0. With `blocks` (the grid's map::BlockGrid) a ray
+/// of at least two blocks' range crosses empty blocks a block at a time (map::FirstBlocked):
+/// the same range to the bit, for a step a block where a long free ray would walk hundreds of
+/// cells.
 double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angle_rad,
                double max_range_m, const std::vector<CircleShape>& circles = {},
-               const std::vector<BoxShape>& boxes = {}, const map::DistanceField* field = nullptr);
+               const std::vector<BoxShape>& boxes = {}, const map::BlockGrid* blocks = nullptr);
 
 /// Distance along a unit ray to a circle (infinity when missed; 0 from inside).
 double RayCircle(const Vec2& origin, const Vec2& direction, const CircleShape& circle);

@@ -44,7 +44,7 @@ void ApplySensorModel(const LidarConfig& config, const std::vector<double>& angl
 
 LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
                    double time_s, const std::vector<CircleShape>& circles,
-                   const std::vector<BoxShape>& boxes, Rng& rng, const map::DistanceField* field) {
+                   const std::vector<BoxShape>& boxes, Rng& rng, const map::BlockGrid* blocks) {
   LidarScan scan;
   scan.time_s = time_s;
   scan.pose = pose;
@@ -53,7 +53,7 @@ LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, co
   scan.ranges_m.reserve(scan.angles_rad.size());
   for (const double angle : scan.angles_rad) {
     scan.ranges_m.push_back(
-        CastRay(grid, pose.p_m, pose.yaw_rad + angle, config.max_range_m, circles, boxes, field));
+        CastRay(grid, pose.p_m, pose.yaw_rad + angle, config.max_range_m, circles, boxes, blocks));
   }
   ApplySensorModel(config, scan.angles_rad, scan.ranges_m, rng);
   return scan;

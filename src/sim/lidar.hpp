@@ -44,12 +44,12 @@ struct LidarScan {
 /// -fov/2; a full circle does not repeat its first beam at +pi.
 std::vector<double> BeamAngles(const LidarConfig& config);
 
-/// One scan with the grid backend: true ranges, then noise and dropouts from `rng`. `field`:
-/// the grid's distance field, to leap through open space (CastRay), or null.
+/// One scan with the grid backend: true ranges, then noise and dropouts from `rng`. `blocks`:
+/// the grid's map::BlockGrid, to cross empty blocks in one step (CastRay), or null.
 LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
                    double time_s, const std::vector<CircleShape>& circles,
                    const std::vector<BoxShape>& boxes, Rng& rng,
-                   const map::DistanceField* field = nullptr);
+                   const map::BlockGrid* blocks = nullptr);
 
 /// Applies the config's noise, dropout, blind sector and minimum range to the true ranges of
 /// the beams at `angles_rad` (in place).

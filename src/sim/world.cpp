@@ -13,6 +13,7 @@
 #include "core/check.hpp"
 #include "core/footprint.hpp"
 #include "core/hash.hpp"
+#include "map/block_grid.hpp"
 #include "map/distance_field.hpp"
 #include "map/rectangles.hpp"
 
@@ -493,6 +494,7 @@ struct World::Impl {
   }
 
   std::shared_ptr<const map::DistanceField> field = map::SharedDistanceField(grid);
+  const map::BlockGrid blocks{grid};  ///< for the grid lidar
 };
 
 World::World(map::OccupancyGrid grid, const WorldConfig& config, const RobotSpec& robot)
@@ -592,7 +594,7 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {
     }
   }
   impl_->last_scan = sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng,
-                                   impl_->field.get());
+                                   &impl_->blocks);
   return *impl_->last_scan;
 }
 

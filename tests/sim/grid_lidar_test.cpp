@@ -6,7 +6,7 @@
 
 #include "core/angles.hpp"
 #include "core/rng.hpp"
-#include "map/distance_field.hpp"
+#include "map/block_grid.hpp"
 
 namespace navbed::sim {
 namespace {
@@ -68,10 +68,10 @@ TEST(CastRay, MatchesFineMarchingOnRandomGrids) {
   }
 }
 
-// Leaping by the distance field (sphere tracing) gives the walk's range to the bit: sparse and
-// dense random grids, origins in free space, inside obstacles and off the grid, short and
-// long maximum ranges, circles and boxes too.
-TEST(CastRay, WithTheFieldIsTheWalkToTheBit) {
+// Crossing empty blocks a block at a time gives the walk's range to the bit: sparse and dense
+// random grids, origins in free space, inside obstacles and off the grid, short and long
+// maximum ranges, circles and boxes too.
+TEST(CastRay, WithBlocksIsTheWalkToTheBit) {
   Rng rng(8);
   for (int trial = 0; trial < 40; ++trial) {
     const int w = 10 + static_cast<int>(rng.Uniform(0.0, 150.0));
@@ -81,7 +81,7 @@ TEST(CastRay, WithTheFieldIsTheWalkToTheBit) {
     for (int j = 0; j < h; ++j) {
       for (int i = 0; i < w; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(blocked));
     }
-    const map::DistanceField field(grid);
+    const map::BlockGrid blocks(grid);
     const Vec2 size = grid.resolution_m() * Vec2(w, h);
     const std::vector<CircleShape> circles{{grid.origin_m() + 0.5 * size, 0.3}};
     const std::vector<BoxShape> boxes{{grid.origin_m() + 0.25 * size, Vec2(0.2, 0.4), 0.3}};
@@ -91,8 +91,8 @@ TEST(CastRay, WithTheFieldIsTheWalkToTheBit) {
       const double angle = rng.Uniform(-kPi, kPi);
       const double max_range = rng.Uniform(0.1, 1.5) * size.norm();
       const double walked = CastRay(grid, origin, angle, max_range, circles, boxes);
-      const double leapt = CastRay(grid, origin, angle, max_range, circles, boxes, &field);
-      ASSERT_EQ(walked, leapt) << "trial " << trial << ", ray " << k;
+      const double by_blocks = CastRay(grid, origin, angle, max_range, circles, boxes, &blocks);
+      ASSERT_EQ(walked, by_blocks) << "trial " << trial << ", ray " << k;
     }
   }
 }
