@@ -23,8 +23,19 @@ find_package(PkgConfig REQUIRED)
 # Bullet comes through pkg-config. The default 'bullet' module is single precision; never
 # define BT_USE_DOUBLE_PRECISION with it (src/sim checks sizeof(btScalar) at compile time).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
-# OSMesa through pkg-config only: linking -lGL beside it turns every GL call into a no-op.
+# OSMesa through pkg-config only: linking -lGL beside it turns every GL call into a no-op. The
+# renderer does not link it: it loads the library by its soname when it first renders
+# (src/render/renderer.cpp says why), so only the headers and the soname are taken here.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_library(NAVBED_OSMESA_FILE NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+execute_process(COMMAND objdump -p ${NAVBED_OSMESA_FILE} OUTPUT_VARIABLE navbed_osmesa_headers
+                ERROR_QUIET)
+if(navbed_osmesa_headers MATCHES "SONAME +([^ \n]+)")
+  set(NAVBED_OSMESA_SONAME ${CMAKE_MATCH_1})
+else()  # no objdump: the file itself
+  get_filename_component(NAVBED_OSMESA_SONAME ${NAVBED_OSMESA_FILE} REALPATH)
+endif()
+message(STATUS "navbed: OSMesa is loaded at run time as ${NAVBED_OSMESA_SONAME}")
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)  # Gazebo worlds (navbed import)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)

@@ -36,12 +36,14 @@ navbed_module(sim
   DEPS navbed_crowd navbed_map
   PRIVATE_DEPS PkgConfig::BULLET)
 
-# The only module that includes GL: OSMesa alone (never -lGL beside it), libpng, and the
-# ffmpeg program at run time.
+# The only module that includes GL: OSMesa alone (never -lGL beside it), loaded when it first
+# renders (its headers only at build time), libpng, and the ffmpeg program at run time.
 navbed_module(render
   SOURCES render/font.cpp render/image_io.cpp render/renderer.cpp render/scene.cpp
   DEPS navbed_map
-  PRIVATE_DEPS PkgConfig::OSMESA PNG::PNG)
+  PRIVATE_DEPS PNG::PNG ${CMAKE_DL_LIBS})
+target_include_directories(navbed_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(navbed_render PRIVATE NAVBED_OSMESA_SONAME="${NAVBED_OSMESA_SONAME}")
 
 navbed_module(episode
   SOURCES episode/batch.cpp episode/components.cpp episode/episode_io.cpp episode/episode_runner.cpp

@@ -94,6 +94,13 @@ set_tests_properties(lint.layers lint.layers_checker_rejects_violations PROPERTI
 add_test(NAME tools.barn_mirror COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/barn/mirror_test.py $<TARGET_FILE:navbed>)
 set_tests_properties(tools.barn_mirror PROPERTIES LABELS "unit;cli")
 
+# navbed does not link OSMesa: the renderer loads it when it first renders (14 ms of every
+# process's start-up otherwise, src/render/renderer.cpp); label cli, as it needs the program.
+add_test(NAME lint.osmesa_loaded_on_demand
+         COMMAND sh -c "objdump -p \"$1\" | grep -q NEEDED && ! objdump -p \"$1\" | grep -q 'NEEDED.*OSMesa'"
+                 sh $<TARGET_FILE:navbed>)
+set_tests_properties(lint.osmesa_loaded_on_demand PROPERTIES LABELS "unit;cli")
+
 # Slurm (label slurm): the sweep on a throwaway local cluster equals one navbed batch, and a
 # cancelled task resubmitted resumes (tools/slurm/test; installs slurm-wlm and munge when
 # missing; about 30 s; skipped without root or password-less sudo). Alone: it uses the cores.

@@ -3,6 +3,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <array>
@@ -14,6 +15,91 @@
 
 namespace navbed::render {
 namespace {
+
+// OSMesa is loaded (dlopen, by its soname) when the first Renderer is made, not linked: linked,
+// it and the LLVM behind it cost every navbed process about 14 ms of start-up, rendering or
+// not (an empty program starts in 0.8 ms, linked with OSMesa in 14.8 ms; navbed's paper
+// episode takes about 45 ms). The library stays loaded for the rest of the process. Only
+// these functions are called, each through the table (calling one directly would not link).
+struct GlApi {
+  decltype(&::OSMesaCreateContextExt) OSMesaCreateContextExt = nullptr;
+  decltype(&::OSMesaDestroyContext) OSMesaDestroyContext = nullptr;
+  decltype(&::OSMesaMakeCurrent) OSMesaMakeCurrent = nullptr;
+  decltype(&::OSMesaPixelStore) OSMesaPixelStore = nullptr;
+  decltype(&::glBegin) glBegin = nullptr;
+  decltype(&::glBlendFunc) glBlendFunc = nullptr;
+  decltype(&::glClear) glClear = nullptr;
+  decltype(&::glClearColor) glClearColor = nullptr;
+  decltype(&::glColor4ub) glColor4ub = nullptr;
+  decltype(&::glDepthFunc) glDepthFunc = nullptr;
+  decltype(&::glDisable) glDisable = nullptr;
+  decltype(&::glEnable) glEnable = nullptr;
+  decltype(&::glEnd) glEnd = nullptr;
+  decltype(&::glFinish) glFinish = nullptr;
+  decltype(&::glGetString) glGetString = nullptr;
+  decltype(&::glLineStipple) glLineStipple = nullptr;
+  decltype(&::glLineWidth) glLineWidth = nullptr;
+  decltype(&::glLoadIdentity) glLoadIdentity = nullptr;
+  decltype(&::glLoadMatrixd) glLoadMatrixd = nullptr;
+  decltype(&::glMatrixMode) glMatrixMode = nullptr;
+  decltype(&::glOrtho) glOrtho = nullptr;
+  decltype(&::glVertex2i) glVertex2i = nullptr;
+  decltype(&::glVertex3d) glVertex3d = nullptr;
+  decltype(&::glViewport) glViewport = nullptr;
+};
+
+template <typename Function>
+void Bind(void* library, const char* name, Function& function) {
+  void* symbol = dlsym(library, name);
+  if (!symbol) {
+    throw InputError(Problem{SourceLocation{NAVBED_OSMESA_SONAME, 0, 0}, "", "",
+                             std::string("has no function ") + name});
+  }
+  function = reinterpret_cast<Function>(symbol);
+}
+
+GlApi LoadGl() {
+  void* library = dlopen(NAVBED_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
+  if (!library) {
+    const char* why = dlerror();
+    throw InputError(Problem{SourceLocation{NAVBED_OSMESA_SONAME, 0, 0}, "", "",
+                             std::string("cannot be loaded for rendering: ") +
+                                 (why ? why : "unknown error")});
+  }
+  GlApi api;
+  Bind(library, "OSMesaCreateContextExt", api.OSMesaCreateContextExt);
+  Bind(library, "OSMesaDestroyContext", api.OSMesaDestroyContext);
+  Bind(library, "OSMesaMakeCurrent", api.OSMesaMakeCurrent);
+  Bind(library, "OSMesaPixelStore", api.OSMesaPixelStore);
+  Bind(library, "glBegin", api.glBegin);
+  Bind(library, "glBlendFunc", api.glBlendFunc);
+  Bind(library, "glClear", api.glClear);
+  Bind(library, "glClearColor", api.glClearColor);
+  Bind(library, "glColor4ub", api.glColor4ub);
+  Bind(library, "glDepthFunc", api.glDepthFunc);
+  Bind(library, "glDisable", api.glDisable);
+  Bind(library, "glEnable", api.glEnable);
+  Bind(library, "glEnd", api.glEnd);
+  Bind(library, "glFinish", api.glFinish);
+  Bind(library, "glGetString", api.glGetString);
+  Bind(library, "glLineStipple", api.glLineStipple);
+  Bind(library, "glLineWidth", api.glLineWidth);
+  Bind(library, "glLoadIdentity", api.glLoadIdentity);
+  Bind(library, "glLoadMatrixd", api.glLoadMatrixd);
+  Bind(library, "glMatrixMode", api.glMatrixMode);
+  Bind(library, "glOrtho", api.glOrtho);
+  Bind(library, "glVertex2i", api.glVertex2i);
+  Bind(library, "glVertex3d", api.glVertex3d);
+  Bind(library, "glViewport", api.glViewport);
+  return api;
+}
+
+/// The table, loaded by the first call (a failed load throws, and the next call tries again).
+const GlApi& Gl() {
+  static const GlApi api = LoadGl();
+  return api;
+}
+
 
 /// Drawing order (back to front) by what an item shows.
 int LayerOf(Kind kind) {
@@ -57,7 +143,7 @@ int LayerOf(Kind kind) {
 constexpr int kLayers = 18;
 
 void Colour(const Rgba& c, double shade = 1.0) {
-  glColor4ub(static_cast<GLubyte>(std::lround(c.r * shade)), static_cast<GLubyte>(std::lround(c.g * shade)),
+  Gl().glColor4ub(static_cast<GLubyte>(std::lround(c.r * shade)), static_cast<GLubyte>(std::lround(c.g * shade)),
              static_cast<GLubyte>(std::lround(c.b * shade)), c.a);
 }
 
@@ -120,62 +206,62 @@ std::vector<Vec2> CircleRim(const Vec2& c, double r, int segments) {
 /// A line strip through `points` at height z.
 void Strip(const std::vector<Vec2>& points, const Rgba& c, double width_px, double z) {
   Colour(c);
-  glLineWidth(static_cast<GLfloat>(width_px));
-  glBegin(GL_LINE_STRIP);
-  for (const Vec2& p : points) glVertex3d(p.x(), p.y(), z);
-  glEnd();
+  Gl().glLineWidth(static_cast<GLfloat>(width_px));
+  Gl().glBegin(GL_LINE_STRIP);
+  for (const Vec2& p : points) Gl().glVertex3d(p.x(), p.y(), z);
+  Gl().glEnd();
 }
 
 /// A filled fan from `centre` over `rim` at height z.
 void FilledFan(const Vec2& centre, const std::vector<Vec2>& rim, const Rgba& c, double z) {
   Colour(c);
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex3d(centre.x(), centre.y(), z);
-  for (const Vec2& p : rim) glVertex3d(p.x(), p.y(), z);
-  glEnd();
+  Gl().glBegin(GL_TRIANGLE_FAN);
+  Gl().glVertex3d(centre.x(), centre.y(), z);
+  for (const Vec2& p : rim) Gl().glVertex3d(p.x(), p.y(), z);
+  Gl().glEnd();
 }
 
 void Prism(const std::vector<Vec2>& rim, double height, const Rgba& c) {
-  glBegin(GL_QUADS);
+  Gl().glBegin(GL_QUADS);
   for (std::size_t k = 0; k + 1 < rim.size(); ++k) {
     const Vec2 e = rim[k + 1] - rim[k];
     const double n = e.norm();
     if (n <= 0) continue;
     Colour(c, Shade(e.y() / n, -e.x() / n, 0.0));
-    glVertex3d(rim[k].x(), rim[k].y(), 0.0);
-    glVertex3d(rim[k + 1].x(), rim[k + 1].y(), 0.0);
-    glVertex3d(rim[k + 1].x(), rim[k + 1].y(), height);
-    glVertex3d(rim[k].x(), rim[k].y(), height);
+    Gl().glVertex3d(rim[k].x(), rim[k].y(), 0.0);
+    Gl().glVertex3d(rim[k + 1].x(), rim[k + 1].y(), 0.0);
+    Gl().glVertex3d(rim[k + 1].x(), rim[k + 1].y(), height);
+    Gl().glVertex3d(rim[k].x(), rim[k].y(), height);
   }
-  glEnd();
+  Gl().glEnd();
   Colour(c, Shade(0, 0, 1));
-  glBegin(GL_POLYGON);
-  for (std::size_t k = 0; k + 1 < rim.size(); ++k) glVertex3d(rim[k].x(), rim[k].y(), height);
-  glEnd();
+  Gl().glBegin(GL_POLYGON);
+  for (std::size_t k = 0; k + 1 < rim.size(); ++k) Gl().glVertex3d(rim[k].x(), rim[k].y(), height);
+  Gl().glEnd();
 }
 
 /// The chase camera behind the robot, the floor drawn; metres per pixel for the discs' detail.
 double SetUpChaseView(const Scene& scene, int width, int height) {
   const Matrix projection = Perspective(60.0 * kPi / 180.0, double(width) / height, 0.1, 500.0);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(projection.data());
+  Gl().glMatrixMode(GL_PROJECTION);
+  Gl().glLoadMatrixd(projection.data());
   const Vec2 f(std::cos(scene.robot.yaw_rad), std::sin(scene.robot.yaw_rad));
   const Vec2 eye = scene.robot.p_m - 4.0 * f, at = scene.robot.p_m + 2.5 * f;
   const Matrix look = LookAt({eye.x(), eye.y(), 3.0}, {at.x(), at.y(), 0.0});
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(look.data());
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
+  Gl().glMatrixMode(GL_MODELVIEW);
+  Gl().glLoadMatrixd(look.data());
+  Gl().glEnable(GL_DEPTH_TEST);
+  Gl().glDepthFunc(GL_LEQUAL);
   // The floor: the map's extent, white, with the background beyond it pale grey.
-  glClearColor(0.85f, 0.87f, 0.9f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  Gl().glClearColor(0.85f, 0.87f, 0.9f, 1.0f);
+  Gl().glClear(GL_COLOR_BUFFER_BIT);
   Colour(colours::kFloor);
-  glBegin(GL_QUADS);
-  glVertex3d(scene.world_lo_m.x(), scene.world_lo_m.y(), 0);
-  glVertex3d(scene.world_hi_m.x(), scene.world_lo_m.y(), 0);
-  glVertex3d(scene.world_hi_m.x(), scene.world_hi_m.y(), 0);
-  glVertex3d(scene.world_lo_m.x(), scene.world_hi_m.y(), 0);
-  glEnd();
+  Gl().glBegin(GL_QUADS);
+  Gl().glVertex3d(scene.world_lo_m.x(), scene.world_lo_m.y(), 0);
+  Gl().glVertex3d(scene.world_hi_m.x(), scene.world_lo_m.y(), 0);
+  Gl().glVertex3d(scene.world_hi_m.x(), scene.world_hi_m.y(), 0);
+  Gl().glVertex3d(scene.world_lo_m.x(), scene.world_hi_m.y(), 0);
+  Gl().glEnd();
   return 0.01;
 }
 
@@ -186,11 +272,11 @@ double SetUpTopView(const Scene& scene, int width, int height) {
   const double scale = std::min(width / size.x(), height / size.y()) / 1.04;
   const Vec2 centre = 0.5 * (scene.world_lo_m + scene.world_hi_m);
   const double half_w = 0.5 * width / scale, half_h = 0.5 * height / scale;
-  glMatrixMode(GL_PROJECTION);
-  glOrtho(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h, centre.y() + half_h, -10,
+  Gl().glMatrixMode(GL_PROJECTION);
+  Gl().glOrtho(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h, centre.y() + half_h, -10,
           10);
-  glMatrixMode(GL_MODELVIEW);
-  glDisable(GL_DEPTH_TEST);
+  Gl().glMatrixMode(GL_MODELVIEW);
+  Gl().glDisable(GL_DEPTH_TEST);
   return 1.0 / scale;
 }
 
@@ -209,19 +295,19 @@ void DrawLayer(const Scene& scene, int layer, bool chase, double metres_per_pixe
       Prism(rim, b.height_m, b.kind == Kind::kStatic ? colours::kStaticChase : b.colour);
     } else {
       Colour(b.colour);
-      glBegin(GL_QUADS);
-      for (int k = 0; k < 4; ++k) glVertex3d(c[k].x(), c[k].y(), ground(b.kind));
-      glEnd();
+      Gl().glBegin(GL_QUADS);
+      for (int k = 0; k < 4; ++k) Gl().glVertex3d(c[k].x(), c[k].y(), ground(b.kind));
+      Gl().glEnd();
     }
   }
   for (const Line& l : scene.lines) {
     if (LayerOf(l.kind) != layer || l.points_m.size() < 2) continue;
     if (l.dashed) {
-      glEnable(GL_LINE_STIPPLE);
-      glLineStipple(3, 0x0F0F);
+      Gl().glEnable(GL_LINE_STIPPLE);
+      Gl().glLineStipple(3, 0x0F0F);
     }
     Strip(l.points_m, l.colour, std::max(1.0, l.width_px), ground(l.kind));
-    if (l.dashed) glDisable(GL_LINE_STIPPLE);
+    if (l.dashed) Gl().glDisable(GL_LINE_STIPPLE);
   }
   for (const Disc& d : scene.discs) {
     if (LayerOf(d.kind) != layer) continue;
@@ -243,25 +329,25 @@ void DrawLayer(const Scene& scene, int layer, bool chase, double metres_per_pixe
 
 /// The text overlay: pixel coordinates from the top-left, each font pixel a dot x dot square.
 void DrawOverlay(const std::vector<std::string>& overlay, int width, int height) {
-  glDisable(GL_DEPTH_TEST);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, height, 0, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  Gl().glDisable(GL_DEPTH_TEST);
+  Gl().glMatrixMode(GL_PROJECTION);
+  Gl().glLoadIdentity();
+  Gl().glOrtho(0, width, height, 0, -1, 1);
+  Gl().glMatrixMode(GL_MODELVIEW);
+  Gl().glLoadIdentity();
   const int dot = std::max(1, height / 360);
   int y0 = 3 * dot;
   for (const std::string& text : overlay) {
     const int w = static_cast<int>(text.size()) * (kGlyphWidth + 1) * dot + 4 * dot;
-    glColor4ub(255, 255, 255, 200);
-    glBegin(GL_QUADS);
-    glVertex2i(dot, y0 - 2 * dot);
-    glVertex2i(dot + w, y0 - 2 * dot);
-    glVertex2i(dot + w, y0 + (kGlyphHeight + 2) * dot);
-    glVertex2i(dot, y0 + (kGlyphHeight + 2) * dot);
-    glEnd();
+    Gl().glColor4ub(255, 255, 255, 200);
+    Gl().glBegin(GL_QUADS);
+    Gl().glVertex2i(dot, y0 - 2 * dot);
+    Gl().glVertex2i(dot + w, y0 - 2 * dot);
+    Gl().glVertex2i(dot + w, y0 + (kGlyphHeight + 2) * dot);
+    Gl().glVertex2i(dot, y0 + (kGlyphHeight + 2) * dot);
+    Gl().glEnd();
     Colour(colours::kText);
-    glBegin(GL_QUADS);
+    Gl().glBegin(GL_QUADS);
     int x0 = 3 * dot;
     for (char ch : text) {
       const auto& rows = Glyph(ch);
@@ -269,15 +355,15 @@ void DrawOverlay(const std::vector<std::string>& overlay, int width, int height)
         for (int col = 0; col < kGlyphWidth; ++col) {
           if (!(rows[static_cast<std::size_t>(r)] >> (kGlyphWidth - 1 - col) & 1)) continue;
           const int x = x0 + col * dot, y = y0 + r * dot;
-          glVertex2i(x, y);
-          glVertex2i(x + dot, y);
-          glVertex2i(x + dot, y + dot);
-          glVertex2i(x, y + dot);
+          Gl().glVertex2i(x, y);
+          Gl().glVertex2i(x + dot, y);
+          Gl().glVertex2i(x + dot, y + dot);
+          Gl().glVertex2i(x, y + dot);
         }
       }
       x0 += (kGlyphWidth + 1) * dot;
     }
-    glEnd();
+    Gl().glEnd();
     y0 += (kGlyphHeight + 5) * dot;
   }
 }
@@ -293,7 +379,7 @@ ViewMode ParseViewMode(const std::string& text, const std::string& flag) {
 struct Renderer::Context {
   OSMesaContext handle = nullptr;
   ~Context() {
-    if (handle) OSMesaDestroyContext(handle);
+    if (handle) Gl().OSMesaDestroyContext(handle);
   }
 };
 
@@ -304,36 +390,36 @@ Renderer::Renderer(int width, int height)
     throw InputError(Problem{SourceLocation{"OSMesa", 0, 0}, "", "", why});
   };
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384) fail("the image size must be 1..16384 pixels a side");
-  context_->handle = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  context_->handle = Gl().OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!context_->handle) fail("could not create an offscreen GL context");
-  if (!OSMesaMakeCurrent(context_->handle, pixels_.data(), GL_UNSIGNED_BYTE, width, height)) {
+  if (!Gl().OSMesaMakeCurrent(context_->handle, pixels_.data(), GL_UNSIGNED_BYTE, width, height)) {
     fail("could not bind the offscreen frame buffer");
   }
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top of the image
-  const GLubyte* renderer = glGetString(GL_RENDERER);
-  if (!renderer) fail("GL answers nothing (is libGL linked beside libOSMesa?)");
+  Gl().OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top of the image
+  const GLubyte* renderer = Gl().glGetString(GL_RENDERER);
+  if (!renderer) fail("GL answers nothing");
   gl_renderer_ = reinterpret_cast<const char*>(renderer);
 }
 
 Renderer::~Renderer() = default;
 
 const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode view) {
-  OSMesaMakeCurrent(context_->handle, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_);
-  glViewport(0, 0, width_, height_);
-  glClearColor(colours::kFloor.r / 255.0f, colours::kFloor.g / 255.0f, colours::kFloor.b / 255.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  Gl().OSMesaMakeCurrent(context_->handle, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_);
+  Gl().glViewport(0, 0, width_, height_);
+  Gl().glClearColor(colours::kFloor.r / 255.0f, colours::kFloor.g / 255.0f, colours::kFloor.b / 255.0f, 1.0f);
+  Gl().glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Gl().glEnable(GL_BLEND);
+  Gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   const bool chase = view == ViewMode::kChase;
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  Gl().glMatrixMode(GL_PROJECTION);
+  Gl().glLoadIdentity();
+  Gl().glMatrixMode(GL_MODELVIEW);
+  Gl().glLoadIdentity();
   const double metres_per_pixel =
       chase ? SetUpChaseView(scene, width_, height_) : SetUpTopView(scene, width_, height_);
   for (int layer = 0; layer < kLayers; ++layer) DrawLayer(scene, layer, chase, metres_per_pixel);
   DrawOverlay(scene.overlay, width_, height_);
-  glFinish();
+  Gl().glFinish();
   return pixels_;
 }
 
