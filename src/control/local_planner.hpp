@@ -133,6 +133,10 @@ struct LocalPlannerSettings {
   double clearance_horizon_m = 0.05;
   /// The DWA's evaluation (ignored by planners without critics).
   std::vector<CriticEntry> critics = PaperCritics();
+  /// The DWA's sample grid over the window (DynamicWindowConfig's linear and angular
+  /// samples; ignored by planners that do not sample).
+  int linear_samples = DynamicWindowConfig{}.linear_samples;
+  int angular_samples = DynamicWindowConfig{}.angular_samples;
   /// How tracked obstacles are predicted (control/prediction.hpp).
   PredictionConfig prediction;
 };

@@ -12,6 +12,8 @@ DwaConfig DwaConfigFrom(const LocalPlannerSettings& s, std::vector<CriticEntry> 
   DwaConfig config;
   config.limits = s.limits;
   config.window.period_s = s.period_s;
+  config.window.linear_samples = s.linear_samples;
+  config.window.angular_samples = s.angular_samples;
   config.rollout = s.rollout;
   config.rollout.saturation_m = s.clearance_horizon_m;
   config.critics = std::move(critics);

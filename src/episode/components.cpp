@@ -61,6 +61,8 @@ control::FusionConfig FusionConfigFor(const scenario::Scenario& s) {
   local.rollout.polygon = polygon;
   local.robot_radius_m = s.robot.radius_m;
   local.critics = CriticsFor(s.planner);
+  local.linear_samples = s.planner.samples.linear;
+  local.angular_samples = s.planner.samples.angular;
   // The clearance critic's horizon, m of footprint clearance: rollouts that stay farther than
   // this from every obstacle are all alike. It is what the global path keeps (the safety
   // distance less the footprint), so following the path costs nothing and only coming closer

@@ -281,6 +281,20 @@ struct WindowSpec {
   }
 };
 
+/// The DWA's sample grid over its dynamic window (control::DynamicWindowConfig): linear speeds
+/// by angular speeds, edges included. Each sample is rolled out: the DWA's cost per cycle is
+/// their product.
+struct SamplesSpec {
+  int linear = control::DynamicWindowConfig{}.linear_samples;
+  int angular = control::DynamicWindowConfig{}.angular_samples;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("linear", linear, NumberRule::Between(1, 101));
+    v("angular", angular, NumberRule::Between(1, 201));
+  }
+};
+
 /// The planner table's names plus "none" (pure local planning to the goal).
 inline std::vector<std::string> GlobalPlannerChoices() {
   std::vector<std::string> names = planning::GlobalPlannerNames();
@@ -328,6 +342,7 @@ struct PlannerConfig {
   /// Pure Pursuit.
   std::string local = "dwa";
   DwaWeights dwa;
+  SamplesSpec samples;
   std::vector<CriticSpec> critics;  ///< when not empty, the DWA's critics instead of `dwa`
   WindowSpec window;
   PredictionSpec prediction;
@@ -359,6 +374,7 @@ struct PlannerConfig {
     v("global", global, ChoiceRule(GlobalPlannerChoices()));
     v("local", local, ChoiceRule(control::LocalPlannerNames()));
     v("dwa", dwa);
+    v("samples", samples);
     v("critics", critics);
     v("window", window);
     v("prediction", prediction);

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "control/local_planner.hpp"
 #include "control/rolling_window.hpp"
@@ -170,6 +172,31 @@ INSTANTIATE_TEST_SUITE_P(Registered, EveryLocalPlanner, testing::ValuesIn(LocalP
                          [](const testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // The carrot: where the path leaves the lookahead circle, on the path, at distance L.
+// The settings' sample grid is the DWA's: in an open room at a cruise the window lies inside
+// every limit, so each of the linear x angular samples is one arc, with that many distinct
+// speeds of each kind.
+TEST(DwaFromSettings, RollsOutTheSampleGridAsked) {
+  for (const auto& [linear, angular] : {std::pair{11, 21}, std::pair{3, 5}, std::pair{1, 7}}) {
+    LocalPlannerSettings s = Settings();
+    s.linear_samples = linear;
+    s.angular_samples = angular;
+    const auto dwa = MakeLocalPlanner("dwa", s);
+    const Pose2 pose{Vec2(5.0, 10.0), 0.0};
+    const RollingWindow window = WindowAt(Room(), pose);
+    const LocalPlan plan = dwa->Compute(Input(pose, Twist2{0.5, 0.0}, window, Vec2(15.0, 10.0)));
+    ASSERT_EQ(plan.arcs.size(), static_cast<std::size_t>(linear * angular)) << linear << "x" << angular;
+    std::vector<double> v, w;
+    for (const Rollout& arc : plan.arcs) {
+      v.push_back(arc.command.v_mps);
+      w.push_back(arc.command.w_radps);
+    }
+    std::sort(v.begin(), v.end());
+    std::sort(w.begin(), w.end());
+    EXPECT_EQ(std::unique(v.begin(), v.end()) - v.begin(), linear);
+    EXPECT_EQ(std::unique(w.begin(), w.end()) - w.begin(), angular);
+  }
+}
+
 TEST(RppPlanner, CarrotIsWhereThePathLeavesTheCircle) {
   const Vec2 p(1.0, 1.0);
   // An L-shaped path: 0.4 m east, then north. With L = 0.5 the carrot is on the second leg at
