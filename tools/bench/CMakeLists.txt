@@ -29,3 +29,7 @@ target_link_libraries(parallel_ceiling PRIVATE Threads::Threads navbed_options)
 
 add_executable(scan_tracker_bench scan_tracker_bench.cpp)
 target_link_libraries(scan_tracker_bench PRIVATE navbed_sim navbed_control navbed_options)
+
+add_executable(lidar_bench lidar_bench.cpp)
+target_link_libraries(lidar_bench PRIVATE navbed_sim navbed_scenario navbed_options)
+target_compile_definitions(lidar_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
