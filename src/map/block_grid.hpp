@@ -17,7 +17,6 @@ class BlockGrid {
  public:
   /// Blocks are 2^kShift cells a side.
   static constexpr int kShift = 4;
-  BlockGrid() = default;
   /// O(cells). A block reaching past the grid's border is not empty (the outside is blocked).
   explicit BlockGrid(const OccupancyGrid& grid);
 

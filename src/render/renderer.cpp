@@ -1,8 +1,8 @@
 #include "render/renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -62,9 +62,9 @@ GlApi LoadGl() {
   void* library = dlopen(NAVBED_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
   if (!library) {
     const char* why = dlerror();
-    throw InputError(Problem{SourceLocation{NAVBED_OSMESA_SONAME, 0, 0}, "", "",
-                             std::string("cannot be loaded for rendering: ") +
-                                 (why ? why : "unknown error")});
+    throw InputError(
+        Problem{SourceLocation{NAVBED_OSMESA_SONAME, 0, 0}, "", "",
+                std::string("cannot be loaded for rendering: ") + (why ? why : "unknown error")});
   }
   GlApi api;
   Bind(library, "OSMesaCreateContextExt", api.OSMesaCreateContextExt);
@@ -99,7 +99,6 @@ const GlApi& Gl() {
   static const GlApi api = LoadGl();
   return api;
 }
-
 
 /// Drawing order (back to front) by what an item shows.
 int LayerOf(Kind kind) {
@@ -143,8 +142,9 @@ int LayerOf(Kind kind) {
 constexpr int kLayers = 18;
 
 void Colour(const Rgba& c, double shade = 1.0) {
-  Gl().glColor4ub(static_cast<GLubyte>(std::lround(c.r * shade)), static_cast<GLubyte>(std::lround(c.g * shade)),
-             static_cast<GLubyte>(std::lround(c.b * shade)), c.a);
+  Gl().glColor4ub(static_cast<GLubyte>(std::lround(c.r * shade)),
+                  static_cast<GLubyte>(std::lround(c.g * shade)),
+                  static_cast<GLubyte>(std::lround(c.b * shade)), c.a);
 }
 
 /// Column-major 4x4 matrices for glLoadMatrixd.
@@ -273,8 +273,8 @@ double SetUpTopView(const Scene& scene, int width, int height) {
   const Vec2 centre = 0.5 * (scene.world_lo_m + scene.world_hi_m);
   const double half_w = 0.5 * width / scale, half_h = 0.5 * height / scale;
   Gl().glMatrixMode(GL_PROJECTION);
-  Gl().glOrtho(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h, centre.y() + half_h, -10,
-          10);
+  Gl().glOrtho(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h, centre.y() + half_h,
+               -10, 10);
   Gl().glMatrixMode(GL_MODELVIEW);
   Gl().glDisable(GL_DEPTH_TEST);
   return 1.0 / scale;
@@ -406,7 +406,8 @@ Renderer::~Renderer() = default;
 const std::vector<std::uint8_t>& Renderer::Draw(const Scene& scene, ViewMode view) {
   Gl().OSMesaMakeCurrent(context_->handle, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_);
   Gl().glViewport(0, 0, width_, height_);
-  Gl().glClearColor(colours::kFloor.r / 255.0f, colours::kFloor.g / 255.0f, colours::kFloor.b / 255.0f, 1.0f);
+  Gl().glClearColor(colours::kFloor.r / 255.0f, colours::kFloor.g / 255.0f,
+                    colours::kFloor.b / 255.0f, 1.0f);
   Gl().glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   Gl().glEnable(GL_BLEND);
   Gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

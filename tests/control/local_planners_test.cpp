@@ -184,7 +184,8 @@ TEST(DwaFromSettings, RollsOutTheSampleGridAsked) {
     const Pose2 pose{Vec2(5.0, 10.0), 0.0};
     const RollingWindow window = WindowAt(Room(), pose);
     const LocalPlan plan = dwa->Compute(Input(pose, Twist2{0.5, 0.0}, window, Vec2(15.0, 10.0)));
-    ASSERT_EQ(plan.arcs.size(), static_cast<std::size_t>(linear * angular)) << linear << "x" << angular;
+    ASSERT_EQ(plan.arcs.size(), static_cast<std::size_t>(linear * angular))
+        << linear << "x" << angular;
     std::vector<double> v, w;
     for (const Rollout& arc : plan.arcs) {
       v.push_back(arc.command.v_mps);

@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <numeric>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -42,8 +42,9 @@ void Measure(const Case& c) {
   Rng rng(1);
   std::vector<Vec2> origins;
   while (origins.size() < 300) {
-    const Vec2 p = c.grid.origin_m() + Vec2(rng.Uniform(0, c.grid.width() * c.grid.resolution_m()),
-                                            rng.Uniform(0, c.grid.height() * c.grid.resolution_m()));
+    const Vec2 p =
+        c.grid.origin_m() + Vec2(rng.Uniform(0, c.grid.width() * c.grid.resolution_m()),
+                                 rng.Uniform(0, c.grid.height() * c.grid.resolution_m()));
     if (c.grid.IsFree(*c.grid.CellContaining(p))) origins.push_back(p);
   }
   const map::BlockGrid blocks(c.grid);
@@ -79,8 +80,10 @@ void Measure(const Case& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::printf("| map | grid | lidar | mean range | cell walk ns/ray | block walk ns/ray | ratio | ranges that differ |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| map | grid | lidar | mean range | cell walk ns/ray | block walk ns/ray | ratio | ranges "
+      "that differ |\n"
+      "|---|---|---|---|---|---|---|---|\n");
   const std::string root = NAVBED_SOURCE_DIR;
   std::vector<Case> cases;
   if (argc > 1) {
@@ -90,7 +93,8 @@ int main(int argc, char** argv) {
     cases.push_back(FromScenario(root + "/scenarios/barn/world_120.yaml"));
     cases.push_back(Case{"maze512-1-0 (1 m cells)",
                          map::LoadMovingAiMap(root + "/assets/maps/movingai/maze512-1-0.map")});
-    cases.push_back(Case{"warehouse (ROS)", map::LoadRosMap(root + "/assets/maps/rosmaps/warehouse.yaml")});
+    cases.push_back(
+        Case{"warehouse (ROS)", map::LoadRosMap(root + "/assets/maps/rosmaps/warehouse.yaml")});
   }
   for (const Case& c : cases) Measure(c);
   return 0;
