@@ -24,6 +24,14 @@ RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfi
   tiled_ = w > map::kMaxGridSide || h > map::kMaxGridSide ||
            static_cast<std::size_t>(w * h) > config.max_fine_cells;
   if (!tiled_) BuildFine(0, 0, w, h);  // else at the first Update()
+  if (!tiled_ && known.BlockedCount() == 0) {
+    // Only the border: a fine cell's centre a point's distance from it less half a diagonal
+    // away, its bound another half diagonal less (FieldLowerBound's first read).
+    const double margin = config.reach_m + 2.0 * resolution_m();
+    const Vec2 size = known.resolution_m() * Vec2(double(known.width()), double(known.height()));
+    open_lo_ = known.origin_m() + Vec2(margin, margin);
+    open_hi_ = known.origin_m() + size - Vec2(margin, margin);
+  }
 }
 
 RollingWindow::FineMap RollingWindow::MakeFineMap(const map::OccupancyGrid& known, int n,

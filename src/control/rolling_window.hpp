@@ -110,7 +110,9 @@ class RollingWindow {
   /// clearance nobody asks for, as in a Python environment without the expert, never pays
   /// for it); so a window is not to be read from two threads at once.
   double Clearance(const Vec2& p_m) const {  // inline: the DWA's innermost call
-    double d = std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0, config_.reach_m));
+    double d = InOpenBox(p_m)
+                   ? config_.reach_m
+                   : std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0, config_.reach_m));
     if (has_sensed_) {
       if (sensed_field_stale_) RefreshSensedField();
       d = std::min(d, sensed_lookup_.At(p_m, config_.reach_m, d));
@@ -141,6 +143,15 @@ class RollingWindow {
     }
   };
   static Lookup LookupOf(const map::OccupancyGrid& grid, const map::DistanceField& field);
+  /// Whether p lies where the known map's lookup is sure to read at least reach_m: a known map
+  /// without a blocked cell (mapless) is clear of its border by more than reach_m plus two cells
+  /// inside open_lo_ to open_hi_ (empty otherwise), which spares the DWA's queries there the
+  /// lookup (the same value: the lookup's bound there is reach_m or more, capped to reach_m).
+  bool InOpenBox(const Vec2& p_m) const {
+    return p_m.x() > open_lo_.x() && p_m.y() > open_lo_.y() && p_m.x() < open_hi_.x() &&
+           p_m.y() < open_hi_.y();
+  }
+  Vec2 open_lo_ = Vec2::Zero(), open_hi_ = Vec2::Zero();
   // Update()'s steps, in order.
   /// A tiled window: a new tile centred on the robot when it has moved half a window.
   void MoveTileIfNeeded(const ScanView& scan);

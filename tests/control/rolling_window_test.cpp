@@ -216,5 +216,40 @@ TEST(RollingWindow, TiledFineFieldGivesTheSameClearances) {
   CheckClearanceAgainstBruteForce(1000, true, 80, 60);
 }
 
+// Mapless (a known map without a blocked cell), the window answers for the open middle of the
+// map without reading the known map's field: the same clearances to the bit as a window that
+// reads it everywhere (the same map with one blocked cell in a far corner, which changes no
+// field value more than 2 m from it), at random points on and off the map, near its border
+// and near the scan's returns.
+TEST(RollingWindow, MaplessClearancesAreTheFieldsToTheBit) {
+  Rng rng(9);
+  int near_border = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const map::OccupancyGrid known(24, 20, 0.5, Vec2(-1.0, 2.0));  // 12 m x 10 m, nothing known
+    map::OccupancyGrid cornered = known;
+    cornered.SetBlocked(Cell{0, 0}, true);
+    const RollingWindowConfig config{4.0, 0.1, 0.8};
+    RollingWindow a(known, config), b(cornered, config);
+    const Pose2 pose{Vec2(rng.Uniform(2.0, 10.0), rng.Uniform(5.0, 11.0)), rng.Uniform(-kPi, kPi)};
+    std::vector<double> angles, ranges;
+    for (int k = 0; k < 40; ++k) {
+      angles.push_back(rng.Uniform(-kPi, kPi));
+      ranges.push_back(rng.Uniform(0.3, 1.9));
+    }
+    const ScanView scan{pose, &angles, &ranges, 10.0};
+    a.Update(scan);
+    b.Update(scan);
+    const Vec2 corner = known.CellCenter(Cell{0, 0});
+    for (int k = 0; k < 4000; ++k) {
+      const Vec2 p = k % 2 ? pose.p_m + Vec2(rng.Uniform(-2.5, 2.5), rng.Uniform(-2.5, 2.5))
+                           : Vec2(rng.Uniform(-2.0, 12.0), rng.Uniform(1.0, 13.0));
+      if ((p - corner).norm() < 2.0) continue;
+      ASSERT_EQ(a.Clearance(p), b.Clearance(p)) << trial << ": " << p.transpose();
+      near_border += a.Clearance(p) < 0.8 && a.KnownClearance(p) < 1.0;
+    }
+  }
+  EXPECT_GT(near_border, 1000);  // where the known map's field decides
+}
+
 }  // namespace
 }  // namespace navbed::control
