@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/shared_cache.hpp"
+
 namespace navbed::map {
 
 BlockGrid::BlockGrid(const OccupancyGrid& grid) {
@@ -16,6 +18,13 @@ BlockGrid::BlockGrid(const OccupancyGrid& grid) {
         empty_[static_cast<std::size_t>(j >> kShift) * width_ + (i >> kShift)] = 0;
     }
   }
+}
+
+std::shared_ptr<const BlockGrid> SharedBlockGrid(const OccupancyGrid& grid) {
+  static SharedCache<OccupancyGrid, BlockGrid> cache(
+      8, std::size_t{64} << 20,
+      [](const BlockGrid& b) { return std::size_t(b.width()) * b.height(); });
+  return cache.Get(grid, [&] { return BlockGrid(grid); });
 }
 
 namespace {

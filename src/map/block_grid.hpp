@@ -6,6 +6,7 @@
 /// may be shared across threads.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -38,6 +39,11 @@ class BlockGrid {
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> empty_;
 };
+
+/// The block grid of `grid`, made once for each grid (compared whole) asked for lately and shared
+/// read-only by every world, episode and thread that asks (core/shared_cache.hpp, the 8 newest):
+/// a pure function of the map, as the distance field is (0.43 ms on Stage's 0.02 m cave).
+std::shared_ptr<const BlockGrid> SharedBlockGrid(const OccupancyGrid& grid);
 
 /// The distance along the ray from `origin_m` along the unit vector `direction` at which it
 /// enters the first blocked cell of `grid` (the outside blocked), starting with the cell that

@@ -494,7 +494,8 @@ struct World::Impl {
   }
 
   std::shared_ptr<const map::DistanceField> field = map::SharedDistanceField(grid);
-  const map::BlockGrid blocks{grid};  ///< for the grid lidar
+  std::shared_ptr<const map::BlockGrid> blocks =
+      map::SharedBlockGrid(grid);  ///< for the grid lidar
 };
 
 World::World(map::OccupancyGrid grid, const WorldConfig& config, const RobotSpec& robot)
@@ -594,7 +595,7 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {
     }
   }
   impl_->last_scan = sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng,
-                                   &impl_->blocks);
+                                   impl_->blocks.get());
   return *impl_->last_scan;
 }
 

@@ -64,6 +64,22 @@ TEST(BlockGrid, MarksTheBlocksThatHoldABlockedCell) {
   }
 }
 
+// One block grid per map: equal grids share one object, a grid a cell apart gets its own, each
+// the blocks of its own grid.
+TEST(SharedBlockGrid, IsOnePerGridAndThatGridsBlocks) {
+  OccupancyGrid grid(64, 48, 0.1);  // 4 x 3 blocks, every one inside the border
+  grid.SetBlocked(Cell{3, 4}, true);
+  OccupancyGrid other = grid;
+  other.SetBlocked(Cell{20, 20}, true);
+  const auto a = SharedBlockGrid(grid), b = SharedBlockGrid(OccupancyGrid(grid));
+  const auto c = SharedBlockGrid(other);
+  EXPECT_EQ(a.get(), b.get());
+  EXPECT_NE(a.get(), c.get());
+  EXPECT_TRUE(a->Empty(1, 1));
+  EXPECT_FALSE(c->Empty(1, 1));
+  EXPECT_FALSE(a->Empty(0, 0));
+}
+
 TEST(FirstBlocked, IsTheCellWalksToTheBit) {
   Rng rng(4);
   int long_rays = 0;
