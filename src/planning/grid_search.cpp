@@ -1,5 +1,7 @@
 #include "planning/grid_search.hpp"
 
+#include <new>
+
 #include "core/check.hpp"
 
 namespace navbed::planning {
@@ -42,14 +44,41 @@ double PathLengthCells(const std::vector<Cell>& cells) {
   return length;
 }
 
+namespace {
+// Trivially destructible, so still readable while the thread's other objects are destroyed.
+thread_local bool spare_gone = false;
+}  // namespace
+
+GridSearch::Spare::~Spare() { spare_gone = true; }
+
+GridSearch::Spare& GridSearch::ThreadSpare() {
+  thread_local Spare spare;
+  return spare;
+}
+
+GridSearch::~GridSearch() {
+  if (!nodes_ || spare_gone) return;
+  Spare& spare = ThreadSpare();  // the older spare, if any, is freed
+  spare.nodes = std::move(nodes_);
+  spare.cells = cells_;
+  spare.generation = generation_;
+}
+
 void GridSearch::Prepare(const map::OccupancyGrid& grid) {
-  if (grid.cell_count() != cells_) {
+  if (!nodes_ || grid.cell_count() != cells_) {
     cells_ = grid.cell_count();
-    nodes_.assign(cells_, Node{});
-    generation_ = 0;
+    Spare& spare = ThreadSpare();
+    if (spare.nodes && spare.cells == cells_) {
+      nodes_ = std::move(spare.nodes);
+      generation_ = spare.generation;
+    } else {
+      nodes_.reset(static_cast<Node*>(std::calloc(cells_, sizeof(Node))));
+      if (!nodes_) throw std::bad_alloc();
+      generation_ = 0;
+    }
   }
   if (++generation_ == 0) {  // wrapped after 2^32 queries: clear the stamps once
-    std::fill(nodes_.begin(), nodes_.end(), Node{});
+    std::fill(nodes_.get(), nodes_.get() + cells_, Node{});
     generation_ = 1;
   }
   open_.clear();

@@ -6,14 +6,19 @@
 /// (the 8- or 4-neighbourhood with no corner cutting, the improved A*'s five directions,
 /// jump points, any-angle parents). Memory is reused across queries: one node array is sized
 /// once per grid size and invalidated by a generation stamp, so a query allocates nothing
-/// proportional to the map. Priorities are quantised to 2^-32 cells so that equal sums compare
-/// equal; ties go to the smaller h, then to the smaller cell index: deterministic, bit for bit.
-/// Not thread-safe; one instance per thread.
+/// proportional to the map. The array is zero-filled by calloc, so the pages of cells a query
+/// never reaches are never touched; a search that ends hands its array to the next search of
+/// the same size on its thread (one spare per thread), so an episode's plans and metrics fault
+/// a map's worth of memory in once, not once per planner. Priorities are quantised to 2^-32 cells
+/// so that equal sums compare equal; ties go to the smaller h, then to the smaller cell index:
+/// deterministic, bit for bit. Not thread-safe; one instance per thread.
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "planning/global_planner.hpp"
@@ -60,6 +65,10 @@ struct NoSettle {
 
 class GridSearch {
  public:
+  GridSearch() = default;
+  GridSearch(GridSearch&&) = default;
+  GridSearch& operator=(GridSearch&&) = default;
+  ~GridSearch();  ///< hands the node array to the thread's next search
   /// Runs one query over the plain neighbourhood of `policy` (8-connected without corner
   /// cutting, or 4-connected; five directions when asked). Path moves are grid moves.
   /// With `band` (a grid of the same size, or null): a move into one of its blocked cells
@@ -93,13 +102,27 @@ class GridSearch {
     std::uint32_t index;         // last tie-break: deterministic for a given grid
   };
   // Everything the search keeps per cell, together: one cache line touched per neighbour.
+  // All zero to begin with (calloc); g, parent and slot mean something only under the stamps.
   struct Node {
-    double g = 0.0;
-    std::int32_t parent = -1;
-    std::uint32_t seen = 0;    // generation in which g and parent were written
-    std::uint32_t closed = 0;  // generation in which the node was expanded
-    std::uint32_t slot = 0;    // position in open_ while open (seen and not closed)
+    double g;
+    std::int32_t parent;
+    std::uint32_t seen;    // generation in which g and parent were written
+    std::uint32_t closed;  // generation in which the node was expanded
+    std::uint32_t slot;    // position in open_ while open (seen and not closed)
   };
+  struct Free {
+    void operator()(Node* p) const { std::free(p); }
+  };
+  using NodeArray = std::unique_ptr<Node[], Free>;
+  /// The spare array of this thread, if any: the last one a search of `cells` cells left,
+  /// with the generation it had reached (every stamp in it is at most that).
+  struct Spare {
+    NodeArray nodes;
+    std::size_t cells = 0;
+    std::uint32_t generation = 0;
+    ~Spare();  ///< marks the thread's spare gone (a search destroyed later keeps its array)
+  };
+  static Spare& ThreadSpare();
   // Heap order: a comes out after b. A function object, not a function pointer, so that the
   // heap algorithms inline it.
   struct Later {
@@ -133,7 +156,7 @@ class GridSearch {
     nodes_[entry.index].slot = static_cast<std::uint32_t>(slot);
   }
 
-  std::vector<Node> nodes_;
+  NodeArray nodes_;
   std::vector<OpenEntry> open_;
   std::uint32_t generation_ = 0;
   std::size_t cells_ = 0;
