@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "core/rng.hpp"
 #include "map/map_io.hpp"
@@ -138,6 +139,30 @@ TEST_P(PlannerConformance, RandomGridsGiveLegalPathsNeverBelowOptimum) {
     EXPECT_EQ(again.cells, result.cells);
     EXPECT_EQ(MakeGridPlanner(GetParam())->Plan(grid, PlanRequest{start, goal, {}}).cells,
               result.cells);
+  }
+}
+
+// A search handed the node array another search left on its thread (GridSearch passes it on)
+// finds what the same planner finds on a new thread, whose searches start from fresh memory.
+TEST_P(PlannerConformance, ANodeArrayHandedOnGivesWhatFreshMemoryGives) {
+  Rng rng(29);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = static_cast<int>(rng.UniformInt(4, 30)),
+              h = static_cast<int>(rng.UniformInt(4, 30));
+    const OccupancyGrid first = map::testing::RandomGrid(rng, w, h, rng.Uniform(0.0, 0.3), 1.0);
+    const OccupancyGrid second = map::testing::RandomGrid(rng, w, h, rng.Uniform(0.0, 0.3), 1.0);
+    const Cell start{0, 0}, goal{w - 1, h - 1};
+    // Searches on the first grid leave their stamps in the array the next planner takes over.
+    MakeGridPlanner(GetParam())->Plan(first, PlanRequest{Cell{w - 1, 0}, Cell{0, h - 1}, {}});
+    const PlanResult handed_on =
+        MakeGridPlanner(GetParam())->Plan(second, PlanRequest{start, goal, {}});
+    PlanResult fresh;
+    std::thread([&] {
+      fresh = MakeGridPlanner(GetParam())->Plan(second, PlanRequest{start, goal, {}});
+    }).join();
+    EXPECT_EQ(handed_on.status, fresh.status) << trial;
+    EXPECT_EQ(handed_on.cells, fresh.cells) << trial;
+    EXPECT_EQ(handed_on.length_cells, fresh.length_cells) << trial;
   }
 }
 
