@@ -98,27 +98,27 @@ class LineTransform {
 // infinity, so LineTransform's envelope is the nearest blocked cell g cells up or down the
 // column (the outside at -1 and at the height when closed), whose closed interval is 2g - 1
 // half cells from the centre: (2g - 1)^2, 0 on a blocked cell. Two sweeps along the rows (a
-// count per column), the same integers as the envelope. `down` is scratch.
-void ColumnPass(const OccupancyGrid& grid, bool closed_ends, std::vector<double>& out,
-                std::vector<double>& down) {
+// count per column), the same integers as the envelope: the upward one writes its counts, the
+// downward one takes the nearer of the two in place.
+void ColumnPass(const OccupancyGrid& grid, bool closed_ends, std::vector<double>& out) {
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* blocked = grid.cells().data();
-  const auto sweep = [&](int j_first, int j_step, std::vector<double>& gaps) {
-    std::vector<double> gap(static_cast<std::size_t>(width),
-                            closed_ends ? 0.0 : kInf);  // the outside
-    for (int n = 0, j = j_first; n < height; ++n, j += j_step) {
-      const std::size_t row = static_cast<std::size_t>(j) * width;
-      for (int i = 0; i < width; ++i) {
-        gap[i] = blocked[row + i] ? 0.0 : gap[i] + 1.0;  // (an infinite gap stays infinite)
-        gaps[row + i] = gap[i];
-      }
+  std::vector<double> gap(static_cast<std::size_t>(width), closed_ends ? 0.0 : kInf);  // outside
+  for (int j = 0; j < height; ++j) {
+    const std::size_t row = static_cast<std::size_t>(j) * width;
+    for (int i = 0; i < width; ++i) {
+      gap[i] = blocked[row + i] ? 0.0 : gap[i] + 1.0;  // (an infinite gap stays infinite)
+      out[row + i] = gap[i];
     }
-  };
-  sweep(0, 1, out);
-  sweep(height - 1, -1, down);
-  for (std::size_t index = 0; index < out.size(); ++index) {
-    const double g = std::min(out[index], down[index]);
-    out[index] = g == 0.0 ? 0.0 : (2.0 * g - 1.0) * (2.0 * g - 1.0);
+  }
+  std::fill(gap.begin(), gap.end(), closed_ends ? 0.0 : kInf);
+  for (int j = height - 1; j >= 0; --j) {
+    const std::size_t row = static_cast<std::size_t>(j) * width;
+    for (int i = 0; i < width; ++i) {
+      gap[i] = blocked[row + i] ? 0.0 : gap[i] + 1.0;
+      const double g = std::min(out[row + i], gap[i]);
+      out[row + i] = g == 0.0 ? 0.0 : (2.0 * g - 1.0) * (2.0 * g - 1.0);
+    }
   }
 }
 
@@ -126,9 +126,6 @@ void ColumnPass(const OccupancyGrid& grid, bool closed_ends, std::vector<double>
 
 DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options) {
   Compute(grid, options);
-  // A field made once keeps only its distances (on a 4096 x 4096 map the first pass's buffer
-  // is another 128 MiB); Compute() callers keep it for the next call.
-  scratch_ = std::vector<double>();
 }
 
 void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions options) {
@@ -136,25 +133,19 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
   width_ = grid.width();
   height_ = grid.height();
   options_ = options;
-  const std::size_t cells = grid.cell_count();
-  std::vector<double>& column_pass = scratch_;
-  column_pass.resize(cells);
   std::vector<double>& squared = distances_m_;
-  squared.resize(cells);
-  ColumnPass(grid, options.outside_is_blocked, squared, column_pass);
+  squared.resize(grid.cell_count());
+  ColumnPass(grid, options.outside_is_blocked, squared);
   LineTransform transform(std::max(width_, height_));
   // The cap in half cells squared (distance = res * sqrt(squared) / 2).
   const double scale = 0.5 * grid.resolution_m();
   const double cap = options.cap_m / scale * (options.cap_m / scale);
-  // Then along each row (into scratch, then into the distances).
+  // Then along each row, into one row's buffer, and back as distances.
+  row_.resize(static_cast<std::size_t>(width_));
   for (int j = 0; j < height_; ++j) {
-    const std::size_t row = static_cast<std::size_t>(j) * width_;
-    transform.Run(squared.data() + row, 1, width_, options.outside_is_blocked, cap,
-                  column_pass.data() + row, 1);
-  }
-  for (std::size_t index = 0; index < cells; ++index) {
-    const double value = column_pass[index];
-    squared[index] = value > cap ? kInf : scale * std::sqrt(value);
+    double* row = squared.data() + static_cast<std::size_t>(j) * width_;
+    transform.Run(row, 1, width_, options.outside_is_blocked, cap, row_.data(), 1);
+    for (int i = 0; i < width_; ++i) row[i] = row_[i] > cap ? kInf : scale * std::sqrt(row_[i]);
   }
 }
 

@@ -54,7 +54,7 @@ class DistanceField {
   int height_ = 0;
   DistanceFieldOptions options_;
   std::vector<double> distances_m_;
-  std::vector<double> scratch_;  ///< the first pass's output
+  std::vector<double> row_;  ///< one row of the second pass
 };
 
 /// The field of `grid`, made once for each grid (compared whole) and options asked for lately
