@@ -13,6 +13,10 @@
 #include "core/geometry.hpp"
 #include "map/occupancy_grid.hpp"
 
+namespace navbed::map {
+class DistanceField;
+}  // namespace navbed::map
+
 namespace navbed::planning {
 
 /// How a search ended. Expected outcomes are values, never exceptions.
@@ -30,6 +34,18 @@ std::string_view ToString(PlanStatus status);
 struct PlanBudget {
   std::int64_t max_expansions = 0;  ///< nodes taken off the open list, >= 0
   double max_time_s = 0.0;          ///< wall time, s, >= 0
+};
+
+/// What a planner may use to prove segments clear in fewer lookups; its answers stay the same
+/// with or without it. `field` is the exact distance field (outside blocked, uncapped) of
+/// `source`, a grid of the planned grid's geometry from which the planned grid was inflated by
+/// `inflated_by_m` (map::Inflate; cells freed afterwards only move obstacles away), so that a
+/// bound on the planned grid's clearance follows from it without the inflated grid's own field.
+/// Empty (the default): a planner that wants a field uses its grid's own.
+struct ClearanceHint {
+  const map::OccupancyGrid* source = nullptr;
+  const map::DistanceField* field = nullptr;
+  double inflated_by_m = 0.0;
 };
 
 struct PlanRequest {
@@ -58,6 +74,13 @@ class GlobalPlanner {
   virtual ~GlobalPlanner() = default;
   virtual std::string_view name() const = 0;
   virtual PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request) = 0;
+  /// The same query with a hint a planner may use to answer it faster (the same answer); by
+  /// default the hint is not used.
+  virtual PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request,
+                          const ClearanceHint& hint) {
+    static_cast<void>(hint);
+    return Plan(grid, request);
+  }
 };
 
 /// Sum of octile move costs along a path of adjacent cells (checked adjacent).

@@ -40,16 +40,35 @@ bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b) {
   return true;
 }
 
-bool LineOfSight(const map::OccupancyGrid& grid, const map::DistanceField& field, Cell a, Cell b) {
+std::optional<ClearanceBound> ClearanceBound::FromHint(const map::OccupancyGrid& grid,
+                                                       const ClearanceHint& hint) {
+  if (!hint.source || !hint.field) return std::nullopt;
+  const map::OccupancyGrid& source = *hint.source;
+  const map::DistanceFieldOptions& options = hint.field->options();
+  const bool fits = source.width() == grid.width() && source.height() == grid.height() &&
+                    source.resolution_m() == grid.resolution_m() &&
+                    source.origin_m() == grid.origin_m() && hint.field->width() == grid.width() &&
+                    hint.field->height() == grid.height() && options.outside_is_blocked &&
+                    std::isinf(options.cap_m) && hint.inflated_by_m >= 0.0;
+  if (!fits) return std::nullopt;
+  ClearanceBound bound(source, *hint.field);
+  // (The millionth of a cell keeps the bound on the safe side of the sum's rounding.)
+  constexpr double kHalfDiagonal = 0.70710678118654752440;
+  if (hint.inflated_by_m > 0.0)
+    bound.less_m_ = hint.inflated_by_m + (kHalfDiagonal + 1e-6) * grid.resolution_m();
+  return bound;
+}
+
+bool LineOfSight(const map::OccupancyGrid& grid, const ClearanceBound& bound, Cell a, Cell b) {
   if (grid.IsBlocked(a) || grid.IsBlocked(b)) return false;
   // A point whose distance to every blocked cell is at least L sees the segment's points closer
   // than L with a distance above 0: clear. Each ball's centre lies inside the one before
   // (shrunk by 1e-9 against rounding), so the balls cover the segment without a gap.
   // A short walk costs less than the balls, and so does a start within two cells of an
-  // obstacle (the field's exact value at a's centre says so without a square root).
+  // obstacle (the bound at a's centre says so without a square root).
   constexpr int kShortCells = 8, kMaxBalls = 16;
   const double res = grid.resolution_m();
-  double free_m = field.distances_m()[grid.Index(a)];
+  double free_m = bound.AtCentre(grid.Index(a));
   if (std::max(std::abs(b.i - a.i), std::abs(b.j - a.j)) < kShortCells || free_m < 2.0 * res)
     return LineOfSight(grid, a, b);
   const Vec2 from = grid.CellCenter(a), to = grid.CellCenter(b);
@@ -59,7 +78,7 @@ bool LineOfSight(const map::OccupancyGrid& grid, const map::DistanceField& field
   for (int k = 0; k < kMaxBalls && free_m >= res; ++k) {  // near an obstacle the cells decide
     if (t + free_m > length * (1.0 + 1e-9)) return true;
     t += free_m * (1.0 - 1e-9);
-    free_m = map::FieldLowerBound(grid, field, from + t * along, 0.0);
+    free_m = bound.At(from + t * along);
   }
   return LineOfSight(grid, a, b);
 }

@@ -100,7 +100,10 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name, Connectivi
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
                        const map::DistanceField& field, Cell start, Cell goal, double radius_m,
                        const PlanBudget& budget) {
-  return PlanOnInflated(planner, map, map::Inflate(map, field, radius_m), start, goal, budget);
+  map::OccupancyGrid inflated = map::Inflate(map, field, radius_m);
+  FreeEnds(map, inflated, start, goal);
+  return planner.Plan(inflated, PlanRequest{start, goal, budget},
+                      ClearanceHint{&map, &field, radius_m});
 }
 
 PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid inflated,

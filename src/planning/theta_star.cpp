@@ -6,12 +6,19 @@
 
 namespace navbed::planning {
 
-PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& request) {
+PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& request,
+                           const ClearanceHint& hint) {
   constexpr double kSqrt2 = 1.41421356237309504880;
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* cells = grid.cells().data();
-  // The grid's field proves long lines of sight in a few lookups (one field per grid, shared).
-  const std::shared_ptr<const map::DistanceField> field = map::SharedDistanceField(grid);
+  // A field proves long lines of sight in a few lookups: the request's hint (the field of the
+  // map this grid was inflated from) when it fits, else the grid's own (one per grid, shared).
+  std::optional<ClearanceBound> bound = ClearanceBound::FromHint(grid, hint);
+  std::shared_ptr<const map::DistanceField> own_field;
+  if (!bound) {
+    own_field = map::SharedDistanceField(grid);
+    bound.emplace(grid, *own_field);
+  }
   const auto start_index = static_cast<std::int32_t>(
       grid.InBounds(request.start) ? grid.Index(request.start) : 0);
   // Calls visit(next_index, ni, nj, step_cost) for each legal grid move from (i, j).
@@ -37,7 +44,7 @@ PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& re
   auto settle = [&](Expansion& at) {
     if (at.parent < 0) return;
     const Cell parent = grid.CellAt(static_cast<std::size_t>(at.parent));
-    if (LineOfSight(grid, *field, parent, Cell{at.i, at.j})) return;
+    if (LineOfSight(grid, *bound, parent, Cell{at.i, at.j})) return;
     double best = std::numeric_limits<double>::infinity();
     for_each_move(at.i, at.j, [&](std::size_t next, int, int, double cost) {
       const auto n = static_cast<std::uint32_t>(next);

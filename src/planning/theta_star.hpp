@@ -16,7 +16,13 @@ namespace navbed::planning {
 class ThetaStar : public GlobalPlanner {
  public:
   std::string_view name() const override { return "theta"; }
-  PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request) override;
+  PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request) override {
+    return Plan(grid, request, ClearanceHint{});
+  }
+  /// With a hint that fits the grid, its lines of sight read the hint's field (the map's, on an
+  /// inflated grid) instead of computing the grid's own.
+  PlanResult Plan(const map::OccupancyGrid& grid, const PlanRequest& request,
+                  const ClearanceHint& hint) override;
 
  private:
   GridSearch search_;

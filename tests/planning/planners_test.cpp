@@ -283,6 +283,32 @@ TEST(ScenOptima, SuboptimalPlannersNeverBeatTheOptimum) {
 
 // A start inside a U whose opening faces away from the goal defeats the five directions
 // (no move away from the goal is ever allowed), so the improved A* falls back to eight.
+// PlanForDisc hands Theta* the map's field as a hint for the inflated grid's lines of sight:
+// the same path, to the bit, as planning on the inflated grid alone (its own field).
+TEST(ThetaStar, TheInflationHintGivesTheSamePath) {
+  Rng rng(41);
+  int found = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const double res = trial % 2 ? 0.05 : 1.0;
+    const OccupancyGrid map = map::testing::RandomGrid(rng, 80, 60, rng.Uniform(0.0, 0.03), res);
+    const map::DistanceField field(map);
+    const double radius_m = res * rng.Uniform(0.3, 3.0);
+    const Cell start{static_cast<int>(rng.UniformInt(0, 79)),
+                     static_cast<int>(rng.UniformInt(0, 59))};
+    const Cell goal{static_cast<int>(rng.UniformInt(0, 79)),
+                    static_cast<int>(rng.UniformInt(0, 59))};
+    const PlanResult hinted =
+        PlanForDisc(*MakeGridPlanner("theta"), map, field, start, goal, radius_m);
+    const PlanResult alone = PlanOnInflated(*MakeGridPlanner("theta"), map,
+                                            map::Inflate(map, field, radius_m), start, goal);
+    EXPECT_EQ(hinted.status, alone.status) << trial;
+    EXPECT_EQ(hinted.cells, alone.cells) << trial;
+    EXPECT_EQ(hinted.length_cells, alone.length_cells) << trial;
+    found += hinted.status == PlanStatus::kSuccess && hinted.cells.size() > 2;
+  }
+  EXPECT_GT(found, 20);  // paths with corners, where lines of sight were decided
+}
+
 TEST(ImprovedAStar, FallsBackToEightDirectionsInAUTrap) {
   const OccupancyGrid grid = map::testing::GridFromRows({".......",
                                                          ".......",

@@ -162,6 +162,49 @@ TEST(LineOfSight, WithAFieldMatchesBruteForce) {
   EXPECT_GT(clear, 1000);  // the balls had long clear segments to prove
 }
 
+// On a grid inflated from a map (map::Inflate, ends freed as PlanForDisc frees them), the
+// bound from the map's field (a ClearanceHint) gives the walk's answers, at radii from a
+// fraction of a cell to several cells, where long segments pass near inflated corners.
+TEST(LineOfSight, WithAnInflationHintMatchesBruteForce) {
+  Rng rng(31);
+  int clear = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double res = trial % 3 == 0 ? 1.0 : 0.05;
+    const OccupancyGrid map = map::testing::RandomGrid(rng, 90, 70, rng.Uniform(0.0, 0.01), res);
+    const map::DistanceField field(map);
+    const double radius_m = res * rng.Uniform(0.2, 4.0);
+    OccupancyGrid inflated = map::Inflate(map, field, radius_m);
+    const Cell freed{static_cast<int>(rng.UniformInt(0, 89)),
+                     static_cast<int>(rng.UniformInt(0, 69))};
+    inflated.SetBlocked(freed, false);
+    const std::optional<ClearanceBound> bound =
+        ClearanceBound::FromHint(inflated, ClearanceHint{&map, &field, radius_m});
+    ASSERT_TRUE(bound.has_value());
+    for (int k = 0; k < 300; ++k) {
+      const Cell a = k % 10 == 0 ? freed
+                                 : Cell{static_cast<int>(rng.UniformInt(0, 89)),
+                                        static_cast<int>(rng.UniformInt(0, 69))};
+      const Cell b{static_cast<int>(rng.UniformInt(0, 89)),
+                   static_cast<int>(rng.UniformInt(0, 69))};
+      const bool expected = BruteLineOfSight(inflated, a, b);
+      ASSERT_EQ(LineOfSight(inflated, *bound, a, b), expected)
+          << trial << " (" << a.i << "," << a.j << ")-(" << b.i << "," << b.j << ")";
+      clear += expected;
+    }
+  }
+  EXPECT_GT(clear, 1000);  // the balls had long clear segments to prove
+}
+
+// A hint that does not fit the grid (another size, a capped field) is not used.
+TEST(LineOfSight, AHintThatDoesNotFitIsRefused) {
+  const OccupancyGrid map(10, 10, 0.1, Vec2(0, 0)), other(10, 11, 0.1, Vec2(0, 0));
+  const map::DistanceField field(map), capped(map, map::DistanceFieldOptions{true, 0.3});
+  EXPECT_TRUE(ClearanceBound::FromHint(map, ClearanceHint{&map, &field, 0.2}).has_value());
+  EXPECT_FALSE(ClearanceBound::FromHint(other, ClearanceHint{&map, &field, 0.2}).has_value());
+  EXPECT_FALSE(ClearanceBound::FromHint(map, ClearanceHint{&map, &capped, 0.2}).has_value());
+  EXPECT_FALSE(ClearanceBound::FromHint(map, ClearanceHint{}).has_value());
+}
+
 // Two blocked cells touching at a corner block a diagonal through that corner; one does not.
 TEST(LineOfSight, CornerRule) {
   const OccupancyGrid both = map::testing::GridFromRows({"#.", ".#"});
