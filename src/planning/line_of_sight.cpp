@@ -10,32 +10,45 @@ namespace navbed::planning {
 
 bool LineOfSight(const map::OccupancyGrid& grid, Cell a, Cell b) {
   if (grid.IsBlocked(a) || grid.IsBlocked(b)) return false;
-  // Doubled coordinates: centres are odd, grid lines even, so every crossing is exact.
-  const std::int64_t x0 = 2 * a.i + 1, y0 = 2 * a.j + 1;
-  const std::int64_t dx = 2 * (b.i - a.i), dy = 2 * (b.j - a.j);
-  const int step_i = (dx > 0) - (dx < 0), step_j = (dy > 0) - (dy < 0);
-  const std::int64_t adx = std::abs(dx), ady = std::abs(dy);
-  Cell c = a;
-  while (c != b) {
-    // Distances (along each axis, doubled units) from the start to the next grid lines.
-    const std::int64_t next_x = step_i > 0 ? 2 * (c.i + 1) - x0 : x0 - 2 * c.i;
-    const std::int64_t next_y = step_j > 0 ? 2 * (c.j + 1) - y0 : y0 - 2 * c.j;
-    // Compare the parameters t = next_x / adx and next_y / ady without dividing.
-    const std::int64_t tx = step_i == 0 ? -1 : next_x * ady;
-    const std::int64_t ty = step_j == 0 ? -1 : next_y * adx;
-    if (step_j == 0 || (step_i != 0 && tx < ty)) {
-      c.i += step_i;
-    } else if (step_i == 0 || ty < tx) {
-      c.j += step_j;
+  // Doubled coordinates: centres are odd, grid lines even, so every crossing is exact. From a
+  // centre the next grid line along each axis is 1 away, then 2 more per cell stepped; the
+  // crossing that comes first has the smaller parameter, next / |d| on its axis, compared
+  // without dividing as next_x |dy| against next_y |dx| (kept as running products).
+  // Every cell visited lies in the box of a and b, so the walk reads the cells unchecked.
+  const std::uint8_t* cells = grid.cells().data();
+  const std::ptrdiff_t width = grid.width();
+  const int di = b.i - a.i, dj = b.j - a.j;
+  const int step_i = (di > 0) - (di < 0), step_j = (dj > 0) - (dj < 0);
+  const std::ptrdiff_t along_i = step_i, along_j = step_j * width;
+  std::ptrdiff_t at = static_cast<std::ptrdiff_t>(grid.Index(a));
+  const std::int64_t adx = 2 * std::int64_t{std::abs(di)}, ady = 2 * std::int64_t{std::abs(dj)};
+  if (step_i == 0 || step_j == 0) {  // along a row or a column
+    const std::ptrdiff_t step = step_i != 0 ? along_i : along_j;
+    for (int n = std::abs(di) + std::abs(dj); n > 0; --n) {
+      at += step;
+      if (cells[at]) return false;
+    }
+    return true;
+  }
+  std::int64_t tx = ady, ty = adx;  // next_x * ady and next_y * adx, next_x = next_y = 1
+  for (int left = std::abs(di) + std::abs(dj); left > 0;) {
+    if (tx < ty) {
+      at += along_i;
+      tx += 2 * ady;
+      --left;
+    } else if (ty < tx) {
+      at += along_j;
+      ty += 2 * adx;
+      --left;
     } else {
       // Through a grid vertex: the two cells beside it must not both be blocked.
-      if (grid.IsBlocked(Cell{c.i + step_i, c.j}) && grid.IsBlocked(Cell{c.i, c.j + step_j})) {
-        return false;
-      }
-      c.i += step_i;
-      c.j += step_j;
+      if (cells[at + along_i] && cells[at + along_j]) return false;
+      at += along_i + along_j;
+      tx += 2 * ady;
+      ty += 2 * adx;
+      left -= 2;
     }
-    if (grid.IsBlocked(c)) return false;
+    if (cells[at]) return false;
   }
   return true;
 }
