@@ -255,8 +255,12 @@ OccupancyGrid Inflate(const OccupancyGrid& grid, const DistanceField& field, dou
                grid.width(), field.height(), grid.height());
   NAVBED_CHECK(std::isfinite(radius_m) && radius_m >= 0.0, radius_m);
   OccupancyGrid inflated = grid;
-  for (std::size_t index = 0; index < grid.cell_count(); ++index) {
-    if (field.distances_m()[index] < radius_m) inflated.SetBlocked(grid.CellAt(index), true);
+  const double* distances = field.distances_m().data();
+  for (int j = 0; j < grid.height(); ++j) {  // by rows: no division per cell
+    const double* row = distances + static_cast<std::size_t>(j) * grid.width();
+    for (int i = 0; i < grid.width(); ++i) {
+      if (row[i] < radius_m) inflated.SetBlocked(Cell{i, j}, true);
+    }
   }
   return inflated;
 }
