@@ -224,6 +224,7 @@ bool Episode::Impl::Start() {
     result_.outcome = Outcome::kNoPath;
     if (!fusion_.events().empty()) result_.outcome_detail = fusion_.events().back().detail;
     result_.events = fusion_.events();
+    result_.setup_s = std::chrono::duration<double>(Clock::now() - wall_started_).count();
     return false;
   }
   map::OccupancyGrid truth = PlaceUnknownObstacles();
@@ -250,6 +251,7 @@ bool Episode::Impl::Start() {
   ever_sensed_.assign(result_.unknown_cells.size(), false);
   max_steps_ = static_cast<std::int64_t>(std::ceil(s_.sim.time_limit_s * s_.sim.physics_hz));
   result_.outcome = Outcome::kTimeout;
+  result_.setup_s = std::chrono::duration<double>(Clock::now() - wall_started_).count();
   running_ = max_steps_ > 0 && Sense(0);
   return true;
 }
