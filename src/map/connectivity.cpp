@@ -18,14 +18,13 @@ std::vector<std::uint8_t> ReachableCells(const OccupancyGrid& grid, Cell start) 
   const auto row_of = [width](int j) { return static_cast<std::size_t>(j) * width; };
   std::vector<Cell> seeds;
   // The start counts even when blocked; then its free orthogonal neighbours seed the fill.
-  reached[grid.Index(start)] = 1;
   if (blocked[grid.Index(start)]) {
+    reached[grid.Index(start)] = 1;
     for (const Cell& next : {Cell{start.i - 1, start.j}, Cell{start.i + 1, start.j},
                              Cell{start.i, start.j - 1}, Cell{start.i, start.j + 1}}) {
       if (grid.IsFree(next)) seeds.push_back(next);
     }
   } else {
-    reached[grid.Index(start)] = 0;
     seeds.push_back(start);
   }
   // Pushes the first cell of each free, unreached run of row j within [lo, hi].

@@ -7,11 +7,11 @@
 /// jump points, any-angle parents). Memory is reused across queries: one node array is sized
 /// once per grid size and invalidated by a generation stamp, so a query allocates nothing
 /// proportional to the map. The array is zero-filled by calloc, so the pages of cells a query
-/// never reaches are never touched; a search that ends hands its array to the next search of
-/// the same size on its thread (one spare per thread), so an episode's plans and metrics fault
-/// a map's worth of memory in once, not once per planner. Priorities are quantised to 2^-32 cells
-/// so that equal sums compare equal; ties go to the smaller h, then to the smaller cell index:
-/// deterministic, bit for bit. Not thread-safe; one instance per thread.
+/// never reaches are never touched; a GridSearch destroyed hands its array to the next one of
+/// the same grid size on its thread (one spare per thread), so an episode's plans and metrics
+/// fault a map's worth of memory in once, not once per planner. Priorities are quantised to 2^-32
+/// cells so that equal sums compare equal; ties go to the smaller h, then to the smaller cell
+/// index: deterministic, bit for bit. Not thread-safe; one instance per thread.
 
 #include <algorithm>
 #include <chrono>
@@ -68,7 +68,7 @@ class GridSearch {
   GridSearch() = default;
   GridSearch(GridSearch&&) = default;
   GridSearch& operator=(GridSearch&&) = default;
-  ~GridSearch();  ///< hands the node array to the thread's next search
+  ~GridSearch();  ///< hands the node array to the thread's next GridSearch
   /// Runs one query over the plain neighbourhood of `policy` (8-connected without corner
   /// cutting, or 4-connected; five directions when asked). Path moves are grid moves.
   /// With `band` (a grid of the same size, or null): a move into one of its blocked cells
@@ -114,7 +114,7 @@ class GridSearch {
     void operator()(Node* p) const { std::free(p); }
   };
   using NodeArray = std::unique_ptr<Node[], Free>;
-  /// The spare array of this thread, if any: the last one a search of `cells` cells left,
+  /// The spare array of this thread, if any: the last one a GridSearch of `cells` cells left,
   /// with the generation it had reached (every stamp in it is at most that).
   struct Spare {
     NodeArray nodes;

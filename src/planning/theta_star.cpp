@@ -11,8 +11,8 @@ PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& re
   constexpr double kSqrt2 = 1.41421356237309504880;
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* cells = grid.cells().data();
-  // A field proves long lines of sight in a few lookups: the request's hint (the field of the
-  // map this grid was inflated from) when it fits, else the grid's own (one per grid, shared).
+  // A field proves long lines of sight in a few lookups: the hint's (the field of the map this
+  // grid was inflated from) when it fits, else the grid's own (one per grid, shared).
   std::optional<ClearanceBound> bound = ClearanceBound::FromHint(grid, hint);
   std::shared_ptr<const map::DistanceField> own_field;
   if (!bound) {

@@ -25,8 +25,9 @@ std::vector<std::uint8_t> BruteForceReachable(const OccupancyGrid& grid, Cell st
       for (int dj = -1; dj <= 1; ++dj) {
         const Cell next{c.i + di, c.j + dj};
         if ((di == 0 && dj == 0) || grid.IsBlocked(next) || reached[grid.Index(next)]) continue;
-        const bool cuts = di != 0 && dj != 0 &&
-                          (grid.IsBlocked(Cell{c.i + di, c.j}) || grid.IsBlocked(Cell{c.i, c.j + dj}));
+        const bool cuts =
+            di != 0 && dj != 0 &&
+            (grid.IsBlocked(Cell{c.i + di, c.j}) || grid.IsBlocked(Cell{c.i, c.j + dj}));
         if (cuts) continue;
         reached[grid.Index(next)] = 1;
         queue.push_back(next);
