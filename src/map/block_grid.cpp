@@ -8,14 +8,18 @@
 namespace navbed::map {
 
 BlockGrid::BlockGrid(const OccupancyGrid& grid) {
-  const int side = 1 << kShift;
+  constexpr int kFinePerBlock = kShift - kFineShift;
   width_ = BlocksFor(grid.width());
   height_ = BlocksFor(grid.height());
+  fine_width_ = width_ << kFinePerBlock;
+  fine_height_ = height_ << kFinePerBlock;
   empty_.assign(static_cast<std::size_t>(width_) * height_, 1);
-  for (int j = 0; j < height_ * side; ++j) {
-    for (int i = 0; i < width_ * side; ++i) {
-      if (grid.IsBlocked(Cell{i, j}))  // (cells past the border are blocked)
-        empty_[static_cast<std::size_t>(j >> kShift) * width_ + (i >> kShift)] = 0;
+  fine_empty_.assign(static_cast<std::size_t>(fine_width_) * fine_height_, 1);
+  for (int j = 0; j < height_ << kShift; ++j) {
+    for (int i = 0; i < width_ << kShift; ++i) {
+      if (!grid.IsBlocked(Cell{i, j})) continue;  // (cells past the border are blocked)
+      empty_[static_cast<std::size_t>(j >> kShift) * width_ + (i >> kShift)] = 0;
+      fine_empty_[static_cast<std::size_t>(j >> kFineShift) * fine_width_ + (i >> kFineShift)] = 0;
     }
   }
 }
@@ -52,11 +56,51 @@ struct Axis {
 
 }  // namespace
 
+namespace {
+
+/// Where a walk across blocks of 2^shift cells stopped: the parameter at which it entered the
+/// first block it may not cross (beyond max_t when it went that far first), the axis whose line
+/// it crossed there, and that block.
+struct BlockExit {
+  double t;
+  bool across_x;
+  int bi, bj;
+};
+
+/// Block by block from the block of cell (i, j) while `crossable(bi, bj)` holds for the block
+/// entered, across the lines the cell walk would cross (ties in j, as there).
+template <typename Crossable>
+BlockExit CrossBlocks(const Axis& ax, const Axis& ay, bool moves_x, bool moves_y, int shift, int i,
+                      int j, double max_t, const Crossable& crossable) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double side = 1 << shift;
+  BlockExit e{0.0, false, i >> shift, j >> shift};  // (an arithmetic shift: the floor)
+  double block_x = ax.NextLine(e.bi) * side, block_y = ay.NextLine(e.bj) * side;
+  double out_x = moves_x ? ax.At(block_x) : kInf;
+  double out_y = moves_y ? ay.At(block_y) : kInf;
+  do {
+    e.across_x = out_x < out_y;
+    if (e.across_x) {
+      e.t = out_x;
+      e.bi += ax.step;
+      block_x += ax.step * side;
+      out_x = ax.At(block_x);
+    } else {
+      e.t = out_y;
+      e.bj += ay.step;
+      block_y += ay.step * side;
+      out_y = ay.At(block_y);
+    }
+  } while (e.t <= max_t && crossable(e.bi, e.bj));
+  return e;
+}
+
+}  // namespace
+
 double FirstBlocked(const OccupancyGrid& grid, const BlockGrid& blocks, const Vec2& origin_m,
                     const Vec2& direction, double max_m, double from_m) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr int kShift = BlockGrid::kShift;
-  constexpr double kSide = 1 << kShift;
+  constexpr int kShift = BlockGrid::kShift, kFine = BlockGrid::kFineShift;
   const double res = grid.resolution_m();
   const Vec2 start = (origin_m - grid.origin_m()) / res;  // the origin, in cells
   const Vec2 first = from_m > 0.0 ? Vec2(start + (from_m / res) * direction) : start;
@@ -67,13 +111,19 @@ double FirstBlocked(const OccupancyGrid& grid, const BlockGrid& blocks, const Ve
   const Axis ax{start.x(), moves_x ? 1.0 / direction.x() : kInf, direction.x() > 0 ? 1 : -1};
   const Axis ay{start.y(), moves_y ? 1.0 / direction.y() : kInf, direction.y() > 0 ? 1 : -1};
   const double max_t = max_m / res;
+  const auto coarse = [&](int bi, int bj) { return blocks.Empty(bi, bj); };
+  // A fine block is crossed while it is empty and its block is not (an empty block is crossed
+  // whole, by the coarse walk).
+  const auto fine = [&](int fi, int fj) {
+    return blocks.FineEmpty(fi, fj) &&
+           !blocks.Empty(fi >> (kShift - kFine), fj >> (kShift - kFine));
+  };
   while (true) {
-    // Cell by cell while the block holds a blocked cell.
+    // Cell by cell while the fine block holds a blocked cell.
     double line_x = ax.NextLine(i), line_y = ay.NextLine(j);
     double next_x = moves_x ? ax.At(line_x) : kInf;
     double next_y = moves_y ? ay.At(line_y) : kInf;
-    int bi = i >> kShift, bj = j >> kShift;  // (an arithmetic shift: the floor for negatives)
-    while (!blocks.Empty(bi, bj)) {
+    while (!blocks.FineEmpty(i >> kFine, j >> kFine)) {
       double t;
       if (next_x < next_y) {
         t = next_x;
@@ -88,42 +138,25 @@ double FirstBlocked(const OccupancyGrid& grid, const BlockGrid& blocks, const Ve
       }
       if (t > max_t) return kInf;
       if (grid.IsBlocked(Cell{i, j})) return t * res;
-      bi = i >> kShift, bj = j >> kShift;
     }
-    // Block by block while they are empty, across the lines the cell walk would cross (ties
-    // in j, as there), from the cell (i, j) the walk entered the first of them in.
-    double block_x = ax.NextLine(bi) * kSide, block_y = ay.NextLine(bj) * kSide;
-    double out_x = moves_x ? ax.At(block_x) : kInf;
-    double out_y = moves_y ? ay.At(block_y) : kInf;
-    double t;
-    bool across_x;
-    do {
-      across_x = out_x < out_y;
-      if (across_x) {
-        t = out_x;
-        bi += ax.step;
-        block_x += ax.step * kSide;
-        out_x = ax.At(block_x);
-      } else {
-        t = out_y;
-        bj += ay.step;
-        block_y += ay.step * kSide;
-        out_y = ay.At(block_y);
-      }
-      if (t > max_t) return kInf;
-    } while (blocks.Empty(bi, bj));
+    // Across empty blocks, the coarse ones whole, from the cell (i, j) the walk is in.
+    const int shift = blocks.Empty(i >> kShift, j >> kShift) ? kShift : kFine;
+    const BlockExit e = shift == kShift
+                            ? CrossBlocks(ax, ay, moves_x, moves_y, kShift, i, j, max_t, coarse)
+                            : CrossBlocks(ax, ay, moves_x, moves_y, kFine, i, j, max_t, fine);
+    if (e.t > max_t) return kInf;
     // Into the cell the walk enters there: on the crossed line's side by the line, on the other
     // axis where the lines crossed by t put it.
-    if (across_x) {
-      i = ax.step > 0 ? bi << kShift : ((bi + 1) << kShift) - 1;
+    if (e.across_x) {
+      i = ax.step > 0 ? e.bi << shift : ((e.bi + 1) << shift) - 1;
       if (moves_y)
-        j = ay.CellAt(t, j, static_cast<int>(std::floor(start.y() + t * direction.y())), true);
+        j = ay.CellAt(e.t, j, static_cast<int>(std::floor(start.y() + e.t * direction.y())), true);
     } else {
-      j = ay.step > 0 ? bj << kShift : ((bj + 1) << kShift) - 1;
+      j = ay.step > 0 ? e.bj << shift : ((e.bj + 1) << shift) - 1;
       if (moves_x)
-        i = ax.CellAt(t, i, static_cast<int>(std::floor(start.x() + t * direction.x())), false);
+        i = ax.CellAt(e.t, i, static_cast<int>(std::floor(start.x() + e.t * direction.x())), false);
     }
-    if (grid.IsBlocked(Cell{i, j})) return t * res;
+    if (grid.IsBlocked(Cell{i, j})) return e.t * res;
   }
 }
 

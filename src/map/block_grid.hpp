@@ -1,9 +1,11 @@
 #pragma once
-/// Which square blocks of a grid's cells hold a blocked cell, and the ray walk that crosses an
-/// empty block in one step (a two-level Amanatides-Woo traversal). On Stage's 0.02 m cave a
-/// lidar beam walks about 240 cells, 97 % of them in empty blocks of 16 x 16: the walk takes
-/// a block step for each of those. Pure; deterministic; read-only after construction, so one
-/// may be shared across threads.
+/// Which square blocks of a grid's cells hold a blocked cell, at two sizes, and the ray walk
+/// that crosses an empty block in one step (an Amanatides-Woo traversal on three levels). On
+/// Stage's 0.02 m cave a lidar beam walks about 240 cells, 97 % of them in empty blocks of
+/// 16 x 16: the walk takes a block step for each of those; near obstacles, where a 16 x 16
+/// block holds one, it crosses that block's empty 4 x 4 blocks a step each, and walks cells
+/// only in those that hold one. Pure; deterministic; read-only after construction, so one may
+/// be shared across threads.
 
 #include <cstdint>
 #include <memory>
@@ -16,8 +18,9 @@ namespace navbed::map {
 
 class BlockGrid {
  public:
-  /// Blocks are 2^kShift cells a side.
+  /// Blocks are 2^kShift cells a side, fine blocks 2^kFineShift (each block is 4 x 4 of them).
   static constexpr int kShift = 4;
+  static constexpr int kFineShift = 2;
   /// O(cells). A block reaching past the grid's border is not empty (the outside is blocked).
   explicit BlockGrid(const OccupancyGrid& grid);
 
@@ -34,10 +37,17 @@ class BlockGrid {
     return bi >= 0 && bj >= 0 && bi < width_ && bj < height_ &&
            empty_[static_cast<std::size_t>(bj) * width_ + bi] != 0;
   }
+  /// The same for fine block (fi, fj), the cells [fi, fi + 1) x [fj, fj + 1) times
+  /// 2^kFineShift.
+  bool FineEmpty(int fi, int fj) const {
+    return fi >= 0 && fj >= 0 && fi < fine_width_ && fj < fine_height_ &&
+           fine_empty_[static_cast<std::size_t>(fj) * fine_width_ + fi] != 0;
+  }
 
  private:
   int width_ = 0, height_ = 0;
-  std::vector<std::uint8_t> empty_;
+  int fine_width_ = 0, fine_height_ = 0;  ///< 4 x the blocks: fine blocks past the grid too
+  std::vector<std::uint8_t> empty_, fine_empty_;
 };
 
 /// The block grid of `grid`, made once for each grid (compared whole) asked for lately and shared

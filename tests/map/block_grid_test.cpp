@@ -43,22 +43,29 @@ OccupancyGrid RandomGrid(Rng& rng, int trial) {
   return grid;
 }
 
-// A block is empty exactly when none of its cells is blocked, the outside blocked.
+// A block (and a fine block) is empty exactly when none of its cells is blocked, the outside
+// blocked.
 TEST(BlockGrid, MarksTheBlocksThatHoldABlockedCell) {
   Rng rng(2);
   for (int trial = 0; trial < 20; ++trial) {
     const OccupancyGrid grid = RandomGrid(rng, trial);
     const BlockGrid blocks(grid);
-    const int side = 1 << BlockGrid::kShift;
     ASSERT_TRUE(blocks.Covers(grid));
-    for (int bj = -1; bj <= blocks.height(); ++bj) {
-      for (int bi = -1; bi <= blocks.width(); ++bi) {
-        bool empty = true;
-        for (int j = bj * side; j < (bj + 1) * side; ++j) {
-          for (int i = bi * side; i < (bi + 1) * side; ++i)
-            empty = empty && !grid.IsBlocked(Cell{i, j});
+    for (const int shift : {BlockGrid::kShift, BlockGrid::kFineShift}) {
+      const int side = 1 << shift;
+      const int across = blocks.width() << (BlockGrid::kShift - shift);
+      const int up = blocks.height() << (BlockGrid::kShift - shift);
+      for (int bj = -1; bj <= up; ++bj) {
+        for (int bi = -1; bi <= across; ++bi) {
+          bool empty = true;
+          for (int j = bj * side; j < (bj + 1) * side; ++j) {
+            for (int i = bi * side; i < (bi + 1) * side; ++i)
+              empty = empty && !grid.IsBlocked(Cell{i, j});
+          }
+          const bool marked =
+              shift == BlockGrid::kShift ? blocks.Empty(bi, bj) : blocks.FineEmpty(bi, bj);
+          ASSERT_EQ(marked, empty) << trial << ": " << shift << ", " << bi << ", " << bj;
         }
-        ASSERT_EQ(blocks.Empty(bi, bj), empty) << trial << ": " << bi << ", " << bj;
       }
     }
   }
@@ -124,8 +131,13 @@ TEST(FirstBlocked, DecidesTiesAtBlockCornersAsTheCellWalk) {
   const Vec2 diagonals[4] = {{s, s}, {-s, s}, {-s, -s}, {s, -s}};
   const Vec2 axes[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   int cases = 0, hits = 0;
-  const Cell corners[3] = {
-      {2 * side, 2 * side}, {2 * side, 2 * side + 5}, {2 * side + 5, 2 * side}};
+  // Block corners, a block edge's cell corners, and fine block corners inside a block.
+  const int fine = 1 << BlockGrid::kFineShift;
+  const Cell corners[5] = {{2 * side, 2 * side},
+                           {2 * side, 2 * side + 5},
+                           {2 * side + 5, 2 * side},
+                           {2 * side + fine, 2 * side + 2 * fine},
+                           {2 * side + 3 * fine, 2 * side + fine}};
   for (const Cell& corner : corners) {
     for (const Vec2& d : diagonals) {
       for (int di = -1; di <= 0; ++di) {
@@ -166,8 +178,8 @@ TEST(FirstBlocked, DecidesTiesAtBlockCornersAsTheCellWalk) {
       hits += std::isfinite(walked) && walked < 9.0;
     }
   }
-  EXPECT_EQ(cases, 3 * 4 * 4 * 7 + 4 * 2);
-  EXPECT_GT(hits, 120);  // the rays that meet the corner's cell: those ties decide
+  EXPECT_EQ(cases, 5 * 4 * 4 * 7 + 4 * 2);
+  EXPECT_GT(hits, 200);  // the rays that meet the corner's cell: those ties decide
 }
 
 }  // namespace
