@@ -27,7 +27,7 @@ BlockGrid::BlockGrid(const OccupancyGrid& grid) {
 std::shared_ptr<const BlockGrid> SharedBlockGrid(const OccupancyGrid& grid) {
   static SharedCache<OccupancyGrid, BlockGrid> cache(
       8, std::size_t{64} << 20,
-      [](const BlockGrid& b) { return std::size_t(b.width()) * b.height(); });
+      [](const BlockGrid& b) { return std::size_t(b.width()) * b.height() * 17; });  // + 16 fine
   return cache.Get(grid, [&] { return BlockGrid(grid); });
 }
 
