@@ -15,12 +15,23 @@ BlockGrid::BlockGrid(const OccupancyGrid& grid) {
   fine_height_ = height_ << kFinePerBlock;
   empty_.assign(static_cast<std::size_t>(width_) * height_, 1);
   fine_empty_.assign(static_cast<std::size_t>(fine_width_) * fine_height_, 1);
-  for (int j = 0; j < height_ << kShift; ++j) {
-    for (int i = 0; i < width_ << kShift; ++i) {
-      if (!grid.IsBlocked(Cell{i, j})) continue;  // (cells past the border are blocked)
-      empty_[static_cast<std::size_t>(j >> kShift) * width_ + (i >> kShift)] = 0;
-      fine_empty_[static_cast<std::size_t>(j >> kFineShift) * fine_width_ + (i >> kFineShift)] = 0;
+  const auto mark = [&](int i, int j) {
+    empty_[static_cast<std::size_t>(j >> kShift) * width_ + (i >> kShift)] = 0;
+    fine_empty_[static_cast<std::size_t>(j >> kFineShift) * fine_width_ + (i >> kFineShift)] = 0;
+  };
+  const std::uint8_t* cells = grid.cells().data();
+  for (int j = 0; j < grid.height(); ++j) {
+    const std::uint8_t* row = cells + static_cast<std::size_t>(j) * grid.width();
+    for (int i = 0; i < grid.width(); ++i) {
+      if (row[i]) mark(i, j);
     }
+  }
+  // The cells past the border are blocked: the blocks that reach past it hold one.
+  for (int j = 0; j < height_ << kShift; ++j) {
+    for (int i = grid.width(); i < width_ << kShift; ++i) mark(i, j);
+  }
+  for (int j = grid.height(); j < height_ << kShift; ++j) {
+    for (int i = 0; i < width_ << kShift; ++i) mark(i, j);
   }
 }
 
