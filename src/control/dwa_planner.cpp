@@ -126,7 +126,7 @@ template <typename Clearance>
 DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
                                const CriticContext& context, const Clearance& clearance,
                                double footprint_radius_m, const Prediction* prediction,
-                               const RobotLimits& limits) {
+                               const RobotLimits& limits, std::vector<Rollout>* spare) {
   RolloutConfig rollout_config = config_.rollout;
   if (footprint_radius_m > 0.0) rollout_config.radius_m = footprint_radius_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -139,18 +139,19 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
   for (const auto& critic : critics_) result.dropped.emplace_back(std::string(critic->name()), 0);
   result.costs.assign(samples.size() * n_critics, 0.0);
   std::vector<bool> alive(samples.size(), false);
-  result.candidates.reserve(samples.size());
+  if (spare) result.candidates = std::move(*spare);
+  result.candidates.resize(samples.size());
   const double cos_yaw = std::cos(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
   std::vector<double> step_w(static_cast<std::size_t>(config_.window.angular_samples),
                              std::numeric_limits<double>::quiet_NaN());
   std::vector<std::pair<double, double>> step_trig(step_w.size());
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Twist2& sample = samples[k];
+    Rollout& rollout = result.candidates[k];
     if (!WheelFeasible(sample, current, limits, config_.window.period_s)) {
       ++result.dropped[0].second;
-      Rollout unreachable;  // not simulated: no poses
-      unreachable.command = sample;
-      result.candidates.push_back(std::move(unreachable));
+      ResetRollout(rollout);  // not simulated: no poses
+      rollout.command = sample;
       continue;
     }
     // The samples repeat the same angular speeds on every linear row: one sincos per column.
@@ -160,9 +161,7 @@ DwaResult DwaPlanner::PlanWith(const Pose2& pose, const Twist2& current,
       step_trig[column] = {std::cos(sample.w_radps * config_.rollout.step_s), std::sin(sample.w_radps * config_.rollout.step_s)};
     }
     const RolloutTrig trig{cos_yaw, sin_yaw, step_trig[column].first, step_trig[column].second};
-    result.candidates.push_back(
-        SimulateWith(pose, sample, rollout_config, clearance, trig, prediction));
-    const Rollout& rollout = result.candidates.back();
+    SimulateInto(pose, sample, rollout_config, clearance, trig, prediction, rollout);
     // A polygon sweeps when it turns: its admissibility is in time as well.
     bool ok =
         Admissible(sample, rollout.distance_to_collision_m, limits, config_.window.period_s) &&
@@ -220,7 +219,7 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   const auto clearance = [&window](const Vec2& p) { return window.Clearance(p); };
   const RobotLimits limits = LimitsFor(input, config_.limits, config_.window.period_s);
   DwaResult r = PlanWith(input.pose, input.twist, context, clearance, input.footprint_radius_m,
-                         &prediction, limits);
+                         &prediction, limits, input.spare_arcs);
   LocalPlan plan;
   plan.command = r.command;
   plan.chosen = r.chosen;

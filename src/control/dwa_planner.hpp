@@ -91,9 +91,11 @@ class DwaPlanner : public LocalPlanner {
  private:
   /// Plan with any callable clearance (Compute passes the rolling window's, inlined).
   template <typename Clearance>
+  /// `spare`, if any: rollouts whose memory the candidates reuse (taken).
   DwaResult PlanWith(const Pose2& pose, const Twist2& current, const CriticContext& context,
                      const Clearance& clearance, double footprint_radius_m,
-                     const Prediction* prediction, const RobotLimits& limits);
+                     const Prediction* prediction, const RobotLimits& limits,
+                     std::vector<Rollout>* spare = nullptr);
 
   DwaConfig config_;
   std::string name_;

@@ -531,6 +531,7 @@ void FusionPlanner::AvoidAhead(const Pose2& pose) {
 
 Twist2 FusionPlanner::Control(const Pose2& pose, const Twist2& twist, double t_s,
                               const std::vector<TrackedObstacle>& obstacles) {
+  spare_arcs_ = std::move(last_local_.arcs);  // for the local planner to reuse
   last_local_ = LocalPlan{};
   last_obstacles_.clear();
   if (stuck_ || path_m().empty()) return Twist2{0.0, 0.0};
@@ -706,7 +707,10 @@ double FusionPlanner::RadiusHeld(const Pose2& pose) const {
 }
 
 void FusionPlanner::PlanLocally(LocalPlanInput& input, const Twist2& twist) {
+  // The last cycle's arcs go back to the local planner, which may reuse their memory.
+  input.spare_arcs = &spare_arcs_;
   last_local_ = local_->Compute(input);
+  input.spare_arcs = nullptr;
   // Escape: a robot at rest inside the footprint margin (pushed, sensed late, or where the
   // clearance's lower bound reads up to half a window-cell diagonal short) finds every move
   // "in collision" (at most turning on the spot is left) and would stay frozen. Then, and only

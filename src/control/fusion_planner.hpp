@@ -359,6 +359,8 @@ class FusionPlanner {
   RecoveryMotion recovery_;
   std::vector<Cell> first_path_cells_;
   LocalPlan last_local_;
+  /// The cycle before's arcs, handed to the local planner to reuse their memory.
+  std::vector<Rollout> spare_arcs_;
   std::vector<TrackedObstacle> last_obstacles_;
   planning::PlanStatus last_plan_status_ = planning::PlanStatus::kSuccess;
   std::vector<Event> events_;

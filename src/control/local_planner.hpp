@@ -60,6 +60,9 @@ struct LocalPlanInput {
   /// > 0: this cycle's top speed, m/s, below the planner's own (the fusion planner's tight
   /// passages). A robot faster than it brakes to it at its braking limit.
   double max_speed_mps = 0.0;
+  /// A previous plan's arcs, which the planner may take to reuse their memory (the fusion
+  /// planner hands back its last cycle's), or null. A planner may ignore it.
+  std::vector<Rollout>* spare_arcs = nullptr;
 };
 
 /// `limits` with input.max_speed_mps applied: the top speed lowered to it, or to what the robot

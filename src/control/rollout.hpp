@@ -96,21 +96,31 @@ Rollout Simulate(const Pose2& start, const Twist2& command, const RolloutConfig&
                  const ClearanceFunction& clearance, const RolloutTrig& trig,
                  const Prediction* prediction = nullptr);
 
+/// `rollout` as a new one, its poses' memory kept.
+inline void ResetRollout(Rollout& rollout) {
+  std::vector<Pose2> poses = std::move(rollout.poses);
+  poses.clear();
+  rollout = Rollout{};
+  rollout.poses = std::move(poses);
+}
+
 namespace detail {
 /// The moving obstacles along a rollout (rollout.cpp).
 void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, double step_s,
              double speed_mps, double radius_m, Rollout& rollout);
 }  // namespace detail
 
-/// Simulate for any callable `clearance` (double(const Vec2&)): the rolling window's own
-/// lookup inlines into the loop, where a ClearanceFunction would cost a type-erased call per
-/// query. The same arithmetic as Simulate, so the same result to the bit.
+/// Simulate for any callable `clearance` (double(const Vec2&)) into `rollout`, which it resets
+/// (keeping its poses' memory: a planner rolling out as many commands every cycle allocates
+/// nothing once its rollouts have grown). The rolling window's own lookup inlines into the
+/// loop, where a ClearanceFunction would cost a type-erased call per query. The same arithmetic
+/// as Simulate, so the same result to the bit.
 template <typename Clearance>
-Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutConfig& config,
-                     const Clearance& clearance, const RolloutTrig& trig,
-                     const Prediction* prediction) {
+void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig& config,
+                  const Clearance& clearance, const RolloutTrig& trig, const Prediction* prediction,
+                  Rollout& rollout) {
   NAVBED_CHECK(config.horizon_s > 0.0 && config.step_s > 0.0, config.horizon_s, config.step_s);
-  Rollout rollout;
+  ResetRollout(rollout);
   rollout.command = command;
   const int steps = static_cast<int>(std::ceil(config.horizon_s / config.step_s - 1e-9));
   rollout.poses.reserve(static_cast<std::size_t>(steps));
@@ -184,6 +194,15 @@ Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutCon
   }
   if (moving)
     detail::Predict(*prediction, *centres, config.step_s, std::abs(v), config.radius_m, rollout);
+}
+
+/// SimulateInto a new rollout.
+template <typename Clearance>
+Rollout SimulateWith(const Pose2& start, const Twist2& command, const RolloutConfig& config,
+                     const Clearance& clearance, const RolloutTrig& trig,
+                     const Prediction* prediction) {
+  Rollout rollout;
+  SimulateInto(start, command, config, clearance, trig, prediction, rollout);
   return rollout;
 }
 

@@ -77,6 +77,39 @@ TEST_P(EveryLocalPlanner, IsRegisteredUnderItsName) {
   EXPECT_GE(planner->clearance_reach_m(), 0.0);
 }
 
+// A previous plan's arcs handed back (LocalPlanInput::spare_arcs, whose memory a planner may
+// reuse) change nothing: the same command, costs and arcs, pose for pose, as a plan without.
+TEST_P(EveryLocalPlanner, SpareArcsChangeNothing) {
+  const map::OccupancyGrid known = Room({{9, 11}, {10, 9}});
+  auto planner = Make();
+  const Pose2 poses[3] = {{Vec2(4.5, 10.5), 0.0}, {Vec2(8.2, 10.1), 0.3}, {Vec2(6.0, 7.5), 1.2}};
+  const Twist2 twists[3] = {{0.0, 0.0}, {0.6, -0.4}, {0.3, 0.9}};
+  std::vector<Rollout> spare;
+  for (int k = 0; k < 3; ++k) {
+    const RollingWindow window = WindowAt(known, poses[k]);
+    const LocalPlan fresh = planner->Compute(Input(poses[k], twists[k], window, Vec2(14.5, 10.5)));
+    LocalPlanInput in = Input(poses[k], twists[k], window, Vec2(14.5, 10.5));
+    in.spare_arcs = &spare;  // the arcs of the plan before, at another pose
+    const LocalPlan reused = planner->Compute(in);
+    EXPECT_EQ(reused.command.v_mps, fresh.command.v_mps);
+    EXPECT_EQ(reused.command.w_radps, fresh.command.w_radps);
+    EXPECT_EQ(reused.chosen, fresh.chosen);
+    EXPECT_EQ(reused.arc_costs, fresh.arc_costs);
+    ASSERT_EQ(reused.arcs.size(), fresh.arcs.size());
+    for (std::size_t a = 0; a < fresh.arcs.size(); ++a) {
+      const Rollout &x = reused.arcs[a], &y = fresh.arcs[a];
+      EXPECT_EQ(x.min_clearance_m, y.min_clearance_m);
+      EXPECT_EQ(x.distance_to_collision_m, y.distance_to_collision_m);
+      ASSERT_EQ(x.poses.size(), y.poses.size()) << k << ", arc " << a;
+      for (std::size_t q = 0; q < y.poses.size(); ++q) {
+        EXPECT_EQ(x.poses[q].p_m, y.poses[q].p_m);
+        EXPECT_EQ(x.poses[q].yaw_rad, y.poses[q].yaw_rad);
+      }
+    }
+    spare = reused.arcs;
+  }
+}
+
 // From rest in an open room facing the goal 8 m ahead: it sets off within a second, every
 // command within the speed and yaw-rate limits and one period's acceleration of the last
 // (integrating the commands as a perfect robot would), and the diagnostic is consistent.
