@@ -89,9 +89,9 @@ class DwaPlanner : public LocalPlanner {
   bool memoryless() const override { return true; }
 
  private:
-  /// Plan with any callable clearance (Compute passes the rolling window's, inlined).
-  template <typename Clearance>
+  /// Plan with any callable clearance (Compute passes the rolling window's, inlined);
   /// `spare`, if any: rollouts whose memory the candidates reuse (taken).
+  template <typename Clearance>
   DwaResult PlanWith(const Pose2& pose, const Twist2& current, const CriticContext& context,
                      const Clearance& clearance, double footprint_radius_m,
                      const Prediction* prediction, const RobotLimits& limits,
