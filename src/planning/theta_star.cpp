@@ -61,6 +61,8 @@ PlanResult ThetaStar::Plan(const map::OccupancyGrid& grid, const PlanRequest& re
     const Cell via = grid.CellAt(static_cast<std::size_t>(through));
     const double via_g = at.parent >= 0 ? search_.g(static_cast<std::uint32_t>(through)) : 0.0;
     for_each_move(at.i, at.j, [&](std::size_t next, int ni, int nj, double) {
+      // (relax leaves an expanded node as it is: no distance needed for one)
+      if (search_.closed(static_cast<std::uint32_t>(next))) return;
       relax(next, ni, nj, via_g + std::hypot(ni - via.i, nj - via.j), through);
     });
   };
