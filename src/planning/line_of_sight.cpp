@@ -117,8 +117,8 @@ bool SegmentMeetsBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& h
   return true;
 }
 
-// Distance between segment a-b and the box [lo, hi]: 0 when they meet, else attained at an
-// endpoint of the segment or a corner of the box (both are convex).
+}  // namespace
+
 double SegmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
   if (SegmentMeetsBox(a, b, lo, hi)) return 0.0;
   auto point_box = [&](const Vec2& p) {
@@ -132,8 +132,6 @@ double SegmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Ve
   return best;
 }
 
-}  // namespace
-
 double SegmentClearance(const map::OccupancyGrid& grid, const Vec2& p_m, const Vec2& q_m,
                         double cap_m) {
   NAVBED_CHECK(p_m.allFinite() && q_m.allFinite() && cap_m >= 0.0, cap_m);
@@ -143,6 +141,23 @@ double SegmentClearance(const map::OccupancyGrid& grid, const Vec2& p_m, const V
   const int j_lo = static_cast<int>(std::floor(std::min(p.y(), q.y()) - reach));
   const int j_hi = static_cast<int>(std::floor(std::max(p.y(), q.y()) + reach));
   double best = cap_m / res;
+  // A cell is no nearer the segment than the gap between it and the segment's bounding box on
+  // either axis, nor than its distance from the segment's line (its corners' signed distances
+  // have one sign). A cell whose bound exceeds the best so far by far more than any rounding
+  // (a millionth of a cell) cannot lower it: it takes no exact distance (the same minimum).
+  const Vec2 box_lo = p.cwiseMin(q), box_hi = p.cwiseMax(q);
+  const double length = (q - p).norm();
+  const Vec2 normal =
+      length > 0.0 ? Vec2(Vec2(p.y() - q.y(), q.x() - p.x()) / length) : Vec2(Vec2::Zero());
+  const double line_at_origin = -normal.dot(p);
+  const double corner_lo = std::min(0.0, normal.x()) + std::min(0.0, normal.y());
+  const double corner_hi = std::max(0.0, normal.x()) + std::max(0.0, normal.y());
+  const auto lower_bound = [&](int i, int j) {
+    const double gap_x = std::max({box_lo.x() - (i + 1), i - box_hi.x(), 0.0});
+    const double gap_y = std::max({box_lo.y() - (j + 1), j - box_hi.y(), 0.0});
+    const double s = normal.x() * i + normal.y() * j + line_at_origin;  // the corner (i, j)
+    return std::max({gap_x, gap_y, s + corner_lo, -(s + corner_hi)});
+  };
   for (int j = j_lo; j <= j_hi; ++j) {
     // The part of the segment within `reach` of this row's band, as an x interval.
     double x_lo = std::min(p.x(), q.x()), x_hi = std::max(p.x(), q.x());
@@ -158,7 +173,7 @@ double SegmentClearance(const map::OccupancyGrid& grid, const Vec2& p_m, const V
     const int i_lo = static_cast<int>(std::floor(x_lo - reach));
     const int i_hi = static_cast<int>(std::floor(x_hi + reach));
     for (int i = i_lo; i <= i_hi; ++i) {
-      if (!grid.IsBlocked(Cell{i, j})) continue;
+      if (!grid.IsBlocked(Cell{i, j}) || lower_bound(i, j) > best + 1e-6) continue;
       best = std::min(best, SegmentBoxDistance(p, q, Vec2(i, j), Vec2(i + 1, j + 1)));
       if (best == 0.0) return 0.0;
     }

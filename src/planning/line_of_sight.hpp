@@ -56,6 +56,10 @@ inline bool LineOfSight(const map::OccupancyGrid& grid, const map::DistanceField
   return LineOfSight(grid, ClearanceBound(grid, field), a, b);
 }
 
+/// The distance between the segment a-b and the closed box [lo, hi] (any units): 0 when they
+/// meet, else attained at an endpoint of the segment or a corner of the box (both convex).
+double SegmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
+
 /// The smallest distance from the segment p-q (world frame, m) to a blocked cell or the
 /// outside of the grid, capped at `cap_m`; 0 when the segment enters a blocked cell. Exact
 /// (segment-to-square distances over the cells within cap_m of the segment).

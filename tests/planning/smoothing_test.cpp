@@ -228,6 +228,39 @@ TEST(SegmentClearance, MatchesSampledDistances) {
   }
 }
 
+// SegmentClearance is, to the bit, the least SegmentBoxDistance over every blocked cell (the
+// outside blocked) capped: a brute force over all cells around the grid, on grids of every
+// density and segments of every length and direction, axis-aligned and points among them.
+TEST(SegmentClearance, IsTheLeastCellDistanceToTheBit) {
+  Rng rng(12);
+  int below_cap = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double res = trial % 2 ? 0.05 : 1.0;
+    const OccupancyGrid grid =
+        map::testing::RandomGrid(rng, 30, 24, trial % 3 == 0 ? 0.01 : rng.Uniform(0.0, 0.3), res);
+    const Vec2 size = res * Vec2(30, 24);
+    Vec2 p = grid.origin_m() +
+             Vec2(rng.Uniform(-0.1, 1.1) * size.x(), rng.Uniform(-0.1, 1.1) * size.y());
+    Vec2 q = grid.origin_m() +
+             Vec2(rng.Uniform(-0.1, 1.1) * size.x(), rng.Uniform(-0.1, 1.1) * size.y());
+    if (trial % 7 == 0) q.y() = p.y();
+    if (trial % 11 == 0) q = p;
+    const double cap_m = res * rng.Uniform(0.5, 12.0);
+    double best = cap_m / res;
+    for (int j = -20; j < 24 + 20; ++j) {
+      for (int i = -20; i < 30 + 20; ++i) {
+        if (!grid.IsBlocked(Cell{i, j})) continue;
+        const Vec2 a = (p - grid.origin_m()) / res, b = (q - grid.origin_m()) / res;
+        best = std::min(best, SegmentBoxDistance(a, b, Vec2(i, j), Vec2(i + 1, j + 1)));
+      }
+    }
+    const double expected = std::min(cap_m, best * res);
+    ASSERT_EQ(SegmentClearance(grid, p, q, cap_m), expected) << trial;
+    below_cap += expected < cap_m;
+  }
+  EXPECT_GT(below_cap, 200);  // segments with cells near them: where the minimum is decided
+}
+
 // DropCollinear keeps the ends and the turning cells only.
 TEST(DropCollinear, KeepsEndsAndInflections) {
   const std::vector<Cell> cells{{0, 0}, {1, 0}, {2, 0}, {3, 1}, {4, 2}, {4, 3}, {4, 4}};
