@@ -138,6 +138,10 @@ class Episode::Impl {
   render::SceneInput SceneInputNow(const std::string& outcome) const;
 
   const Clock::time_point wall_started_ = Clock::now();
+  /// Wall time since the episode began, s.
+  double WallS() const {
+    return std::chrono::duration<double>(Clock::now() - wall_started_).count();
+  }
   const double cpu_started_s_ = ThreadCpuSeconds();
   /// A random map's draw for this seed (every other map is the file's).
   std::optional<scenario::LoadedScenario> drawn_;
@@ -224,7 +228,7 @@ bool Episode::Impl::Start() {
     result_.outcome = Outcome::kNoPath;
     if (!fusion_.events().empty()) result_.outcome_detail = fusion_.events().back().detail;
     result_.events = fusion_.events();
-    result_.setup_s = std::chrono::duration<double>(Clock::now() - wall_started_).count();
+    result_.setup_s = WallS();
     return false;
   }
   map::OccupancyGrid truth = PlaceUnknownObstacles();
@@ -251,7 +255,7 @@ bool Episode::Impl::Start() {
   ever_sensed_.assign(result_.unknown_cells.size(), false);
   max_steps_ = static_cast<std::int64_t>(std::ceil(s_.sim.time_limit_s * s_.sim.physics_hz));
   result_.outcome = Outcome::kTimeout;
-  result_.setup_s = std::chrono::duration<double>(Clock::now() - wall_started_).count();
+  result_.setup_s = WallS();
   running_ = max_steps_ > 0 && Sense(0);
   return true;
 }
@@ -573,7 +577,7 @@ const EpisodeResult& Episode::Finish() {
   if (!impl_->finished_) {
     impl_->Finish();
     EpisodeResult& r = impl_->result_;
-    r.wall_s = std::chrono::duration<double>(Clock::now() - impl_->wall_started_).count();
+    r.wall_s = impl_->WallS();
     r.real_time_factor = r.wall_s > 0 ? r.time_s / r.wall_s : 0.0;
     r.cpu_s = ThreadCpuSeconds() - impl_->cpu_started_s_;
   }

@@ -100,10 +100,8 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name, Connectivi
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
                        const map::DistanceField& field, Cell start, Cell goal, double radius_m,
                        const PlanBudget& budget) {
-  map::OccupancyGrid inflated = map::Inflate(map, field, radius_m);
-  FreeEnds(map, inflated, start, goal);
-  return planner.Plan(inflated, PlanRequest{start, goal, budget},
-                      ClearanceHint{&map, &field, radius_m});
+  return PlanOnInflated(planner, map, map::Inflate(map, field, radius_m), start, goal, budget,
+                        ClearanceHint{&map, &field, radius_m});
 }
 
 PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid inflated,
@@ -119,9 +117,9 @@ PlanResult PlanAcrossBand(const map::OccupancyGrid& map, map::OccupancyGrid infl
 
 PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
                           map::OccupancyGrid inflated, Cell start, Cell goal,
-                          const PlanBudget& budget) {
+                          const PlanBudget& budget, const ClearanceHint& hint) {
   FreeEnds(map, inflated, start, goal);
-  return planner.Plan(inflated, PlanRequest{start, goal, budget});
+  return planner.Plan(inflated, PlanRequest{start, goal, budget}, hint);
 }
 
 }  // namespace navbed::planning

@@ -82,10 +82,11 @@ std::unique_ptr<GlobalPlanner> MakeGridPlanner(std::string_view name,
 PlanResult PlanForDisc(GlobalPlanner& planner, const map::OccupancyGrid& map,
                        const map::DistanceField& field, Cell start, Cell goal, double radius_m,
                        const PlanBudget& budget = {});
-/// The same on `inflated`, map inflated already (map::Inflate, map::IncrementalInflation).
+/// The same on `inflated`, map inflated already (map::Inflate, map::IncrementalInflation),
+/// with `hint` for the planner (PlanForDisc gives the map's field and the radius).
 PlanResult PlanOnInflated(GlobalPlanner& planner, const map::OccupancyGrid& map,
                           map::OccupancyGrid inflated, Cell start, Cell goal,
-                          const PlanBudget& budget = {});
+                          const PlanBudget& budget = {}, const ClearanceHint& hint = {});
 
 /// A* (octile, eight directions, no corner cutting) on `inflated` with the ends freed as
 /// PlanOnInflated frees them, each move into a blocked cell of `band` costing `band_cost`
