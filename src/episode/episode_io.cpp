@@ -48,6 +48,7 @@ std::string EpisodeJson(const EpisodeResult& r, int indent) {
                          {"control_ms_p99", r.control_ms_p99},
                          {"wall_s", r.wall_s},
                          {"setup_s", r.setup_s},
+                         {"metric_s", r.metric_s},
                          {"real_time_factor", r.real_time_factor},
                          {"cpu_s", r.cpu_s},
                          {"run_hash", std::to_string(r.run_hash)},

@@ -12,8 +12,8 @@
 namespace navbed::episode {
 
 /// The result as a JSON object (the trace is not in it). `indent` < 0 gives one line (JSON
-/// Lines). Wall-time fields (machine-dependent): wall_s, setup_s, real_time_factor, cpu_s,
-/// control_ms_mean, control_ms_p99, control_overruns.
+/// Lines). Wall-time fields (machine-dependent): wall_s, setup_s, metric_s, real_time_factor,
+/// cpu_s, control_ms_mean, control_ms_p99, control_overruns.
 std::string EpisodeJson(const EpisodeResult& result, int indent = 2);
 
 /// The trace's columns (DESIGN.md's `--trace` header), in TraceValues' order.

@@ -124,9 +124,12 @@ class Episode::Impl {
   /// The benchmark's score, when the scenario has a reference path.
   void Score();
 
-  /// Places the paper's unknown obstacles (on the first path of the improved planner) and
-  /// measures the shortest path on the true map; returns that map.
+  /// Places the paper's unknown obstacles (on the first path of the improved planner); returns
+  /// the true map.
   map::OccupancyGrid PlaceUnknownObstacles();
+  /// The shortest path on the true map (result_.shortest_path_m) and its cost (metric_s):
+  /// when the episode ends, so that one ended early (an environment reset) never pays for it.
+  void MeasureShortestPath();
   /// Each sensor due at `step` read and handed to the planner; false when the run ends.
   bool Sense(std::int64_t step);
   /// One control cycle with `command`; false when the run ends.
@@ -283,10 +286,16 @@ map::OccupancyGrid Episode::Impl::PlaceUnknownObstacles() {
       truth.SetBlocked(c, true);
     }
   }
-  result_.shortest_path_m =
-      ShortestPathM(truth, *known.CellContaining(start_.p_m), *known.CellContaining(goal_m_),
-                    scenario::PassageRadiusM(s_.robot));
   return truth;
+}
+
+void Episode::Impl::MeasureShortestPath() {
+  const auto started = Clock::now();
+  const map::OccupancyGrid& known = loaded_.grid;
+  result_.shortest_path_m =
+      ShortestPathM(world_->grid(), *known.CellContaining(start_.p_m),
+                    *known.CellContaining(goal_m_), scenario::PassageRadiusM(s_.robot));
+  result_.metric_s = std::chrono::duration<double>(Clock::now() - started).count();
 }
 
 void Episode::Impl::Invalid(const std::string& what) {
@@ -439,6 +448,7 @@ void Episode::Impl::Finish() {
   result_.escapes = fusion_.escapes();
   result_.yields = fusion_.yields();
   result_.local_rejections = fusion_.rejections();
+  MeasureShortestPath();
   metrics_->Finish(result_);
   if (social_) {
     const std::vector<sim::MovingBodyState> bodies = world_->moving_bodies();

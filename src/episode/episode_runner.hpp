@@ -93,10 +93,15 @@ struct EpisodeResult {
   int control_overruns = 0;
   double wall_s = 0.0;
   /// Wall time of the episode's set-up, s, part of wall_s: the planner's first plan, the
-  /// unknown obstacles' placement and the shortest-path metric, the world, the sensors (what a
-  /// map seen before, in a batch or an environment, shares is not made again). The scenario's
-  /// loading (its map read, its checks) comes before and is not in it.
+  /// unknown obstacles' placement, the world, the sensors (what a map seen before, in a batch
+  /// or an environment, shares is not made again). The scenario's loading (its map read, its
+  /// checks) comes before and is not in it.
   double setup_s = 0.0;
+  /// Wall time of the shortest-path metric (shortest_path_m), s, part of wall_s: measured when
+  /// the episode ends, not before it starts (an episode ended early by its caller, say an
+  /// environment reset, never pays for it); near 0 when the same map, start and goal were
+  /// measured before (a batch: once per map, start and goal).
+  double metric_s = 0.0;
   /// CPU time of the thread that built and ran the episode, s: what the episode cost with other
   /// processes' share of the machine left out (a shared host's noise is in wall_s, not here).
   double cpu_s = 0.0;

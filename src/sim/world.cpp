@@ -559,6 +559,7 @@ std::vector<MovingBodyState> World::moving_bodies() const {
 double World::robot_clearance_m() const { return impl_->clearance_m; }
 std::int64_t World::contact_free_steps() const { return impl_->contact_free_steps; }
 std::size_t World::static_rectangles() const { return impl_->rectangles.size(); }
+const map::OccupancyGrid& World::grid() const { return impl_->grid; }
 
 WorldSnapshot World::Snapshot() const {
   return WorldSnapshot{time_s(),

@@ -169,6 +169,8 @@ class World {
   std::int64_t contact_free_steps() const;
   /// Number of rectangles in the static mesh (for benchmarks and tests).
   std::size_t static_rectangles() const;
+  /// The true static world it was built on (its `grid`).
+  const map::OccupancyGrid& grid() const;
   /// The state now as plain data (valid while the World lives).
   WorldSnapshot Snapshot() const;
   /// FNV-1a over the bits of the robot's pose and velocity: equal hashes, equal states.

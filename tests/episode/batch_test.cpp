@@ -39,8 +39,8 @@ std::map<int, Json> Records(const std::vector<fs::path>& files) {
     std::ifstream in(file);
     for (std::string line; std::getline(in, line);) {
       Json r = Json::parse(line);
-      for (const char* wall :
-           {"wall_s", "setup_s", "real_time_factor", "cpu_s", "control_ms_mean", "control_ms_p99"})
+      for (const char* wall : {"wall_s", "setup_s", "metric_s", "real_time_factor", "cpu_s",
+                               "control_ms_mean", "control_ms_p99"})
         r.erase(wall);
       const int job = r["job"].get<int>();
       EXPECT_EQ(out.count(job), 0u) << "job " << job << " twice";

@@ -28,13 +28,15 @@ TEST(RunEpisode, SameSeedSameRun) {
   EXPECT_EQ(a.replans, b.replans);
   EXPECT_EQ(a.unknown_cells, b.unknown_cells);
   EXPECT_EQ(a.trace.size(), b.trace.size());
-  // The set-up is timed on its own, inside the episode's wall time.
+  // The set-up and the shortest-path metric are timed on their own, inside the episode's wall
+  // time.
   EXPECT_GT(a.setup_s, 0.0);
-  EXPECT_LT(a.setup_s, a.wall_s);
+  EXPECT_GT(a.metric_s, 0.0);
+  EXPECT_LT(a.setup_s + a.metric_s, a.wall_s);
   // The JSON, field for field, once the wall-time fields are blanked.
   const auto without_wall = [](EpisodeResult r) {
-    r.wall_s = r.setup_s = r.real_time_factor = r.cpu_s = r.control_ms_mean = r.control_ms_p99 =
-        0.0;
+    r.wall_s = r.setup_s = r.metric_s = r.real_time_factor = r.cpu_s = r.control_ms_mean =
+        r.control_ms_p99 = 0.0;
     return EpisodeJson(r);
   };
   EXPECT_EQ(without_wall(a), without_wall(b));

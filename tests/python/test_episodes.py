@@ -10,7 +10,7 @@ import pytest
 import navbed
 from conftest import PAPER, REPO, cli_run
 
-WALL_FIELDS = {"wall_s", "setup_s", "real_time_factor", "cpu_s", "control_ms_mean", "control_ms_p99", "control_overruns"}
+WALL_FIELDS = {"wall_s", "setup_s", "metric_s", "real_time_factor", "cpu_s", "control_ms_mean", "control_ms_p99", "control_overruns"}
 
 
 def test_run_has_exactly_the_cli_fields_and_values(cli, tmp_path):
