@@ -40,6 +40,22 @@ RollingWindow::FineMap RollingWindow::MakeFineMap(const map::OccupancyGrid& know
                                                   bool outside_blocked) {
   const double res = known.resolution_m() / n;
   FineMap fine;
+  const map::DistanceFieldOptions options{outside_blocked};
+  const bool whole = i0 == 0 && j0 == 0 && width == std::int64_t{known.width()} * n &&
+                     height == std::int64_t{known.height()} * n;
+  if (whole) {
+    // The whole map undivided is the known map, whose field is the one every part asks for
+    // (map::SharedDistanceField); divided, its field is made from the known map's cells.
+    fine.grid = map::Subdivide(known, n);
+    if (n == 1) {
+      fine.field = map::SharedDistanceField(fine.grid, options);
+    } else {
+      auto field = std::make_shared<map::DistanceField>();
+      field->ComputeSubdivided(known, n, options);
+      fine.field = std::move(field);
+    }
+    return fine;
+  }
   fine.grid = map::OccupancyGrid(static_cast<int>(width), static_cast<int>(height), res,
                                  known.origin_m() + res * Vec2(double(i0), double(j0)));
   const auto coarse = [n](std::int64_t f) {  // floor division, for tiles past the border
@@ -51,13 +67,8 @@ RollingWindow::FineMap RollingWindow::MakeFineMap(const map::OccupancyGrid& know
         fine.grid.SetBlocked(Cell{i, j}, true);
     }
   }
-  // The whole map's field is the one every part asks for (map::SharedDistanceField); a tile's
-  // is its own (tiles would only crowd that cache out).
-  const map::DistanceFieldOptions options{outside_blocked};
-  const bool whole = i0 == 0 && j0 == 0 && width == std::int64_t{known.width()} * n &&
-                     height == std::int64_t{known.height()} * n;
-  fine.field = whole ? map::SharedDistanceField(fine.grid, options)
-                     : std::make_shared<const map::DistanceField>(fine.grid, options);
+  // A tile's field is its own (tiles would only crowd the shared fields' cache out).
+  fine.field = std::make_shared<const map::DistanceField>(fine.grid, options);
   return fine;
 }
 

@@ -100,24 +100,26 @@ class LineTransform {
 // half cells from the centre: (2g - 1)^2, 0 on a blocked cell. Two sweeps along the rows (a
 // count per column), the same integers as the envelope: the upward one writes its counts, the
 // downward one takes the nearer of the two in place.
-void ColumnPass(const OccupancyGrid& grid, bool closed_ends, std::vector<double>& out) {
-  const int width = grid.width(), height = grid.height();
-  const std::uint8_t* blocked = grid.cells().data();
+// `cells_of(j)`: row j's `width` cells (1 blocked); `out`: width x height values.
+template <typename RowCells>
+void ColumnPass(int width, int height, RowCells cells_of, bool closed_ends, double* out) {
   std::vector<double> gap(static_cast<std::size_t>(width), closed_ends ? 0.0 : kInf);  // outside
   for (int j = 0; j < height; ++j) {
-    const std::size_t row = static_cast<std::size_t>(j) * width;
+    const std::uint8_t* blocked = cells_of(j);
+    double* row = out + static_cast<std::size_t>(j) * width;
     for (int i = 0; i < width; ++i) {
-      gap[i] = blocked[row + i] ? 0.0 : gap[i] + 1.0;  // (an infinite gap stays infinite)
-      out[row + i] = gap[i];
+      gap[i] = blocked[i] ? 0.0 : gap[i] + 1.0;  // (an infinite gap stays infinite)
+      row[i] = gap[i];
     }
   }
   std::fill(gap.begin(), gap.end(), closed_ends ? 0.0 : kInf);
   for (int j = height - 1; j >= 0; --j) {
-    const std::size_t row = static_cast<std::size_t>(j) * width;
+    const std::uint8_t* blocked = cells_of(j);
+    double* row = out + static_cast<std::size_t>(j) * width;
     for (int i = 0; i < width; ++i) {
-      gap[i] = blocked[row + i] ? 0.0 : gap[i] + 1.0;
-      const double g = std::min(out[row + i], gap[i]);
-      out[row + i] = g == 0.0 ? 0.0 : (2.0 * g - 1.0) * (2.0 * g - 1.0);
+      gap[i] = blocked[i] ? 0.0 : gap[i] + 1.0;
+      const double g = std::min(row[i], gap[i]);
+      row[i] = g == 0.0 ? 0.0 : (2.0 * g - 1.0) * (2.0 * g - 1.0);
     }
   }
 }
@@ -133,18 +135,52 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
   width_ = grid.width();
   height_ = grid.height();
   options_ = options;
-  std::vector<double>& squared = distances_m_;
-  squared.resize(grid.cell_count());
-  ColumnPass(grid, options.outside_is_blocked, squared);
+  distances_m_.resize(grid.cell_count());
+  const std::uint8_t* cells = grid.cells().data();
+  ColumnPass(
+      width_, height_, [&](int j) { return cells + static_cast<std::size_t>(j) * width_; },
+      options.outside_is_blocked, distances_m_.data());
+  RowPass(grid.resolution_m(), [](int, double*) {});
+}
+
+void DistanceField::ComputeSubdivided(const OccupancyGrid& coarse, int subdivision,
+                                      DistanceFieldOptions options) {
+  NAVBED_CHECK(options.cap_m >= 0.0 && subdivision >= 1, options.cap_m, subdivision);
+  const int n = subdivision, coarse_width = coarse.width();
+  NAVBED_CHECK(std::int64_t{coarse_width} * n <= kMaxGridSide &&
+                   std::int64_t{coarse.height()} * n <= kMaxGridSide,
+               coarse_width, coarse.height(), n);
+  width_ = coarse_width * n;
+  height_ = coarse.height() * n;
+  options_ = options;
+  distances_m_.resize(static_cast<std::size_t>(width_) * height_);
+  // The n fine columns of a coarse column are alike, and so is their first pass: it is made
+  // once per coarse column (over the fine rows) and spread over the n columns row by row.
+  const std::uint8_t* cells = coarse.cells().data();
+  std::vector<double> columns(static_cast<std::size_t>(coarse_width) * height_);
+  ColumnPass(
+      coarse_width, height_,
+      [&](int j) { return cells + static_cast<std::size_t>(j / n) * coarse_width; },
+      options.outside_is_blocked, columns.data());
+  RowPass(coarse.resolution_m() / n, [&](int j, double* row) {
+    const double* of = columns.data() + static_cast<std::size_t>(j) * coarse_width;
+    for (int a = 0; a < coarse_width; ++a) std::fill_n(row + a * n, n, of[a]);
+  });
+}
+
+template <typename FillRow>
+void DistanceField::RowPass(double resolution_m, FillRow fill_row) {
   LineTransform transform(std::max(width_, height_));
   // The cap in half cells squared (distance = res * sqrt(squared) / 2).
-  const double scale = 0.5 * grid.resolution_m();
-  const double cap = options.cap_m / scale * (options.cap_m / scale);
-  // Then along each row, into one row's buffer, and back as distances.
+  const double scale = 0.5 * resolution_m;
+  const double cap = options_.cap_m / scale * (options_.cap_m / scale);
+  // Along each row of the first pass (filled first where the caller keeps it elsewhere), into
+  // one row's buffer, and back as distances.
   row_.resize(static_cast<std::size_t>(width_));
   for (int j = 0; j < height_; ++j) {
-    double* row = squared.data() + static_cast<std::size_t>(j) * width_;
-    transform.Run(row, 1, width_, options.outside_is_blocked, cap, row_.data(), 1);
+    double* row = distances_m_.data() + static_cast<std::size_t>(j) * width_;
+    fill_row(j, row);
+    transform.Run(row, 1, width_, options_.outside_is_blocked, cap, row_.data(), 1);
     for (int i = 0; i < width_; ++i) row[i] = row_[i] > cap ? kInf : scale * std::sqrt(row_[i]);
   }
 }

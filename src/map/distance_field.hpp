@@ -39,6 +39,12 @@ class DistanceField {
   /// Recomputes the field for `grid`, reusing this field's memory (for callers that compute
   /// one every control cycle: no allocation once the buffers are large enough).
   void Compute(const OccupancyGrid& grid, DistanceFieldOptions options = {});
+  /// The field of `coarse` with each cell split into subdivision x subdivision cells
+  /// (map::Subdivide(coarse, subdivision), whose resolution it has): the same to the bit as
+  /// Compute(Subdivide(coarse, subdivision), options), the first pass made once per coarse
+  /// column instead of once per fine one, and no fine grid needed.
+  void ComputeSubdivided(const OccupancyGrid& coarse, int subdivision,
+                         DistanceFieldOptions options = {});
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -50,6 +56,11 @@ class DistanceField {
   const DistanceFieldOptions& options() const { return options_; }
 
  private:
+  /// The second pass, along the rows, over distances_m_ holding the first pass's values (each
+  /// row filled by fill_row(j, row) first), and the square roots.
+  template <typename FillRow>
+  void RowPass(double resolution_m, FillRow fill_row);
+
   int width_ = 0;
   int height_ = 0;
   DistanceFieldOptions options_;

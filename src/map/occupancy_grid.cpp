@@ -37,4 +37,23 @@ std::size_t OccupancyGrid::BlockedCount() const {
   return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
 }
 
+OccupancyGrid Subdivide(const OccupancyGrid& coarse, int subdivision) {
+  const int n = subdivision;
+  NAVBED_CHECK(n >= 1 && std::int64_t{coarse.width()} * n <= kMaxGridSide &&
+                   std::int64_t{coarse.height()} * n <= kMaxGridSide &&
+                   std::int64_t{coarse.width()} * coarse.height() * n * n <= kMaxGridCells,
+               coarse.width(), coarse.height(), n);
+  OccupancyGrid fine(coarse.width() * n, coarse.height() * n, coarse.resolution_m() / n,
+                     coarse.origin_m());
+  for (int b = 0; b < coarse.height(); ++b) {
+    for (int a = 0; a < coarse.width(); ++a) {
+      if (!coarse.IsBlocked(Cell{a, b})) continue;
+      for (int j = b * n; j < (b + 1) * n; ++j) {
+        for (int i = a * n; i < (a + 1) * n; ++i) fine.SetBlocked(Cell{i, j}, true);
+      }
+    }
+  }
+  return fine;
+}
+
 }  // namespace navbed::map

@@ -99,4 +99,9 @@ class OccupancyGrid {
   std::vector<std::uint8_t> cells_;
 };
 
+/// `coarse` with each cell split into subdivision x subdivision cells of its resolution /
+/// subdivision (the same origin and extent; a fine cell is blocked when its coarse cell is).
+/// Precondition (checked): subdivision >= 1 and the result within CheckGridSizeOrThrow's limits.
+OccupancyGrid Subdivide(const OccupancyGrid& coarse, int subdivision);
+
 }  // namespace navbed::map

@@ -95,6 +95,39 @@ TEST(DistanceField, EqualsBruteForceOnSubdividedGrids) {
   }
 }
 
+// The field made from the coarse grid's cells (ComputeSubdivided) is the fine grid's to the bit,
+// open or closed, capped or not, and Subdivide is the fine grid built cell by cell: on 150
+// random coarse grids (some empty, some full) subdivided 1 to 9 times.
+TEST(DistanceField, MadeFromTheCoarseCellsIsTheSubdividedGridsToTheBit) {
+  Rng rng(77);
+  for (int trial = 0; trial < 150; ++trial) {
+    const int n = static_cast<int>(rng.UniformInt(1, 9));
+    const double density = trial % 15 == 0 ? 0.0 : trial % 15 == 1 ? 1.0 : rng.Uniform(0.0, 0.4);
+    const OccupancyGrid coarse = testing::RandomGrid(rng, static_cast<int>(rng.UniformInt(1, 12)),
+                                                     static_cast<int>(rng.UniformInt(1, 12)),
+                                                     density, rng.Uniform(0.1, 2.0));
+    OccupancyGrid grid(coarse.width() * n, coarse.height() * n, coarse.resolution_m() / n,
+                       coarse.origin_m());
+    for (int j = 0; j < grid.height(); ++j) {
+      for (int i = 0; i < grid.width(); ++i)
+        grid.SetBlocked(Cell{i, j}, coarse.IsBlocked(Cell{i / n, j / n}));
+    }
+    ASSERT_EQ(Subdivide(coarse, n), grid) << trial;
+    for (const bool closed : {true, false}) {
+      for (const double cap : {kInf, rng.Uniform(0.0, 2.0) * coarse.resolution_m()}) {
+        const DistanceFieldOptions options{closed, cap};
+        DistanceField from_coarse;
+        from_coarse.ComputeSubdivided(coarse, n, options);
+        const DistanceField fine(grid, options);
+        ASSERT_EQ(from_coarse.width(), fine.width());
+        ASSERT_EQ(from_coarse.height(), fine.height());
+        ASSERT_EQ(from_coarse.distances_m(), fine.distances_m())
+            << "trial " << trial << " n " << n << " closed " << closed << " cap " << cap;
+      }
+    }
+  }
+}
+
 // A capped field: on random grids (sparse ones too, where the cap leaves most of the row
 // pass out), every cell within the cap reads the brute-force distance and every other +inf.
 TEST(DistanceField, ACappedFieldIsExactUpToItsCapAndInfiniteBeyond) {
