@@ -100,26 +100,41 @@ class LineTransform {
 // half cells from the centre: (2g - 1)^2, 0 on a blocked cell. Two sweeps along the rows (a
 // count per column), the same integers as the envelope: the upward one writes its counts, the
 // downward one takes the nearer of the two in place.
+// The counts are integers, kept without a branch so that the sweeps vectorise: a blocked cell's
+// mask (its byte less one) clears the count, and an open end starts from kFar, which no count
+// reaches from below (a side is at most kMaxGridSide cells) and which reads as +inf at the end
+// (2 kFar + 2 kMaxGridSide stays within an int32).
 // `cells_of(j)`: row j's `width` cells (1 blocked); `out`: width x height values.
 template <typename RowCells>
 void ColumnPass(int width, int height, RowCells cells_of, bool closed_ends, double* out) {
-  std::vector<double> gap(static_cast<std::size_t>(width), closed_ends ? 0.0 : kInf);  // outside
+  constexpr std::int32_t kFar = std::int32_t{1} << 29;
+  static_assert(kMaxGridSide < kFar);
+  const std::int32_t outside = closed_ends ? 0 : kFar;
+  std::vector<std::int32_t> gap(static_cast<std::size_t>(width), outside);
+  std::int32_t* gaps = gap.data();
   for (int j = 0; j < height; ++j) {
     const std::uint8_t* blocked = cells_of(j);
     double* row = out + static_cast<std::size_t>(j) * width;
     for (int i = 0; i < width; ++i) {
-      gap[i] = blocked[i] ? 0.0 : gap[i] + 1.0;  // (an infinite gap stays infinite)
-      row[i] = gap[i];
+      gaps[i] = (gaps[i] + 1) & (std::int32_t{blocked[i]} - 1);
+      row[i] = static_cast<double>(gaps[i]);
     }
   }
-  std::fill(gap.begin(), gap.end(), closed_ends ? 0.0 : kInf);
+  std::fill(gap.begin(), gap.end(), outside);
+  const double far_squared = (2.0 * kFar - 1.0) * (2.0 * kFar - 1.0);
   for (int j = height - 1; j >= 0; --j) {
     const std::uint8_t* blocked = cells_of(j);
     double* row = out + static_cast<std::size_t>(j) * width;
     for (int i = 0; i < width; ++i) {
-      gap[i] = blocked[i] ? 0.0 : gap[i] + 1.0;
-      const double g = std::min(row[i], gap[i]);
-      row[i] = g == 0.0 ? 0.0 : (2.0 * g - 1.0) * (2.0 * g - 1.0);
+      gaps[i] = (gaps[i] + 1) & (std::int32_t{blocked[i]} - 1);
+      // In integers: the compiler vectorises this, not the floating-point selects.
+      const std::int32_t g = std::min(static_cast<std::int32_t>(row[i]), gaps[i]);
+      const double edge = static_cast<double>(std::max(2 * g - 1, 0));  // 0 on a blocked cell
+      row[i] = edge * edge;
+    }
+    if (closed_ends) continue;  // (then every count is a real one)
+    for (int i = 0; i < width; ++i) {
+      if (row[i] >= far_squared) row[i] = kInf;
     }
   }
 }
@@ -181,7 +196,12 @@ void DistanceField::RowPass(double resolution_m, FillRow fill_row) {
     double* row = distances_m_.data() + static_cast<std::size_t>(j) * width_;
     fill_row(j, row);
     transform.Run(row, 1, width_, options_.outside_is_blocked, cap, row_.data(), 1);
-    for (int i = 0; i < width_; ++i) row[i] = row_[i] > cap ? kInf : scale * std::sqrt(row_[i]);
+    // (Two loops, so that the square roots vectorise; +inf stays +inf.)
+    for (int i = 0; i < width_; ++i) row[i] = scale * std::sqrt(row_[i]);
+    if (cap == kInf) continue;
+    for (int i = 0; i < width_; ++i) {
+      if (row_[i] > cap) row[i] = kInf;
+    }
   }
 }
 

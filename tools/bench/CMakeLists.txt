@@ -33,3 +33,6 @@ target_link_libraries(scan_tracker_bench PRIVATE navbed_sim navbed_control navbe
 add_executable(lidar_bench lidar_bench.cpp)
 target_link_libraries(lidar_bench PRIVATE navbed_sim navbed_scenario navbed_options)
 target_compile_definitions(lidar_bench PRIVATE NAVBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(field_bench field_bench.cpp)
+target_link_libraries(field_bench PRIVATE navbed_map navbed_scenario navbed_options)
