@@ -357,19 +357,25 @@ std::string RosImagePath(const YamlDocument& document, const RosMapSpec& spec) {
 OccupancyGrid RosGridFromImage(const RosMapSpec& spec, const PgmImage& image,
                                const RosMapOptions& options) {
   OccupancyGrid grid(image.width, image.height, spec.resolution_m, spec.origin_m);
+  // Whether a pixel of each value is blocked, decided once per value (not per pixel).
   const double max_value = image.max_value;
+  std::vector<std::uint8_t> blocked_of(static_cast<std::size_t>(image.max_value) + 1);
+  for (int value = 0; value <= image.max_value; ++value) {
+    const double v = value;
+    const double occupancy = spec.negate ? v / max_value : (max_value - v) / max_value;
+    bool blocked = options.unknown_is_blocked;
+    if (occupancy >= spec.occupied_thresh) {
+      blocked = true;
+    } else if (occupancy <= spec.free_thresh) {
+      blocked = false;
+    }
+    blocked_of[static_cast<std::size_t>(value)] = blocked ? 1 : 0;
+  }
   for (int row = 0; row < image.height; ++row) {
     const int j = image.height - 1 - row;
+    const std::uint16_t* pixels = image.pixels.data() + static_cast<std::size_t>(row) * image.width;
     for (int i = 0; i < image.width; ++i) {
-      const double v = image.pixels[static_cast<std::size_t>(row) * image.width + i];
-      const double occupancy = spec.negate ? v / max_value : (max_value - v) / max_value;
-      bool blocked = options.unknown_is_blocked;
-      if (occupancy >= spec.occupied_thresh) {
-        blocked = true;
-      } else if (occupancy <= spec.free_thresh) {
-        blocked = false;
-      }
-      if (blocked) grid.SetBlocked(Cell{i, j}, true);
+      if (blocked_of[pixels[i]]) grid.SetBlocked(Cell{i, j}, true);
     }
   }
   return grid;
