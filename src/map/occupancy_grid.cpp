@@ -43,6 +43,7 @@ OccupancyGrid Subdivide(const OccupancyGrid& coarse, int subdivision) {
                    std::int64_t{coarse.height()} * n <= kMaxGridSide &&
                    std::int64_t{coarse.width()} * coarse.height() * n * n <= kMaxGridCells,
                coarse.width(), coarse.height(), n);
+  if (n == 1) return coarse;
   OccupancyGrid fine(coarse.width() * n, coarse.height() * n, coarse.resolution_m() / n,
                      coarse.origin_m());
   for (int b = 0; b < coarse.height(); ++b) {
