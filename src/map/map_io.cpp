@@ -16,9 +16,7 @@ SourceLocation At(const std::string& path, int line, int column = 0) {
 
 std::string Quote(std::string_view text) { return "'" + QuoteForMessage(text) + "'"; }
 
-std::string DescribeChar(char c) {
-  return Quote(std::string_view(&c, 1));
-}
+std::string DescribeChar(char c) { return Quote(std::string_view(&c, 1)); }
 
 }  // namespace
 
@@ -31,9 +29,8 @@ OccupancyGrid ParseRows(const std::vector<TextRow>& rows, double resolution_m) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     if (static_cast<std::int64_t>(rows[r].text.size()) != width) {
       problems.Add(rows[r].where, "map.rows", Quote(rows[r].text),
-                   "row " + std::to_string(r + 1) + " has " +
-                       std::to_string(rows[r].text.size()) + " cells, the first row has " +
-                       std::to_string(width));
+                   "row " + std::to_string(r + 1) + " has " + std::to_string(rows[r].text.size()) +
+                       " cells, the first row has " + std::to_string(width));
     }
   }
   problems.ThrowIfAny();
@@ -56,11 +53,16 @@ OccupancyGrid ParseRows(const std::vector<TextRow>& rows, double resolution_m) {
   return grid;
 }
 
-OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
-                               double resolution_m) {
-  CheckTextOrThrow(text, path);
-  const std::vector<std::string_view> lines = SplitLines(text);
-  if (lines.empty()) throw InputError(Problem{At(path, 0), "", "", "file is empty"});
+namespace {
+
+/// A Moving AI map's size, from its four header lines ('type octile', then 'height H' and
+/// 'width W' in either order, then 'map'), each checked.
+struct MovingAiSize {
+  std::int64_t width = -1, height = -1;
+};
+
+MovingAiSize ReadMovingAiHeader(const std::vector<std::string_view>& lines,
+                                const std::string& path) {
   auto header = [&](std::size_t index) -> std::vector<std::string_view> {
     return index < lines.size() ? SplitWhitespace(lines[index]) : std::vector<std::string_view>{};
   };
@@ -69,7 +71,7 @@ OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
     throw InputError(Problem{At(path, 1, 1), "header", Quote(lines[0]),
                              "a Moving AI map must start with 'type octile'"});
   }
-  std::int64_t height = -1, width = -1;
+  MovingAiSize size;
   for (std::size_t index = 1; index <= 2; ++index) {
     const std::vector<std::string_view> field = header(index);
     const int line = static_cast<int>(index) + 1;
@@ -83,7 +85,7 @@ OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
       throw InputError(Problem{At(path, line, 1), std::string(field[0]), Quote(field[1]),
                                "must be a non-negative integer"});
     }
-    std::int64_t& target = field[0] == "height" ? height : width;
+    std::int64_t& target = field[0] == "height" ? size.height : size.width;
     if (target != -1) {
       throw InputError(Problem{At(path, line, 1), std::string(field[0]), "", "given twice"});
     }
@@ -95,26 +97,39 @@ OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
                              lines.size() > 3 ? Quote(lines[3]) : "end of file",
                              "expected the line 'map' before the rows"});
   }
-  CheckGridSizeOrThrow(width, height, At(path, 2), "width x height");
-  constexpr std::size_t kFirstRow = 4;
-  const std::size_t rows_present = lines.size() - kFirstRow;
-  if (rows_present < static_cast<std::size_t>(height)) {
+  CheckGridSizeOrThrow(size.width, size.height, At(path, 2), "width x height");
+  return size;
+}
+
+constexpr std::size_t kMovingAiFirstRow = 4;  ///< the line index of the first row
+
+/// Exactly `size.height` rows after the header (blank lines may follow), checked.
+void CheckMovingAiRowCount(const std::vector<std::string_view>& lines, const std::string& path,
+                           const MovingAiSize& size) {
+  const std::size_t rows_present = lines.size() - kMovingAiFirstRow;
+  if (rows_present < static_cast<std::size_t>(size.height)) {
     throw InputError(Problem{At(path, static_cast<int>(lines.size())), "rows",
                              std::to_string(rows_present),
-                             "the header says height " + std::to_string(height)});
+                             "the header says height " + std::to_string(size.height)});
   }
-  for (std::size_t index = kFirstRow + height; index < lines.size(); ++index) {
+  for (std::size_t index = kMovingAiFirstRow + size.height; index < lines.size(); ++index) {
     if (!SplitWhitespace(lines[index]).empty()) {
-      throw InputError(Problem{At(path, static_cast<int>(index) + 1, 1), "rows",
-                               Quote(lines[index]),
-                               "more rows than the header's height " + std::to_string(height)});
+      throw InputError(
+          Problem{At(path, static_cast<int>(index) + 1, 1), "rows", Quote(lines[index]),
+                  "more rows than the header's height " + std::to_string(size.height)});
     }
   }
+}
+
+/// The rows' cells (the first 20 problems reported at once).
+OccupancyGrid ReadMovingAiRows(const std::vector<std::string_view>& lines, const std::string& path,
+                               const MovingAiSize& size, double resolution_m) {
+  const std::int64_t width = size.width, height = size.height;
   OccupancyGrid grid(static_cast<int>(width), static_cast<int>(height), resolution_m);
   ProblemList problems;
   for (std::int64_t y = 0; y < height && problems.size() < 20; ++y) {
-    const std::string_view row = lines[kFirstRow + y];
-    const int line = static_cast<int>(kFirstRow + y) + 1;
+    const std::string_view row = lines[kMovingAiFirstRow + y];
+    const int line = static_cast<int>(kMovingAiFirstRow + y) + 1;
     if (static_cast<std::int64_t>(row.size()) != width) {
       problems.Add(At(path, line, 1), "row", std::to_string(row.size()) + " characters",
                    "every row must have the header's width " + std::to_string(width));
@@ -123,12 +138,17 @@ OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
     for (std::int64_t x = 0; x < width; ++x) {
       const char c = row[static_cast<std::size_t>(x)];
       switch (c) {
-        case '.': case 'G': case 'S':
+        case '.':
+        case 'G':
+        case 'S':
           break;
-        case '@': case 'O': case 'T': case 'W':
-          grid.SetBlocked(CellFromMovingAi(static_cast<int>(x), static_cast<int>(y),
-                                           static_cast<int>(height)),
-                          true);
+        case '@':
+        case 'O':
+        case 'T':
+        case 'W':
+          grid.SetBlocked(
+              CellFromMovingAi(static_cast<int>(x), static_cast<int>(y), static_cast<int>(height)),
+              true);
           break;
         default:
           problems.Add(At(path, line, static_cast<int>(x) + 1), "cell", DescribeChar(c),
@@ -140,100 +160,141 @@ OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
   return grid;
 }
 
+}  // namespace
+
+OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& path,
+                               double resolution_m) {
+  CheckTextOrThrow(text, path);
+  const std::vector<std::string_view> lines = SplitLines(text);
+  if (lines.empty()) throw InputError(Problem{At(path, 0), "", "", "file is empty"});
+  const MovingAiSize size = ReadMovingAiHeader(lines, path);
+  CheckMovingAiRowCount(lines, path, size);
+  return ReadMovingAiRows(lines, path, size, resolution_m);
+}
+
 OccupancyGrid LoadMovingAiMap(const std::string& path, double resolution_m) {
   return ParseMovingAiMap(ReadFileOrThrow(path), path, resolution_m);
 }
 
-PgmImage ParsePgm(std::string_view bytes, const std::string& path) {
-  const SourceLocation whole = At(path, 0);
-  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
-    throw InputError(Problem{whole, "magic", Quote(bytes.substr(0, 2)),
-                             "a PGM image must start with P5 (binary) or P2 (text)"});
+namespace {
+
+/// A PGM file's whitespace-separated integers (the header's, and a P2 raster's), '#' comments
+/// skipped, with the line each is on.
+class PgmTokens {
+ public:
+  PgmTokens(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+  /// The next one, checked non-negative (`name` for the message).
+  std::int64_t Next(const char* name) {
+    SkipSpaceAndComments();
+    const std::size_t start = pos_;
+    while (pos_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[pos_])) &&
+           bytes_[pos_] != '#') {
+      ++pos_;
+    }
+    const std::string_view token = bytes_.substr(start, pos_ - start);
+    const auto value = ParseInt(token);
+    if (!value || *value < 0) {
+      throw InputError(Problem{At(path_, line_), name, token.empty() ? "end of file" : Quote(token),
+                               "must be a non-negative integer in the PGM header"});
+    }
+    return *value;
   }
-  const bool binary = bytes[1] == '5';
-  std::size_t pos = 2;
-  int line = 1;
-  // Header: width, height, maxval, each separated by whitespace and '#' comments.
-  auto next_token = [&](const char* name) -> std::int64_t {
-    while (pos < bytes.size()) {
-      if (bytes[pos] == '#') {
-        while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
-      } else if (std::isspace(static_cast<unsigned char>(bytes[pos]))) {
-        if (bytes[pos] == '\n') ++line;
-        ++pos;
+  std::size_t pos() const { return pos_; }
+  int line() const { return line_; }
+
+ private:
+  void SkipSpaceAndComments() {
+    while (pos_ < bytes_.size()) {
+      if (bytes_[pos_] == '#') {
+        while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
+      } else if (std::isspace(static_cast<unsigned char>(bytes_[pos_]))) {
+        if (bytes_[pos_] == '\n') ++line_;
+        ++pos_;
       } else {
         break;
       }
     }
-    const std::size_t start = pos;
-    while (pos < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[pos])) &&
-           bytes[pos] != '#') {
-      ++pos;
+  }
+
+  std::string_view bytes_;
+  const std::string& path_;
+  std::size_t pos_ = 2;  // after the magic number
+  int line_ = 1;
+};
+
+/// A P5 raster from `pos` (just after maxval): one whitespace byte, then the pixels, one or two
+/// bytes each (big-endian), none above maxval.
+void ReadBinaryPixels(std::string_view bytes, std::size_t pos, const std::string& path,
+                      PgmImage& image) {
+  const SourceLocation whole = At(path, 0);
+  const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+  const std::string size = std::to_string(image.width) + "x" + std::to_string(image.height);
+  if (pos >= bytes.size()) {
+    throw InputError(Problem{whole, "data", "0 bytes", "the header says " + size + " pixels"});
+  }
+  ++pos;
+  const std::size_t bytes_per_pixel = image.max_value > 255 ? 2 : 1;
+  const std::size_t needed = count * bytes_per_pixel;
+  if (bytes.size() - pos < needed) {
+    throw InputError(
+        Problem{whole, "data", std::to_string(bytes.size() - pos) + " bytes",
+                "the header says " + size + " pixels, " + std::to_string(needed) + " bytes"});
+  }
+  image.pixels.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto hi = static_cast<unsigned char>(bytes[pos + k * bytes_per_pixel]);
+    image.pixels[k] = bytes_per_pixel == 1
+                          ? hi
+                          : static_cast<std::uint16_t>(
+                                (hi << 8) | static_cast<unsigned char>(bytes[pos + k * 2 + 1]));
+    if (image.pixels[k] > image.max_value) {
+      throw InputError(Problem{whole, "pixel " + std::to_string(k), std::to_string(image.pixels[k]),
+                               "exceeds maxval " + std::to_string(image.max_value)});
     }
-    const std::string_view token = bytes.substr(start, pos - start);
-    const auto value = ParseInt(token);
-    if (!value || *value < 0) {
-      throw InputError(Problem{At(path, line), name,
-                               token.empty() ? "end of file" : Quote(token),
-                               "must be a non-negative integer in the PGM header"});
+  }
+}
+
+/// A P2 raster: the pixels as further tokens, none above maxval.
+void ReadTextPixels(PgmTokens& tokens, const std::string& path, PgmImage& image) {
+  const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+  image.pixels.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int64_t value = tokens.Next("pixel");
+    if (value > image.max_value) {
+      throw InputError(Problem{At(path, tokens.line()), "pixel " + std::to_string(k),
+                               std::to_string(value),
+                               "exceeds maxval " + std::to_string(image.max_value)});
     }
-    return *value;
-  };
-  const std::int64_t width = next_token("width");
-  const int size_line = line;
-  const std::int64_t height = next_token("height");
-  const std::int64_t max_value = next_token("maxval");
+    image.pixels.push_back(static_cast<std::uint16_t>(value));
+  }
+}
+
+}  // namespace
+
+PgmImage ParsePgm(std::string_view bytes, const std::string& path) {
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+    throw InputError(Problem{At(path, 0), "magic", Quote(bytes.substr(0, 2)),
+                             "a PGM image must start with P5 (binary) or P2 (text)"});
+  }
+  // Header: width, height, maxval, each separated by whitespace and '#' comments.
+  PgmTokens tokens(bytes, path);
+  const std::int64_t width = tokens.Next("width");
+  const int size_line = tokens.line();
+  const std::int64_t height = tokens.Next("height");
+  const std::int64_t max_value = tokens.Next("maxval");
   CheckGridSizeOrThrow(width, height, At(path, size_line), "width x height");
   if (max_value < 1 || max_value > 65535) {
-    throw InputError(Problem{At(path, line), "maxval", std::to_string(max_value),
+    throw InputError(Problem{At(path, tokens.line()), "maxval", std::to_string(max_value),
                              "must be in 1..65535"});
   }
   PgmImage image;
   image.width = static_cast<int>(width);
   image.height = static_cast<int>(height);
   image.max_value = static_cast<int>(max_value);
-  const std::size_t count = static_cast<std::size_t>(width * height);
-  if (binary) {
-    // Exactly one whitespace byte separates maxval from the raster.
-    if (pos >= bytes.size()) {
-      throw InputError(Problem{whole, "data", "0 bytes",
-                               "the header says " + std::to_string(width) + "x" +
-                                   std::to_string(height) + " pixels"});
-    }
-    ++pos;
-    const std::size_t bytes_per_pixel = max_value > 255 ? 2 : 1;
-    const std::size_t needed = count * bytes_per_pixel;
-    if (bytes.size() - pos < needed) {
-      throw InputError(Problem{whole, "data", std::to_string(bytes.size() - pos) + " bytes",
-                               "the header says " + std::to_string(width) + "x" +
-                                   std::to_string(height) + " pixels, " +
-                                   std::to_string(needed) + " bytes"});
-    }
-    image.pixels.resize(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const auto hi = static_cast<unsigned char>(bytes[pos + k * bytes_per_pixel]);
-      image.pixels[k] = bytes_per_pixel == 1
-                            ? hi
-                            : static_cast<std::uint16_t>(
-                                  (hi << 8) |
-                                  static_cast<unsigned char>(bytes[pos + k * 2 + 1]));
-      if (image.pixels[k] > max_value) {
-        throw InputError(Problem{whole, "pixel " + std::to_string(k),
-                                 std::to_string(image.pixels[k]),
-                                 "exceeds maxval " + std::to_string(max_value)});
-      }
-    }
+  if (bytes[1] == '5') {
+    ReadBinaryPixels(bytes, tokens.pos(), path, image);
   } else {
-    image.pixels.reserve(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::int64_t value = next_token("pixel");
-      if (value > max_value) {
-        throw InputError(Problem{At(path, line), "pixel " + std::to_string(k),
-                                 std::to_string(value),
-                                 "exceeds maxval " + std::to_string(max_value)});
-      }
-      image.pixels.push_back(static_cast<std::uint16_t>(value));
-    }
+    ReadTextPixels(tokens, path, image);
   }
   return image;
 }
