@@ -133,9 +133,8 @@ void ColumnPass(int width, int height, RowCells cells_of, bool closed_ends, doub
       row[i] = edge * edge;
     }
     if (closed_ends) continue;  // (then every count is a real one)
-    for (int i = 0; i < width; ++i) {
-      if (row[i] >= far_squared) row[i] = kInf;
-    }
+    // (A select stored whatever it picks vectorises; a store under an if would not.)
+    for (int i = 0; i < width; ++i) row[i] = row[i] >= far_squared ? kInf : row[i];
   }
 }
 
@@ -200,9 +199,7 @@ void DistanceField::RowPass(double resolution_m, FillRow fill_row) {
     // (Two loops, so that the square roots vectorise; +inf stays +inf.)
     for (int i = 0; i < width_; ++i) row[i] = scale * std::sqrt(row_[i]);
     if (cap == kInf) continue;
-    for (int i = 0; i < width_; ++i) {
-      if (row_[i] > cap) row[i] = kInf;
-    }
+    for (int i = 0; i < width_; ++i) row[i] = row_[i] > cap ? kInf : row[i];
   }
 }
 
