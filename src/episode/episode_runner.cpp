@@ -30,6 +30,10 @@ double MillisecondsSince(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
 }
 
+double SecondsSince(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
 /// CPU time of the calling thread, s (POSIX).
 double ThreadCpuSeconds() {
   timespec t{};
@@ -142,9 +146,7 @@ class Episode::Impl {
 
   const Clock::time_point wall_started_ = Clock::now();
   /// Wall time since the episode began, s.
-  double WallS() const {
-    return std::chrono::duration<double>(Clock::now() - wall_started_).count();
-  }
+  double WallS() const { return SecondsSince(wall_started_); }
   const double cpu_started_s_ = ThreadCpuSeconds();
   /// A random map's draw for this seed (every other map is the file's).
   std::optional<scenario::LoadedScenario> drawn_;
@@ -295,7 +297,7 @@ void Episode::Impl::MeasureShortestPath() {
   result_.shortest_path_m =
       ShortestPathM(world_->grid(), *known.CellContaining(start_.p_m),
                     *known.CellContaining(goal_m_), scenario::PassageRadiusM(s_.robot));
-  result_.metric_s = std::chrono::duration<double>(Clock::now() - started).count();
+  result_.metric_s = SecondsSince(started);
 }
 
 void Episode::Impl::Invalid(const std::string& what) {

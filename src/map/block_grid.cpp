@@ -65,10 +65,6 @@ struct Axis {
   }
 };
 
-}  // namespace
-
-namespace {
-
 /// Where a walk across blocks of 2^shift cells stopped: the parameter at which it entered the
 /// first block it may not cross (beyond max_t when it went that far first), the axis whose line
 /// it crossed there, and that block.

@@ -159,12 +159,9 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
 
 void DistanceField::ComputeSubdivided(const OccupancyGrid& coarse, int subdivision,
                                       DistanceFieldOptions options) {
-  NAVBED_CHECK(options.cap_m >= 0.0 && subdivision >= 1, options.cap_m, subdivision);
+  NAVBED_CHECK(options.cap_m >= 0.0 && SubdivisionFits(coarse, subdivision), options.cap_m,
+               coarse.width(), coarse.height(), subdivision);
   const int n = subdivision, coarse_width = coarse.width();
-  NAVBED_CHECK(std::int64_t{coarse_width} * n <= kMaxGridSide &&
-                   std::int64_t{coarse.height()} * n <= kMaxGridSide &&
-                   std::int64_t{coarse_width} * coarse.height() * n * n <= kMaxGridCells,
-               coarse_width, coarse.height(), n);
   width_ = coarse_width * n;
   height_ = coarse.height() * n;
   options_ = options;

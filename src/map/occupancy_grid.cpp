@@ -37,12 +37,15 @@ std::size_t OccupancyGrid::BlockedCount() const {
   return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
 }
 
+bool SubdivisionFits(const OccupancyGrid& coarse, int subdivision) {
+  const std::int64_t n = subdivision;
+  return n >= 1 && coarse.width() * n <= kMaxGridSide && coarse.height() * n <= kMaxGridSide &&
+         std::int64_t{coarse.width()} * coarse.height() * n * n <= kMaxGridCells;
+}
+
 OccupancyGrid Subdivide(const OccupancyGrid& coarse, int subdivision) {
   const int n = subdivision;
-  NAVBED_CHECK(n >= 1 && std::int64_t{coarse.width()} * n <= kMaxGridSide &&
-                   std::int64_t{coarse.height()} * n <= kMaxGridSide &&
-                   std::int64_t{coarse.width()} * coarse.height() * n * n <= kMaxGridCells,
-               coarse.width(), coarse.height(), n);
+  NAVBED_CHECK(SubdivisionFits(coarse, n), coarse.width(), coarse.height(), n);
   if (n == 1) return coarse;
   OccupancyGrid fine(coarse.width() * n, coarse.height() * n, coarse.resolution_m() / n,
                      coarse.origin_m());

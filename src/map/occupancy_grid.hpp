@@ -99,9 +99,12 @@ class OccupancyGrid {
   std::vector<std::uint8_t> cells_;
 };
 
+/// Whether `coarse` with each cell split into subdivision x subdivision cells is a grid:
+/// subdivision >= 1 and the result within CheckGridSizeOrThrow's limits.
+bool SubdivisionFits(const OccupancyGrid& coarse, int subdivision);
 /// `coarse` with each cell split into subdivision x subdivision cells of its resolution /
 /// subdivision (the same origin and extent; a fine cell is blocked when its coarse cell is).
-/// Precondition (checked): subdivision >= 1 and the result within CheckGridSizeOrThrow's limits.
+/// Precondition (checked): SubdivisionFits(coarse, subdivision).
 OccupancyGrid Subdivide(const OccupancyGrid& coarse, int subdivision);
 
 }  // namespace navbed::map

@@ -98,7 +98,6 @@ bool LineOfSight(const map::OccupancyGrid& grid, const ClearanceBound& bound, Ce
 
 namespace {
 
-
 // Whether segment a-b meets the closed box [lo, hi] (Liang-Barsky clipping).
 bool SegmentMeetsBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
   double t0 = 0.0, t1 = 1.0;

@@ -39,7 +39,18 @@ std::uint64_t Checksum(const std::vector<double>& values) {
   return h;
 }
 
-}  // namespace
+/// The fastest of `rounds` calls of `compute`, ms.
+template <typename Compute>
+double FastestMs(int rounds, Compute&& compute) {
+  double best_ms = 1e30;
+  for (int r = 0; r < rounds; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    compute();
+    const auto t1 = std::chrono::steady_clock::now();
+    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  return best_ms;
+}
 
 // A sparse field as the rolling window makes of a scan's hits each cycle: open ends, capped.
 void MeasureSensedLike(int rounds) {
@@ -52,16 +63,12 @@ void MeasureSensedLike(int rounds) {
   }
   const map::DistanceFieldOptions options{false, 1.1};
   map::DistanceField field;
-  double best_ms = 1e30;
-  for (int r = 0; r < rounds; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    field.Compute(grid, options);
-    const auto t1 = std::chrono::steady_clock::now();
-    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
-  }
+  const double best_ms = FastestMs(rounds, [&] { field.Compute(grid, options); });
   std::printf("sparse, open, capped at 1.1 m\t240x240\treused %.3f ms\tchecksum %016llx\n", best_ms,
               static_cast<unsigned long long>(Checksum(field.distances_m())));
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -73,21 +80,9 @@ int main(int argc, char** argv) {
   for (int a = 2; a < argc; ++a) {
     const map::OccupancyGrid grid = Load(argv[a]);
     map::DistanceField field;
-    double best_ms = 1e30;
-    for (int r = 0; r < rounds; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
-      field.Compute(grid);
-      const auto t1 = std::chrono::steady_clock::now();
-      best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
-    }
+    const double best_ms = FastestMs(rounds, [&] { field.Compute(grid); });
     // A fresh field each time as well: what a first computation pays (its memory's faults).
-    double cold_ms = 1e30;
-    for (int r = 0; r < rounds; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const map::DistanceField fresh(grid);
-      const auto t1 = std::chrono::steady_clock::now();
-      cold_ms = std::min(cold_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
-    }
+    const double cold_ms = FastestMs(rounds, [&] { const map::DistanceField fresh(grid); });
     std::printf("%s\t%dx%d\treused %.3f ms\tfresh %.3f ms\tchecksum %016llx\n", argv[a],
                 grid.width(), grid.height(), best_ms, cold_ms,
                 static_cast<unsigned long long>(Checksum(field.distances_m())));
