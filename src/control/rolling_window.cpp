@@ -181,7 +181,7 @@ void RollingWindow::UpdateDirections(const ScanView& scan) {
   const double cy = std::cos(scan.pose.yaw_rad), sy = std::sin(scan.pose.yaw_rad);
   directions_.resize(beam_unit_.size());
   for (std::size_t b = 0; b < beam_unit_.size(); ++b) {
-    directions_[b] = Vec2(cy * beam_unit_[b].x() - sy * beam_unit_[b].y(), sy * beam_unit_[b].x() + cy * beam_unit_[b].y());
+    directions_[b] = Rotated(beam_unit_[b], cy, sy);
   }
 }
 

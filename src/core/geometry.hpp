@@ -28,6 +28,13 @@ inline double HeadingErrorTo(const Pose2& pose, const Vec2& target_m) {
   return AngleDifference(std::atan2(to.y(), to.x()), pose.yaw_rad);
 }
 
+/// `v` turned by the angle whose cosine and sine are given (counter-clockwise). The lidar's
+/// beams and the rolling window's beam directions are both this of the same unit vectors, so
+/// they agree to the bit.
+inline Vec2 Rotated(const Vec2& v, double cos_a, double sin_a) {
+  return Vec2(cos_a * v.x() - sin_a * v.y(), sin_a * v.x() + cos_a * v.y());
+}
+
 /// A planar body twist of a differential-drive robot: forward speed and yaw rate.
 struct Twist2 {
   double v_mps = 0.0;     ///< linear speed along the body x axis, m/s

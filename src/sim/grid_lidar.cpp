@@ -72,10 +72,17 @@ double RayBox(const Vec2& origin, const Vec2& direction, const BoxShape& box) {
 double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angle_rad,
                double max_range_m, const std::vector<CircleShape>& circles,
                const std::vector<BoxShape>& boxes, const map::BlockGrid* blocks) {
-  NAVBED_CHECK(origin_m.allFinite() && std::isfinite(angle_rad) && max_range_m > 0.0,
-               origin_m.x(), origin_m.y(), angle_rad, max_range_m);
+  NAVBED_CHECK(std::isfinite(angle_rad), angle_rad);
+  return CastRayAlong(grid, origin_m, Vec2(std::cos(angle_rad), std::sin(angle_rad)), max_range_m,
+                      circles, boxes, blocks);
+}
+
+double CastRayAlong(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
+                    double max_range_m, const std::vector<CircleShape>& circles,
+                    const std::vector<BoxShape>& boxes, const map::BlockGrid* blocks) {
+  NAVBED_CHECK(origin_m.allFinite() && direction.allFinite() && max_range_m > 0.0, origin_m.x(),
+               origin_m.y(), direction.x(), direction.y(), max_range_m);
   NAVBED_CHECK(!blocks || blocks->Covers(grid));
-  const Vec2 direction(std::cos(angle_rad), std::sin(angle_rad));
   double range = MarchGrid(grid, blocks, origin_m, direction, max_range_m);
   for (const CircleShape& circle : circles) range = std::min(range, RayCircle(origin_m, direction, circle));
   for (const BoxShape& box : boxes) {

@@ -31,6 +31,11 @@ struct BoxShape {
 double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angle_rad,
                double max_range_m, const std::vector<CircleShape>& circles = {},
                const std::vector<BoxShape>& boxes = {}, const map::BlockGrid* blocks = nullptr);
+/// The same along the unit vector `direction` (the lidar's beams: BeamPattern).
+double CastRayAlong(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
+                    double max_range_m, const std::vector<CircleShape>& circles = {},
+                    const std::vector<BoxShape>& boxes = {},
+                    const map::BlockGrid* blocks = nullptr);
 
 /// Distance along a unit ray to a circle (infinity when missed; 0 from inside).
 double RayCircle(const Vec2& origin, const Vec2& direction, const CircleShape& circle);

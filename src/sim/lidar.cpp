@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "core/check.hpp"
 
 namespace navbed::sim {
 
@@ -42,21 +43,36 @@ void ApplySensorModel(const LidarConfig& config, const std::vector<double>& angl
   }
 }
 
-LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
-                   double time_s, const std::vector<CircleShape>& circles,
-                   const std::vector<BoxShape>& boxes, Rng& rng, const map::BlockGrid* blocks) {
+BeamPattern::BeamPattern(const LidarConfig& config)
+    : beams(config.beams), fov_rad(config.fov_rad), angles_rad(BeamAngles(config)) {
+  units.reserve(angles_rad.size());
+  for (const double a : angles_rad) units.emplace_back(std::cos(a), std::sin(a));
+}
+
+LidarScan ScanGrid(const LidarConfig& config, const BeamPattern& pattern,
+                   const map::OccupancyGrid& grid, const Pose2& pose, double time_s,
+                   const std::vector<CircleShape>& circles, const std::vector<BoxShape>& boxes,
+                   Rng& rng, const map::BlockGrid* blocks) {
+  NAVBED_CHECK(pattern.Fits(config), pattern.beams, config.beams);
   LidarScan scan;
   scan.time_s = time_s;
   scan.pose = pose;
   scan.max_range_m = config.max_range_m;
-  scan.angles_rad = BeamAngles(config);
+  scan.angles_rad = pattern.angles_rad;
   scan.ranges_m.reserve(scan.angles_rad.size());
-  for (const double angle : scan.angles_rad) {
-    scan.ranges_m.push_back(
-        CastRay(grid, pose.p_m, pose.yaw_rad + angle, config.max_range_m, circles, boxes, blocks));
+  const double cos_yaw = std::cos(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
+  for (const Vec2& unit : pattern.units) {
+    scan.ranges_m.push_back(CastRayAlong(grid, pose.p_m, Rotated(unit, cos_yaw, sin_yaw),
+                                         config.max_range_m, circles, boxes, blocks));
   }
   ApplySensorModel(config, scan.angles_rad, scan.ranges_m, rng);
   return scan;
+}
+
+LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
+                   double time_s, const std::vector<CircleShape>& circles,
+                   const std::vector<BoxShape>& boxes, Rng& rng, const map::BlockGrid* blocks) {
+  return ScanGrid(config, BeamPattern(config), grid, pose, time_s, circles, boxes, rng, blocks);
 }
 
 }  // namespace navbed::sim

@@ -44,8 +44,30 @@ struct LidarScan {
 /// -fov/2; a full circle does not repeat its first beam at +pi.
 std::vector<double> BeamAngles(const LidarConfig& config);
 
+/// A config's beams, made once: their angles (BeamAngles) and their unit vectors in the
+/// sensor frame. A scan's world-frame directions are those turned by the heading (Rotated): a
+/// sine and cosine per scan, not per beam. (Before 2026-12-25 each beam took the cosine and
+/// sine of heading + angle; the directions differ in their last bits.)
+struct BeamPattern {
+  explicit BeamPattern(const LidarConfig& config);
+  /// Whether this is `config`'s pattern (its beam count and field of view).
+  bool Fits(const LidarConfig& config) const {
+    return beams == config.beams && fov_rad == config.fov_rad;
+  }
+  int beams = 0;
+  double fov_rad = 0.0;
+  std::vector<double> angles_rad;
+  std::vector<Vec2> units;
+};
+
 /// One scan with the grid backend: true ranges, then noise and dropouts from `rng`. `blocks`:
-/// the grid's map::BlockGrid, to cross empty blocks in one step (CastRay), or null.
+/// the grid's map::BlockGrid, to cross empty blocks in one step (CastRay), or null. `pattern`
+/// must be config's (BeamPattern::Fits).
+LidarScan ScanGrid(const LidarConfig& config, const BeamPattern& pattern,
+                   const map::OccupancyGrid& grid, const Pose2& pose, double time_s,
+                   const std::vector<CircleShape>& circles, const std::vector<BoxShape>& boxes,
+                   Rng& rng, const map::BlockGrid* blocks = nullptr);
+/// The same, the pattern made for this scan.
 LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
                    double time_s, const std::vector<CircleShape>& circles,
                    const std::vector<BoxShape>& boxes, Rng& rng,

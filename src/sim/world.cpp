@@ -496,6 +496,12 @@ struct World::Impl {
   std::shared_ptr<const map::DistanceField> field = map::SharedDistanceField(grid);
   std::shared_ptr<const map::BlockGrid> blocks =
       map::SharedBlockGrid(grid);  ///< for the grid lidar
+  /// The beams of the lidar config asked for last (made again when another is asked for).
+  std::optional<BeamPattern> beams;
+  const BeamPattern& BeamsFor(const LidarConfig& lidar) {
+    if (!beams || !beams->Fits(lidar)) beams.emplace(lidar);
+    return *beams;
+  }
 };
 
 World::World(map::OccupancyGrid grid, const WorldConfig& config, const RobotSpec& robot)
@@ -595,8 +601,8 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {
       circles.push_back(CircleShape{body.position_m, body.radius_m});
     }
   }
-  impl_->last_scan = sim::ScanGrid(config, impl_->grid, robot_pose(), time_s(), circles, boxes, rng,
-                                   impl_->blocks.get());
+  impl_->last_scan = sim::ScanGrid(config, impl_->BeamsFor(config), impl_->grid, robot_pose(),
+                                   time_s(), circles, boxes, rng, impl_->blocks.get());
   return *impl_->last_scan;
 }
 
@@ -605,7 +611,8 @@ LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_he
   scan.time_s = time_s();
   scan.pose = robot_pose();
   scan.max_range_m = config.max_range_m;
-  scan.angles_rad = BeamAngles(config);
+  const BeamPattern& beams = impl_->BeamsFor(config);
+  scan.angles_rad = beams.angles_rad;
   std::vector<const btCollisionObject*> targets{impl_->mesh_body.get()};
   for (const auto& m : impl_->moving) {
     if (m->present) targets.push_back(m->body.get());
@@ -615,9 +622,10 @@ LidarScan World::ScanBullet(const LidarConfig& config, Rng& rng, double lidar_he
   from_transform.setIdentity();
   from_transform.setOrigin(from);
   to_transform.setIdentity();
-  for (const double angle : scan.angles_rad) {
-    const double heading = scan.pose.yaw_rad + angle;
-    const btVector3 to = from + btVector3(std::cos(heading), std::sin(heading), 0) * config.max_range_m;
+  const double cos_yaw = std::cos(scan.pose.yaw_rad), sin_yaw = std::sin(scan.pose.yaw_rad);
+  for (const Vec2& unit : beams.units) {
+    const Vec2 direction = Rotated(unit, cos_yaw, sin_yaw);
+    const btVector3 to = from + btVector3(direction.x(), direction.y(), 0) * config.max_range_m;
     to_transform.setOrigin(to);
     double range = config.max_range_m;
     for (const btCollisionObject* target : targets) {

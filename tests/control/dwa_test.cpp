@@ -43,7 +43,10 @@ TEST(ReachableWindow, IsTheReachableBoxClampedToTheLimits) {
   const VelocityWindow rest = ReachableWindow(limits, Twist2{0.0, 0.0}, 0.1);
   EXPECT_NEAR(rest.v_min, 0.0, 1e-12);  // no driving backwards
   EXPECT_NEAR(rest.v_max, 0.1, 1e-12);
-  const std::vector<Twist2> samples = SampleWindow(rest, DynamicWindowConfig{});
+  DynamicWindowConfig grid;
+  grid.linear_samples = 11;
+  grid.angular_samples = 21;
+  const std::vector<Twist2> samples = SampleWindow(rest, grid);
   ASSERT_EQ(samples.size(), 11u * 21u);
   EXPECT_EQ(samples.front().v_mps, 0.0);
   EXPECT_NEAR(samples.back().w_radps, 0.3, 1e-12);
@@ -402,7 +405,7 @@ TEST(DwaPlanner, BrakesWhenEverythingIsVetoed) {
   EXPECT_NEAR(result.command.w_radps, 0.45, 1e-12);  // same curvature
   int dropped = 0;
   for (const auto& [reason, count] : result.dropped) dropped += count;
-  EXPECT_EQ(dropped, 11 * 21);
+  EXPECT_EQ(dropped, config.window.linear_samples * config.window.angular_samples);
   EXPECT_FALSE(result.stoppable);  // 0.1 m of room at 0.9 m/s cannot be braked in
 }
 
