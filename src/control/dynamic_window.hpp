@@ -42,7 +42,7 @@ struct DynamicWindowConfig {
   /// The grid of samples: 7 x 15 since 2026-12-25 (11 x 21 before; `planner.samples:
   /// {linear: 11, angular: 21}` gives the earlier runs). Measured paired on the paper,
   /// moving-paper, crowd and BARN families, 7 x 15 arrives as often as 11 x 21 at 1.4-1.6x the
-  /// speed, and costs BARN 0.004-0.007 of score (docs/results.md, "The DWA's grid 7 x 15").
+  /// speed, and costs BARN 0.004-0.010 of score (docs/results.md, "The DWA's grid 7 x 15").
   int linear_samples = 7;      ///< samples of v across the window, >= 1
   int angular_samples = 15;    ///< samples of w across the window, >= 1 (odd keeps w = 0)
   double period_s = 0.1;       ///< control period: how far the accelerations reach, > 0
