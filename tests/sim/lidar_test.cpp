@@ -22,8 +22,8 @@ RobotSpec RobotAt(Pose2 start) {
 // The grid and Bullet backends agree within 1 cm on at least 99% of beams over random free
 // poses on a Moving AI map (Bullet is single precision, so grazing beams may differ more).
 TEST(Lidar, GridAndBulletBackendsAgree) {
-  const map::OccupancyGrid grid = map::LoadMovingAiMap(std::string(NAVBED_SOURCE_DIR) +
-                                                       "/assets/maps/movingai/den312d.map");
+  const map::OccupancyGrid grid =
+      map::LoadMovingAiMap(std::string(NAVBED_SOURCE_DIR) + "/assets/maps/movingai/den312d.map");
   Rng poses(9), noise_a(1), noise_b(1);
   LidarConfig config;  // no noise
   int beams = 0, agree = 0;
@@ -123,6 +123,40 @@ TEST(Lidar, BlindSectorReadsMaxRangeAndLeavesTheRestAlone) {
     }
   }
   EXPECT_EQ(inside, 18);  // 130..175 and -180..-145 degrees: no beam on an edge
+}
+
+// A world keeps the beams of the lidar config it was asked for last (sim::BeamPattern): asked
+// for another field of view, then another beam count, each scan has that config's angles, and
+// each range is the distance along heading + angle to the walls of a square room (the faces
+// at 1 m and 19 m), from geometry.
+TEST(Lidar, AWorldAskedForAnotherConfigScansWithThatConfigsBeams) {
+  map::OccupancyGrid grid(20, 20, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    for (const Cell c : {Cell{k, 0}, Cell{k, 19}, Cell{0, k}, Cell{19, k}})
+      grid.SetBlocked(c, true);
+  }
+  World world(grid, WorldConfig{}, RobotAt(Pose2{Vec2(7.3, 11.1), 0.3}));
+  const Pose2 pose = world.robot_pose();  // as Bullet holds it (single precision)
+  LidarConfig wide;
+  wide.beams = 90;
+  wide.max_range_m = 30.0;
+  LidarConfig narrow = wide;
+  narrow.fov_rad = kPi / 2.0;
+  LidarConfig fewer = narrow;
+  fewer.beams = 13;
+  Rng rng(1);
+  for (const LidarConfig& config : {wide, narrow, fewer, wide}) {
+    const LidarScan scan = world.ScanGrid(config, rng);
+    ASSERT_EQ(scan.angles_rad, BeamAngles(config));
+    ASSERT_EQ(scan.ranges_m.size(), static_cast<std::size_t>(config.beams));
+    for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) {
+      const double a = pose.yaw_rad + scan.angles_rad[b];
+      const double dx = std::cos(a), dy = std::sin(a);
+      const double to_x = dx > 0 ? (19.0 - pose.p_m.x()) / dx : (1.0 - pose.p_m.x()) / dx;
+      const double to_y = dy > 0 ? (19.0 - pose.p_m.y()) / dy : (1.0 - pose.p_m.y()) / dy;
+      EXPECT_NEAR(scan.ranges_m[b], std::min(to_x, to_y), 1e-9) << config.beams << " " << b;
+    }
+  }
 }
 
 }  // namespace
