@@ -175,8 +175,7 @@ void RollingWindow::UpdateDirections(const ScanView& scan) {
   // Beam directions: the sensor-frame unit vectors are cached while the angles stay the same.
   if (cached_angles_rad_ != *scan.angles_rad) {
     cached_angles_rad_ = *scan.angles_rad;
-    beam_unit_.clear();
-    for (double a : cached_angles_rad_) beam_unit_.emplace_back(std::cos(a), std::sin(a));
+    beam_unit_ = UnitVectors(cached_angles_rad_);
   }
   const double cy = std::cos(scan.pose.yaw_rad), sy = std::sin(scan.pose.yaw_rad);
   directions_.resize(beam_unit_.size());

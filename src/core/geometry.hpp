@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "core/angles.hpp"
 
@@ -29,10 +30,18 @@ inline double HeadingErrorTo(const Pose2& pose, const Vec2& target_m) {
 }
 
 /// `v` turned by the angle whose cosine and sine are given (counter-clockwise). The lidar's
-/// beams and the rolling window's beam directions are both this of the same unit vectors, so
-/// they agree to the bit.
+/// beams and the rolling window's beam directions are both this of the same unit vectors
+/// (UnitVectors of the beam angles), so they agree to the bit.
 inline Vec2 Rotated(const Vec2& v, double cos_a, double sin_a) {
   return Vec2(cos_a * v.x() - sin_a * v.y(), sin_a * v.x() + cos_a * v.y());
+}
+
+/// (cos a, sin a) for each angle a, in order.
+inline std::vector<Vec2> UnitVectors(const std::vector<double>& angles_rad) {
+  std::vector<Vec2> units;
+  units.reserve(angles_rad.size());
+  for (const double a : angles_rad) units.emplace_back(std::cos(a), std::sin(a));
+  return units;
 }
 
 /// A planar body twist of a differential-drive robot: forward speed and yaw rate.

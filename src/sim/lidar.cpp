@@ -44,10 +44,10 @@ void ApplySensorModel(const LidarConfig& config, const std::vector<double>& angl
 }
 
 BeamPattern::BeamPattern(const LidarConfig& config)
-    : beams(config.beams), fov_rad(config.fov_rad), angles_rad(BeamAngles(config)) {
-  units.reserve(angles_rad.size());
-  for (const double a : angles_rad) units.emplace_back(std::cos(a), std::sin(a));
-}
+    : beams(config.beams),
+      fov_rad(config.fov_rad),
+      angles_rad(BeamAngles(config)),
+      units(UnitVectors(angles_rad)) {}
 
 LidarScan ScanGrid(const LidarConfig& config, const BeamPattern& pattern,
                    const map::OccupancyGrid& grid, const Pose2& pose, double time_s,
