@@ -135,7 +135,7 @@ TEST(RunEpisode, ARectangleThatBackingOffGotNowhereManoeuvresAndArrives) {
 // north is a gap it fits but cannot turn into; wedged there at two replanning recoveries in a
 // row, it gives that stretch of path up (an "avoid" event), takes another way and arrives
 // (without the avoidance, commit 4352ab9, seeds 1 and 2 ended stuck). Of seeds 1-20 (the runs
-// move with every change to the planner: with the 11 x 21 DWA grid before 2026-12-21 seeds
+// move with every change to the planner: with the 11 x 21 DWA grid before 2026-12-25 seeds
 // 1-4 did, with 7 x 15 seed 12 does) at least one gives a way up and arrives, and none
 // collides. With the guide in sight (the default) it is not wedged there at all: all arrive.
 TEST(RunEpisode, AWedgedRobotGivesUpTheWayItFailedAtAndArrives) {
@@ -175,7 +175,7 @@ TEST(RunEpisode, ABodyComingDownACorridorIsYieldedToInTheAlcove) {
 // stopped in a pocket, faced a key point behind a corner; heading for it turned the robot
 // against the corner while the path critic held it to the path, and at rest it stayed (stuck
 // after six recoveries). Heading for the path's last point in sight, it arrives. (With the
-// 7 x 15 DWA grid of 2026-12-21 heading for the key point leaves 336 stuck and no longer 181
+// 7 x 15 DWA grid of 2026-12-25 heading for the key point leaves 336 stuck and no longer 181
 // or 362: the runs move with every change to the planner, so at least one must be stuck.)
 TEST(RunEpisode, AKeyPointBehindACornerDoesNotHoldTheRobotAtRest) {
   const std::string path = kScenarios + "paper/random_20x20.yaml";
