@@ -9,6 +9,7 @@
 #include "core/check.hpp"
 #include "core/shared_cache.hpp"
 #include "core/text.hpp"
+#include "map/block_grid.hpp"
 #include "map/distance_field.hpp"
 #include "map/grid_traversal.hpp"
 #include "planning/planners.hpp"
@@ -331,9 +332,16 @@ std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& 
     return spans;
   };
   if (!std::is_sorted(angles.begin(), angles.end()) || angles.empty()) return everything();
-  const double r = known_.resolution_m() * 0.5 * std::sqrt(2.0);
+  const double half_side = 0.5 * known_.resolution_m();
+  const double r = half_side * std::sqrt(2.0);
+  // A margin on the line-square test against rounding in the walk (a millionth of a cell).
+  const double slack = 1e-6 * known_.resolution_m();
+  const std::vector<Vec2>& directions = window_.beam_directions();
+  const std::vector<Cell>& hit_cells = window_.unknown_cells();  // sorted
   const double first = angles.front();
   for (const Cell& c : sensed_blocked_) {
+    // A cell a beam of this scan ends in is not cleared by any beam of it.
+    if (std::binary_search(hit_cells.begin(), hit_cells.end(), c)) continue;
     const Vec2 v = known_.CellCenter(c) - scan.pose.p_m;
     const double d = v.norm();
     if (d <= r * (1.0 + 1e-9)) return everything();
@@ -345,7 +353,14 @@ std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& 
     const auto mark = [&](double lo, double hi) {
       for (auto it = std::lower_bound(angles.begin(), angles.end(), lo);
            it != angles.end() && *it <= hi; ++it) {
-        BeamSpan& beam = spans[static_cast<std::size_t>(it - angles.begin())];
+        const std::size_t b = static_cast<std::size_t>(it - angles.begin());
+        // The beam's line meets the cell's square only when the centre is within the square's
+        // half-width across the beam (a beam through the disc may pass beside the square).
+        const Vec2& u = directions[b];
+        if (std::abs(u.x() * v.y() - u.y() * v.x()) >
+            half_side * (std::abs(u.x()) + std::abs(u.y())) + slack)
+          continue;
+        BeamSpan& beam = spans[b];
         beam.from_m = std::min(beam.from_m, d - r);
         beam.to_m = std::max(beam.to_m, d + r);
       }
@@ -366,8 +381,9 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
   if (sensed_blocked_.empty()) return;
   const std::vector<BeamSpan> spans = SensedReach(scan);
   const std::vector<Cell>& hit_cells = window_.unknown_cells();  // sorted
-  // A beam may start its walk a cell short of the nearest sensed cell it can meet when no
-  // known obstacle (which would end it) is that near the scan's origin.
+  // A beam starts its walk a cell short of the nearest sensed cell it can meet: at once when no
+  // known obstacle (which would end it) is that near the scan's origin, else once one is
+  // found not to lie before that.
   const double res = known_.resolution_m();
   const double known_clear_m = window_.KnownClearance(scan.pose.p_m) - res;
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
@@ -379,6 +395,15 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
     const Vec2 end = scan.pose.p_m + range * direction;
     const auto end_cell = known_.CellContaining(end);
     const bool hit = (*scan.ranges_m)[b] < scan.max_range_m;
+    // Beyond the known map's clear disc: a known obstacle (or the map's edge) before `from`
+    // ends the beam before it can meet a sensed cell (map::FirstBlocked crosses the lines the
+    // cell walk crosses, to the bit). In BARN's mapless worlds this spares 99 % of the cells
+    // the beams walked (11300 a scan in world 0, where almost no scan clears anything).
+    if (from >= known_clear_m) {
+      if (!known_blocks_) known_blocks_ = map::SharedBlockGrid(known_);
+      if (std::isfinite(map::FirstBlocked(known_, *known_blocks_, scan.pose.p_m, direction, from)))
+        continue;
+    }
     map::TraverseRay(
         known_, scan.pose.p_m, direction, std::min(range, spans[b].to_m),
         [&](Cell c, double) {
@@ -398,7 +423,7 @@ void FusionPlanner::ClearBeams(const ScanView& scan) {
           }
           return true;
         },
-        from < known_clear_m ? from : 0.0);
+        from);
   }
 }
 

@@ -50,6 +50,7 @@
 #include "control/rolling_window.hpp"
 #include "control/scan_tracker.hpp"
 #include "core/geometry.hpp"
+#include "map/block_grid.hpp"
 #include "map/incremental_inflation.hpp"
 #include "map/occupancy_grid.hpp"
 #include "planning/global_planner.hpp"
@@ -284,11 +285,14 @@ class FusionPlanner {
     double from_m, to_m;
   };
   /// Each beam's span: a beam meets a cell only within the cell's circumscribed disc, so only
-  /// the beams within asin(r / D) of the bearing of a cell at distance D need walking, and only
-  /// between D - r and D + r (every beam whole when the scan's origin is inside such a disc, or
-  /// when the scan's angles are not ascending). Walking a beam to less than its range visits
-  /// a prefix of its cells, and from a cell short of from_m (where no known obstacle can end
-  /// it sooner) a suffix of that, so clearing gives what walking every beam whole gives.
+  /// the beams within asin(r / D) of the bearing of a cell at distance D need walking, of those
+  /// only the ones whose line crosses the cell's square, and only between D - r and D + r
+  /// (every beam whole when the scan's origin is inside such a disc, or when the scan's angles
+  /// are not ascending). Cells a beam of this scan ends in (the window's unknown_cells()) are
+  /// left out: no beam clears them. Walking a beam to less than its range visits a prefix of
+  /// its cells, and from a cell short of from_m (where ClearBeams has made sure no known
+  /// obstacle ends it sooner) a suffix of that, so clearing gives what walking every beam
+  /// whole gives (tested against that: FusionPlanner.ClearsWhatWalkingEveryBeamWholeClears).
   std::vector<BeamSpan> SensedReach(const ScanView& scan) const;
   /// The first plan, from `from_m` on the known map: a pure function of the map, the ends and
   /// the planner's settings, so the episodes of one scenario (and their threads) share one
@@ -323,6 +327,8 @@ class FusionPlanner {
   void Yield(LocalPlanInput& input, const Twist2& twist, double t_s);
 
   map::OccupancyGrid known_;
+  /// known_'s block grid, for ClearBeams' walks that start far out; made when first needed.
+  std::shared_ptr<const map::BlockGrid> known_blocks_;
   Vec2 goal_m_;
   FusionConfig config_;
   std::unique_ptr<LocalPlanner> local_;
