@@ -346,10 +346,11 @@ std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& 
     const double d = v.norm();
     if (d <= r * (1.0 + 1e-9)) return everything();
     // The cell's bearing in the sensor frame, in [first, first + 2 pi), and its half-width
-    // (widened against rounding in the beams' directions).
+    // (at least asin(r / d), its tangent; widened by the bearing's error and against rounding
+    // in the beams' directions): the square test below keeps the spans what exact angles give.
     const double bearing =
-        first + kPi + WrapToPi(std::atan2(v.y(), v.x()) - scan.pose.yaw_rad - first - kPi);
-    const double half = std::asin(r / d) + 1e-6;
+        first + kPi + WrapToPi(ApproxAtan2(v.y(), v.x()) - scan.pose.yaw_rad - first - kPi);
+    const double half = r / std::sqrt(d * d - r * r) + kApproxAtan2ErrorRad + 1e-6;
     const auto mark = [&](double lo, double hi) {
       for (auto it = std::lower_bound(angles.begin(), angles.end(), lo);
            it != angles.end() && *it <= hi; ++it) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -10,6 +11,26 @@
 #include "core/shared_cache.hpp"
 
 namespace navbed::control {
+namespace {
+
+/// Sorts `cells` into Cell's order (j, then i), as std::sort would, by sorting 64-bit keys that
+/// order alike (each index offset by 2^31, j in the high half): the same cells in the same
+/// order, in a scan's lists of returns about half the time of comparing the pairs.
+void SortCells(std::vector<Cell>& cells) {
+  constexpr std::uint32_t kOffset = 0x80000000u;
+  std::vector<std::uint64_t> keys(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    keys[k] = (std::uint64_t{static_cast<std::uint32_t>(cells[k].j) ^ kOffset} << 32) |
+              (static_cast<std::uint32_t>(cells[k].i) ^ kOffset);
+  }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    cells[k] = Cell{static_cast<int>(static_cast<std::uint32_t>(keys[k]) ^ kOffset),
+                    static_cast<int>(static_cast<std::uint32_t>(keys[k] >> 32) ^ kOffset)};
+  }
+}
+
+}  // namespace
 
 RollingWindow::RollingWindow(const map::OccupancyGrid& known, RollingWindowConfig config)
     : config_(config), known_(known) {
@@ -222,11 +243,11 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
   }
   // A return on a cell's edge or corner is as likely its neighbour's: such a cell counts only
   // with a second return in this scan.
-  std::sort(edge_hits.begin(), edge_hits.end());
+  SortCells(edge_hits);
   for (std::size_t k = 0; k + 1 < edge_hits.size(); ++k) {
     if (edge_hits[k] == edge_hits[k + 1]) unknown_cells_.push_back(edge_hits[k]);
   }
-  std::sort(unknown_cells_.begin(), unknown_cells_.end());
+  SortCells(unknown_cells_);
   unknown_cells_.erase(std::unique(unknown_cells_.begin(), unknown_cells_.end()), unknown_cells_.end());
   // The fine cells need no order and may repeat (BuildSensedField: the same field and box).
   return sensed;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "core/check.hpp"
@@ -25,6 +27,33 @@ TEST(Angles, WrapToPiLandsInRangeAndKeepsDirection) {
   }
   EXPECT_EQ(WrapToPi(kPi), -kPi);
   EXPECT_NEAR(AngleDifference(DegToRad(10), DegToRad(350)), DegToRad(20), 1e-12);
+}
+
+// ApproxAtan2 stays within its stated error of std::atan2 all round the circle, at every
+// radius from tiny to huge, on the axes and the diagonals, and keeps atan2's signs of zero.
+TEST(Angles, ApproxAtan2IsWithinItsBoundOfAtan2) {
+  double worst = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const double angle = -kPi + 2.0 * kPi * k / 200000.0;
+    for (const double radius : {1e-9, 0.37, 1.0, 1e7}) {
+      const double y = radius * std::sin(angle), x = radius * std::cos(angle);
+      worst = std::max(worst, std::abs(ApproxAtan2(y, x) - std::atan2(y, x)));
+    }
+  }
+  EXPECT_LE(worst, kApproxAtan2ErrorRad);
+  EXPECT_GT(worst, 1e-7);  // the polynomial's error is there to measure: a real bound
+  for (const auto& [y, x] : std::vector<std::pair<double, double>>{{0.0, 1.0},
+                                                                   {1.0, 0.0},
+                                                                   {0.0, -1.0},
+                                                                   {-0.0, -1.0},
+                                                                   {-1.0, 0.0},
+                                                                   {-0.0, 1.0},
+                                                                   {1.0, 1.0},
+                                                                   {-1.0, -1.0},
+                                                                   {0.0, 0.0}}) {
+    EXPECT_NEAR(ApproxAtan2(y, x), std::atan2(y, x), kApproxAtan2ErrorRad) << y << " " << x;
+    EXPECT_EQ(std::signbit(ApproxAtan2(y, x)), std::signbit(std::atan2(y, x))) << y << " " << x;
+  }
 }
 
 // NAVBED_CHECK throws with the condition, the file and the values named.
