@@ -214,6 +214,7 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
   // into the cell behind it (measured: at 0.2 m noise on 1 m cells, 24.5 % collisions with
   // 0.6 m, 17.5 % with 0.25 m, 16 % with none).
   const double behind_m = std::min(config_.behind_return_m, 0.25 * known_.resolution_m());
+  const bool open_explains_none = config_.known_tolerance_m < config_.reach_m;
   std::vector<Cell> sensed;     // fine cells
   std::vector<Cell> edge_hits;  // known cells of returns on an edge (see below)
   for (std::size_t b = 0; b < scan.ranges_m->size(); ++b) {
@@ -221,8 +222,11 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
     if (!(range < scan.max_range_m)) continue;
     const Vec2 end = scan.pose.p_m + range * directions_[b];
     // Explained by the known map: the return lies on (or within the tolerance of) a known
-    // obstacle. A beam grazing a wall at a shallow angle returns just off its face.
-    if (fine_lookup_.At(end, 0.0) <= config_.known_tolerance_m) continue;
+    // obstacle. A beam grazing a wall at a shallow angle returns just off its face. (Inside
+    // the open box the lookup reads at least reach_m: no lookup needed when that is more.)
+    if (!(open_explains_none && InOpenBox(end)) &&
+        fine_lookup_.At(end, 0.0) <= config_.known_tolerance_m)
+      continue;
     const auto fine = CellBeyond(fine_->grid, end, directions_[b]);
     if (!fine || fine_->grid.IsBlocked(*fine)) continue;
     bool on_edge = false;
