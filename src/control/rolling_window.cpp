@@ -221,14 +221,16 @@ std::vector<Cell> RollingWindow::MarkReturns(const ScanView& scan) {
     const double range = (*scan.ranges_m)[b];
     if (!(range < scan.max_range_m)) continue;
     const Vec2 end = scan.pose.p_m + range * directions_[b];
+    // A return in (or on the face of) a known obstacle's cell marks nothing (a cheap test
+    // first: most returns are of the known map's walls; either test skips the beam).
+    const auto fine = CellBeyond(fine_->grid, end, directions_[b]);
+    if (!fine || fine_->grid.IsBlocked(*fine)) continue;
     // Explained by the known map: the return lies on (or within the tolerance of) a known
     // obstacle. A beam grazing a wall at a shallow angle returns just off its face. (Inside
     // the open box the lookup reads at least reach_m: no lookup needed when that is more.)
     if (!(open_explains_none && InOpenBox(end)) &&
         fine_lookup_.At(end, 0.0) <= config_.known_tolerance_m)
       continue;
-    const auto fine = CellBeyond(fine_->grid, end, directions_[b]);
-    if (!fine || fine_->grid.IsBlocked(*fine)) continue;
     bool on_edge = false;
     // The known map's cell (for replanning) is looked up behind the return; the window's own
     // cells (for the DWA's clearance) stay where the return is, the cautious side.
