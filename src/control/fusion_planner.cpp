@@ -45,6 +45,18 @@ RollingWindowConfig WindowFor(RollingWindowConfig window, const LocalPlanner* lo
 
 std::string CellText(Cell c) { return "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ")"; }
 
+/// The index of the first of the ascending `angles` not below `angle` (std::lower_bound's),
+/// searched from where evenly spaced angles (`spacing` apart) would have it: a step or two
+/// for a lidar's beams, a walk for uneven ones.
+std::size_t FirstAtLeast(const std::vector<double>& angles, double angle, double spacing) {
+  const double guess = spacing > 0.0 ? (angle - angles.front()) / spacing : 0.0;
+  std::size_t k = !(guess > 0.0)                                ? 0  // (NaN too)
+                  : guess >= static_cast<double>(angles.size()) ? angles.size()
+                                                                : static_cast<std::size_t>(guess);
+  while (k < angles.size() && angles[k] < angle) ++k;
+  while (k > 0 && angles[k - 1] >= angle) --k;
+  return k;
+}
 
 }  // namespace
 
@@ -339,6 +351,8 @@ std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& 
   const std::vector<Vec2>& directions = window_.beam_directions();
   const std::vector<Cell>& hit_cells = window_.unknown_cells();  // sorted
   const double first = angles.front();
+  const double spacing =
+      angles.size() > 1 ? (angles.back() - first) / static_cast<double>(angles.size() - 1) : 0.0;
   for (const Cell& c : sensed_blocked_) {
     // A cell a beam of this scan ends in is not cleared by any beam of it.
     if (std::binary_search(hit_cells.begin(), hit_cells.end(), c)) continue;
@@ -352,9 +366,8 @@ std::vector<FusionPlanner::BeamSpan> FusionPlanner::SensedReach(const ScanView& 
         first + kPi + WrapToPi(ApproxAtan2(v.y(), v.x()) - scan.pose.yaw_rad - first - kPi);
     const double half = r / std::sqrt(d * d - r * r) + kApproxAtan2ErrorRad + 1e-6;
     const auto mark = [&](double lo, double hi) {
-      for (auto it = std::lower_bound(angles.begin(), angles.end(), lo);
-           it != angles.end() && *it <= hi; ++it) {
-        const std::size_t b = static_cast<std::size_t>(it - angles.begin());
+      for (std::size_t b = FirstAtLeast(angles, lo, spacing); b < angles.size() && angles[b] <= hi;
+           ++b) {
         // The beam's line meets the cell's square only when the centre is within the square's
         // half-width across the beam (a beam through the disc may pass beside the square).
         const Vec2& u = directions[b];

@@ -232,59 +232,64 @@ TEST(FusionPlanner, WallBetweenStartAndGoalIsNoPath) {
 // before that): what it clears must be what walking every beam whole from the sensor clears,
 // the rule written out here (a known wall or the map's edge ends a beam, a return's cell and a
 // cell another beam of the scan ends in stay), over scans from random poses in a room with
-// walls.
+// walls, with evenly spaced beams and with uneven ones.
 TEST(FusionPlanner, ClearsWhatWalkingEveryBeamWholeClears) {
-  map::OccupancyGrid known(40, 40, 0.25);
-  for (int j = 4; j <= 14; ++j) known.SetBlocked(Cell{20, j}, true);
-  for (int i = 8; i <= 16; ++i) known.SetBlocked(Cell{i, 30}, true);
-  for (int j = 20; j <= 36; ++j) known.SetBlocked(Cell{30, j}, true);
-  FusionConfig config;
-  config.local.rollout = RolloutConfig{1.5, 0.05, 0.25};
-  config.local.robot_radius_m = 0.2;
-  FusionPlanner fusion(known, Vec2(8.6, 8.6), config);
-  ASSERT_TRUE(fusion.Start(Pose2{Vec2(1.1, 1.1), 0.0}, 0.0));
-  const auto sensed = [&] {
-    std::set<Cell> cells;
-    for (int j = 0; j < known.height(); ++j) {
-      for (int i = 0; i < known.width(); ++i) {
-        if (fusion.planning_map().IsBlocked(Cell{i, j}) && !known.IsBlocked(Cell{i, j}))
-          cells.insert(Cell{i, j});
+  for (const bool even : {true, false}) {
+    SCOPED_TRACE(even ? "even beams" : "uneven beams");
+    map::OccupancyGrid known(40, 40, 0.25);
+    for (int j = 4; j <= 14; ++j) known.SetBlocked(Cell{20, j}, true);
+    for (int i = 8; i <= 16; ++i) known.SetBlocked(Cell{i, 30}, true);
+    for (int j = 20; j <= 36; ++j) known.SetBlocked(Cell{30, j}, true);
+    FusionConfig config;
+    config.local.rollout = RolloutConfig{1.5, 0.05, 0.25};
+    config.local.robot_radius_m = 0.2;
+    FusionPlanner fusion(known, Vec2(8.6, 8.6), config);
+    ASSERT_TRUE(fusion.Start(Pose2{Vec2(1.1, 1.1), 0.0}, 0.0));
+    const auto sensed = [&] {
+      std::set<Cell> cells;
+      for (int j = 0; j < known.height(); ++j) {
+        for (int i = 0; i < known.width(); ++i) {
+          if (fusion.planning_map().IsBlocked(Cell{i, j}) && !known.IsBlocked(Cell{i, j}))
+            cells.insert(Cell{i, j});
+        }
       }
-    }
-    return cells;
-  };
-  constexpr double kMaxRange = 6.0;
-  std::vector<double> angles(180);
-  for (std::size_t b = 0; b < angles.size(); ++b) angles[b] = -kPi + 2.0 * kPi * b / angles.size();
-  Rng rng(7);
-  std::size_t cleared_total = 0;
-  for (int scan = 0; scan < 60; ++scan) {
-    Pose2 pose;
-    do {
-      pose = Pose2{Vec2(rng.Uniform(0.3, 9.7), rng.Uniform(0.3, 9.7)), rng.Uniform(-kPi, kPi)};
-    } while (known.IsBlocked(*known.CellContaining(pose.p_m)));
-    std::vector<double> ranges(angles.size());
-    for (double& r : ranges) r = rng.Bernoulli(0.3) ? kMaxRange : rng.Uniform(0.3, kMaxRange);
-    const std::set<Cell> before = sensed();
-    fusion.OnScan(ScanView{pose, &angles, &ranges, kMaxRange}, 1.0 + 0.1 * scan);
-    const std::vector<Cell>& hit = fusion.window().unknown_cells();
-    const std::set<Cell> hit_set(hit.begin(), hit.end());
-    std::set<Cell> expected = before;
+      return cells;
+    };
+    constexpr double kMaxRange = 6.0;
+    Rng rng(7);
+    std::vector<double> angles(180);
     for (std::size_t b = 0; b < angles.size(); ++b) {
-      const Vec2& direction = fusion.window().beam_directions()[b];
-      const auto end_cell = known.CellContaining(pose.p_m + ranges[b] * direction);
-      map::TraverseRay(known, pose.p_m, direction, ranges[b], [&](Cell c, double) {
-        if (ranges[b] < kMaxRange && end_cell && c == *end_cell) return false;
-        if (!known.InBounds(c) || known.IsBlocked(c)) return false;
-        if (!hit_set.count(c)) expected.erase(c);
-        return true;
-      });
+      angles[b] = -kPi + 2.0 * kPi * (b + (even ? 0.0 : rng.Uniform(0.0, 0.9))) / angles.size();
     }
-    cleared_total += before.size() - expected.size();
-    expected.insert(hit.begin(), hit.end());
-    EXPECT_EQ(sensed(), expected) << "scan " << scan;
+    std::size_t cleared_total = 0;
+    for (int scan = 0; scan < 60; ++scan) {
+      Pose2 pose;
+      do {
+        pose = Pose2{Vec2(rng.Uniform(0.3, 9.7), rng.Uniform(0.3, 9.7)), rng.Uniform(-kPi, kPi)};
+      } while (known.IsBlocked(*known.CellContaining(pose.p_m)));
+      std::vector<double> ranges(angles.size());
+      for (double& r : ranges) r = rng.Bernoulli(0.3) ? kMaxRange : rng.Uniform(0.3, kMaxRange);
+      const std::set<Cell> before = sensed();
+      fusion.OnScan(ScanView{pose, &angles, &ranges, kMaxRange}, 1.0 + 0.1 * scan);
+      const std::vector<Cell>& hit = fusion.window().unknown_cells();
+      const std::set<Cell> hit_set(hit.begin(), hit.end());
+      std::set<Cell> expected = before;
+      for (std::size_t b = 0; b < angles.size(); ++b) {
+        const Vec2& direction = fusion.window().beam_directions()[b];
+        const auto end_cell = known.CellContaining(pose.p_m + ranges[b] * direction);
+        map::TraverseRay(known, pose.p_m, direction, ranges[b], [&](Cell c, double) {
+          if (ranges[b] < kMaxRange && end_cell && c == *end_cell) return false;
+          if (!known.InBounds(c) || known.IsBlocked(c)) return false;
+          if (!hit_set.count(c)) expected.erase(c);
+          return true;
+        });
+      }
+      cleared_total += before.size() - expected.size();
+      expected.insert(hit.begin(), hit.end());
+      EXPECT_EQ(sensed(), expected) << "scan " << scan;
+    }
+    EXPECT_GT(cleared_total, 50u);  // the scans did clear (a test of something)
   }
-  EXPECT_GT(cleared_total, 50u);  // the scans did clear (a test of something)
 }
 
 }  // namespace
