@@ -24,10 +24,10 @@ inline double AngleDifference(double to_rad, double from_rad) {
 /// rest is room for rounding).
 inline constexpr double kApproxAtan2ErrorRad = 2e-6;
 
-/// atan2(y, x) to within kApproxAtan2ErrorRad, in [-pi, pi] (0 at the origin), at about a
-/// third of its cost: for callers that only need an angle's neighbourhood and widen it by
-/// that much (an odd polynomial of degree 11 in the octant's tangent, fitted on [0, 1] by
-/// weighted least squares for the least maximum error).
+/// atan2(y, x) to within kApproxAtan2ErrorRad, in [-pi, pi] (0 at the origin), inline and
+/// without libm: for callers that only need an angle's neighbourhood and widen it by that much
+/// (an odd polynomial of degree 11 in the octant's tangent, fitted on [0, 1] by weighted least
+/// squares for the least maximum error).
 inline double ApproxAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   if (ax == 0.0 && ay == 0.0) return 0.0;

@@ -1,6 +1,8 @@
 #include "map/distance_field.hpp"
 
-#include <sys/mman.h>
+#if __has_include(<sys/mman.h>)
+#include <sys/mman.h>  // madvise (ResizeFresh)
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +18,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Resizes `v` to n values, asking the kernel to map a fresh large buffer's pages in one go
-/// (MADV_POPULATE_WRITE) rather than one fault each as they are first written.
+/// (MADV_POPULATE_WRITE, Linux 5.14) rather than one fault each as they are first written: on
+/// a KVM guest where a fault costs about 5 us, a 5 MB field's pages took 10.5 ms one by one and
+/// 6.0 ms so. The same values either way; where the call is missing or fails, the faults.
 void ResizeFresh(std::vector<double>& v, std::size_t n) {
 #ifdef MADV_POPULATE_WRITE
   constexpr std::size_t kPage = 4096, kWorthIt = std::size_t{1} << 20;
