@@ -18,11 +18,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // fastest: 39 against 46 with blocks and 56 leaping).
 constexpr int kBlockWalkCells = 2 << map::BlockGrid::kShift;
 
-// Distance to the first blocked cell along the ray, or infinity past max_range.
+// Distance to the first blocked cell along the ray, or infinity past max_range. A block walk
+// starts at `clear_m` (less a margin far beyond rounding) where that spares two cells or more:
+// no blocked cell lies nearer, and from there on it crosses the lines the walk from the origin
+// would cross. (The cell walk of short rays, on coarse maps, starts at the origin: an offset
+// start costs it more than it spares.)
 double MarchGrid(const map::OccupancyGrid& grid, const map::BlockGrid* blocks, const Vec2& origin_m,
-                 const Vec2& direction, double max_range_m) {
-  if (blocks && max_range_m >= kBlockWalkCells * grid.resolution_m())
-    return map::FirstBlocked(grid, *blocks, origin_m, direction, max_range_m);
+                 const Vec2& direction, double max_range_m, double clear_m) {
+  const double res = grid.resolution_m();
+  if (blocks && max_range_m >= kBlockWalkCells * res) {
+    if (clear_m >= max_range_m) return kInf;
+    const double from_m = clear_m >= 2.0 * res ? clear_m - 1e-6 * res : 0.0;
+    return map::FirstBlocked(grid, *blocks, origin_m, direction, max_range_m, from_m);
+  }
   double range = kInf;
   map::TraverseRay(grid, origin_m, direction, max_range_m, [&](Cell cell, double t_m) {
     if (!grid.IsBlocked(cell)) return true;
@@ -79,11 +87,12 @@ double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angl
 
 double CastRayAlong(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
                     double max_range_m, const std::vector<CircleShape>& circles,
-                    const std::vector<BoxShape>& boxes, const map::BlockGrid* blocks) {
+                    const std::vector<BoxShape>& boxes, const map::BlockGrid* blocks,
+                    double clear_m) {
   NAVBED_CHECK(origin_m.allFinite() && direction.allFinite() && max_range_m > 0.0, origin_m.x(),
                origin_m.y(), direction.x(), direction.y(), max_range_m);
   NAVBED_CHECK(!blocks || blocks->Covers(grid));
-  double range = MarchGrid(grid, blocks, origin_m, direction, max_range_m);
+  double range = MarchGrid(grid, blocks, origin_m, direction, max_range_m, clear_m);
   for (const CircleShape& circle : circles) range = std::min(range, RayCircle(origin_m, direction, circle));
   for (const BoxShape& box : boxes) {
     // Culled by a disc around the box (radius the sum of the half extents, at least the

@@ -31,11 +31,13 @@ struct BoxShape {
 double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angle_rad,
                double max_range_m, const std::vector<CircleShape>& circles = {},
                const std::vector<BoxShape>& boxes = {}, const map::BlockGrid* blocks = nullptr);
-/// The same along the unit vector `direction` (the lidar's beams: BeamPattern).
+/// The same along the unit vector `direction` (the lidar's beams: BeamPattern). `clear_m`: a
+/// lower bound of the distance from origin_m to the grid's nearest blocked cell (a scan's
+/// beams share it); the grid walk starts just short of it, the same range to the bit.
 double CastRayAlong(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
                     double max_range_m, const std::vector<CircleShape>& circles = {},
-                    const std::vector<BoxShape>& boxes = {},
-                    const map::BlockGrid* blocks = nullptr);
+                    const std::vector<BoxShape>& boxes = {}, const map::BlockGrid* blocks = nullptr,
+                    double clear_m = 0.0);
 
 /// Distance along a unit ray to a circle (infinity when missed; 0 from inside).
 double RayCircle(const Vec2& origin, const Vec2& direction, const CircleShape& circle);

@@ -52,7 +52,7 @@ BeamPattern::BeamPattern(const LidarConfig& config)
 LidarScan ScanGrid(const LidarConfig& config, const BeamPattern& pattern,
                    const map::OccupancyGrid& grid, const Pose2& pose, double time_s,
                    const std::vector<CircleShape>& circles, const std::vector<BoxShape>& boxes,
-                   Rng& rng, const map::BlockGrid* blocks) {
+                   Rng& rng, const map::BlockGrid* blocks, double clear_m) {
   NAVBED_CHECK(pattern.Fits(config), pattern.beams, config.beams);
   LidarScan scan;
   scan.time_s = time_s;
@@ -63,7 +63,7 @@ LidarScan ScanGrid(const LidarConfig& config, const BeamPattern& pattern,
   const double cos_yaw = std::cos(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
   for (const Vec2& unit : pattern.units) {
     scan.ranges_m.push_back(CastRayAlong(grid, pose.p_m, Rotated(unit, cos_yaw, sin_yaw),
-                                         config.max_range_m, circles, boxes, blocks));
+                                         config.max_range_m, circles, boxes, blocks, clear_m));
   }
   ApplySensorModel(config, scan.angles_rad, scan.ranges_m, rng);
   return scan;

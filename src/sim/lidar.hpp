@@ -62,11 +62,12 @@ struct BeamPattern {
 
 /// One scan with the grid backend: true ranges, then noise and dropouts from `rng`. `blocks`:
 /// the grid's map::BlockGrid, to cross empty blocks in one step (CastRay), or null. `pattern`
-/// must be config's (BeamPattern::Fits).
+/// must be config's (BeamPattern::Fits). `clear_m`: a lower bound of the distance from the pose
+/// to the grid's nearest blocked cell, where every beam's walk may start (CastRayAlong).
 LidarScan ScanGrid(const LidarConfig& config, const BeamPattern& pattern,
                    const map::OccupancyGrid& grid, const Pose2& pose, double time_s,
                    const std::vector<CircleShape>& circles, const std::vector<BoxShape>& boxes,
-                   Rng& rng, const map::BlockGrid* blocks = nullptr);
+                   Rng& rng, const map::BlockGrid* blocks = nullptr, double clear_m = 0.0);
 /// The same, the pattern made for this scan.
 LidarScan ScanGrid(const LidarConfig& config, const map::OccupancyGrid& grid, const Pose2& pose,
                    double time_s, const std::vector<CircleShape>& circles,

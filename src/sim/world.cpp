@@ -601,8 +601,11 @@ LidarScan World::ScanGrid(const LidarConfig& config, Rng& rng) {
       circles.push_back(CircleShape{body.position_m, body.radius_m});
     }
   }
-  impl_->last_scan = sim::ScanGrid(config, impl_->BeamsFor(config), impl_->grid, robot_pose(),
-                                   time_s(), circles, boxes, rng, impl_->blocks.get());
+  // Every beam's walk starts at the origin's clearance on the static grid (a lower bound).
+  const Pose2 pose = robot_pose();
+  const double clear_m = map::FieldLowerBound(impl_->grid, *impl_->field, pose.p_m, 0.0);
+  impl_->last_scan = sim::ScanGrid(config, impl_->BeamsFor(config), impl_->grid, pose, time_s(),
+                                   circles, boxes, rng, impl_->blocks.get(), clear_m);
   return *impl_->last_scan;
 }
 

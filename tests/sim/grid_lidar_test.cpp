@@ -7,6 +7,7 @@
 #include "core/angles.hpp"
 #include "core/rng.hpp"
 #include "map/block_grid.hpp"
+#include "map/distance_field.hpp"
 
 namespace navbed::sim {
 namespace {
@@ -95,6 +96,47 @@ TEST(CastRay, WithBlocksIsTheWalkToTheBit) {
       ASSERT_EQ(walked, by_blocks) << "trial " << trial << ", ray " << k;
     }
   }
+}
+
+// A walk that starts at the origin's clearance (a lower bound of it: the distance field's
+// lookup, the lidar's case, and the exact distance) gives the walk from the origin's range to
+// the bit: sparse and dense random grids, free origins, every direction of a 720-beam scan.
+TEST(CastRay, FromTheOriginsClearanceIsTheWalkToTheBit) {
+  Rng rng(9);
+  int leaps = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int w = 40 + static_cast<int>(rng.Uniform(0.0, 200.0));
+    const int h = 40 + static_cast<int>(rng.Uniform(0.0, 200.0));
+    map::OccupancyGrid grid(w, h, trial % 2 ? 0.05 : 0.02, Vec2(-1.3, 0.7));
+    const double blocked = trial % 3 == 0 ? 0.002 : rng.Uniform(0.0, 0.1);
+    for (int j = 0; j < h; ++j) {
+      for (int i = 0; i < w; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(blocked));
+    }
+    const map::BlockGrid blocks(grid);
+    const map::DistanceField field(grid);
+    const Vec2 size = grid.resolution_m() * Vec2(w, h);
+    for (int k = 0; k < 30; ++k) {
+      const Vec2 origin = grid.origin_m() +
+                          Vec2(rng.Uniform(0.0, 1.0) * size.x(), rng.Uniform(0.0, 1.0) * size.y());
+      if (grid.IsBlocked(*grid.CellContaining(origin))) continue;
+      const double bound = map::FieldLowerBound(grid, field, origin, 0.0);
+      const double exact = map::PointClearance(grid, origin, size.norm());
+      ASSERT_LE(bound, exact);
+      leaps += bound >= 2.0 * grid.resolution_m();
+      const double max_range = rng.Uniform(0.5, 1.5) * size.norm();
+      for (int b = 0; b < 720; ++b) {
+        const double angle = -kPi + 2.0 * kPi * b / 720.0;
+        const Vec2 direction(std::cos(angle), std::sin(angle));
+        const double walked = CastRayAlong(grid, origin, direction, max_range, {}, {}, &blocks);
+        for (const double clear : {bound, exact}) {
+          ASSERT_EQ(walked,
+                    CastRayAlong(grid, origin, direction, max_range, {}, {}, &blocks, clear))
+              << "trial " << trial << ", origin " << k << ", beam " << b << ", clear " << clear;
+        }
+      }
+    }
+  }
+  EXPECT_GT(leaps, 100);  // most origins leapt (a test of something)
 }
 
 }  // namespace
