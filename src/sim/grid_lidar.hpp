@@ -33,7 +33,8 @@ double CastRay(const map::OccupancyGrid& grid, const Vec2& origin_m, double angl
                const std::vector<BoxShape>& boxes = {}, const map::BlockGrid* blocks = nullptr);
 /// The same along the unit vector `direction` (the lidar's beams: BeamPattern). `clear_m`: a
 /// lower bound of the distance from origin_m to the grid's nearest blocked cell (a scan's
-/// beams share it); the grid walk starts just short of it, the same range to the bit.
+/// beams share it); a block walk starts just short of it where that spares two cells or more,
+/// the same range to the bit.
 double CastRayAlong(const map::OccupancyGrid& grid, const Vec2& origin_m, const Vec2& direction,
                     double max_range_m, const std::vector<CircleShape>& circles = {},
                     const std::vector<BoxShape>& boxes = {}, const map::BlockGrid* blocks = nullptr,
