@@ -15,7 +15,8 @@ namespace {
 
 /// Sorts `cells` into Cell's order (j, then i), as std::sort would, by sorting 64-bit keys that
 /// order alike (each index offset by 2^31, j in the high half): the same cells in the same
-/// order, in a scan's lists of returns about half the time of comparing the pairs.
+/// order, faster than comparing the pairs (BARN mapless runs at 178x with it, 171x with std::sort
+/// on the pairs: tools/bench/ab, 2026-12-25).
 void SortCells(std::vector<Cell>& cells) {
   constexpr std::uint32_t kOffset = 0x80000000u;
   std::vector<std::uint64_t> keys(cells.size());
