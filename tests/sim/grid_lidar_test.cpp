@@ -12,6 +12,16 @@
 namespace navbed::sim {
 namespace {
 
+// A w x h grid whose cells are each blocked with probability `blocked`, drawn row by row.
+map::OccupancyGrid RandomGrid(int w, int h, double resolution_m, const Vec2& origin_m,
+                              double blocked, Rng& rng) {
+  map::OccupancyGrid grid(w, h, resolution_m, origin_m);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(blocked));
+  }
+  return grid;
+}
+
 // A wall along a known line: every beam that hits it reads the analytic range within 1e-6 m.
 TEST(CastRay, WallAtAKnownDistanceGivesTheAnalyticRange) {
   map::OccupancyGrid grid(100, 100, 0.05);  // 5 m x 5 m
@@ -50,10 +60,7 @@ TEST(CastRay, CirclesAndBoxes) {
 // Random rays on a random grid agree with a fine brute-force march (1e-4 m steps).
 TEST(CastRay, MatchesFineMarchingOnRandomGrids) {
   Rng rng(4);
-  map::OccupancyGrid grid(30, 30, 0.1);
-  for (int j = 0; j < 30; ++j) {
-    for (int i = 0; i < 30; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(0.1));
-  }
+  const map::OccupancyGrid grid = RandomGrid(30, 30, 0.1, Vec2::Zero(), 0.1, rng);
   for (int k = 0; k < 200; ++k) {
     const Vec2 origin(rng.Uniform(0.1, 2.9), rng.Uniform(0.1, 2.9));
     if (grid.IsBlocked(*grid.CellContaining(origin))) continue;
@@ -77,11 +84,9 @@ TEST(CastRay, WithBlocksIsTheWalkToTheBit) {
   for (int trial = 0; trial < 40; ++trial) {
     const int w = 10 + static_cast<int>(rng.Uniform(0.0, 150.0));
     const int h = 10 + static_cast<int>(rng.Uniform(0.0, 150.0));
-    map::OccupancyGrid grid(w, h, trial % 2 ? 0.05 : 0.5, Vec2(-1.3, 0.7));
     const double blocked = trial % 3 == 0 ? 0.002 : rng.Uniform(0.0, 0.3);
-    for (int j = 0; j < h; ++j) {
-      for (int i = 0; i < w; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(blocked));
-    }
+    const map::OccupancyGrid grid =
+        RandomGrid(w, h, trial % 2 ? 0.05 : 0.5, Vec2(-1.3, 0.7), blocked, rng);
     const map::BlockGrid blocks(grid);
     const Vec2 size = grid.resolution_m() * Vec2(w, h);
     const std::vector<CircleShape> circles{{grid.origin_m() + 0.5 * size, 0.3}};
@@ -107,11 +112,9 @@ TEST(CastRay, FromTheOriginsClearanceIsTheWalkToTheBit) {
   for (int trial = 0; trial < 20; ++trial) {
     const int w = 40 + static_cast<int>(rng.Uniform(0.0, 200.0));
     const int h = 40 + static_cast<int>(rng.Uniform(0.0, 200.0));
-    map::OccupancyGrid grid(w, h, trial % 2 ? 0.05 : 0.02, Vec2(-1.3, 0.7));
     const double blocked = trial % 3 == 0 ? 0.002 : rng.Uniform(0.0, 0.1);
-    for (int j = 0; j < h; ++j) {
-      for (int i = 0; i < w; ++i) grid.SetBlocked(Cell{i, j}, rng.Bernoulli(blocked));
-    }
+    const map::OccupancyGrid grid =
+        RandomGrid(w, h, trial % 2 ? 0.05 : 0.02, Vec2(-1.3, 0.7), blocked, rng);
     const map::BlockGrid blocks(grid);
     const map::DistanceField field(grid);
     const Vec2 size = grid.resolution_m() * Vec2(w, h);
