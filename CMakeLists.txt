@@ -87,6 +87,63 @@ if(NAVBED_FUZZ)
   target_link_options(navbed_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# --- The instruction set: the build machine's x86-64 level, the same results at every level. --
+# navbed is built for the highest x86-64 level (v3: AVX2, BMI2; v2: SSE4.2, POPCNT) that the
+# build machine's /proc/cpuinfo reports and the compiler accepts, 4-9 % faster than the
+# baseline (docs/results.md) with the same run hashes: fused multiply-adds are never used
+# (-mno-fma: Eigen issues them as intrinsics whatever the contraction setting, and they round
+# once where a multiply and an add round twice; -ffp-contract=off: Clang would contract), no
+# floating-point sum is reordered (no -ffast-math), and -fno-math-errno changes no value. A
+# binary to copy to older machines: -DNAVBED_X86_LEVEL=baseline.
+set(NAVBED_X86_LEVEL auto CACHE STRING "x86-64 level to build for: auto (the build machine's), v3, v2 or baseline")
+set_property(CACHE NAVBED_X86_LEVEL PROPERTY STRINGS auto v3 v2 baseline)
+include(CheckCXXCompilerFlag)
+set(navbed_level ${NAVBED_X86_LEVEL})
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" OR CMAKE_CROSSCOMPILING)
+  set(navbed_level baseline)
+elseif(navbed_level STREQUAL "auto")
+  set(navbed_level baseline)
+  if(EXISTS /proc/cpuinfo)
+    file(STRINGS /proc/cpuinfo navbed_cpu_flags REGEX "^flags" LIMIT_COUNT 1)
+    set(navbed_v2_flags cx16 lahf_lm popcnt sse4_1 sse4_2 ssse3)
+    # (v3's LZCNT, 'abm', is left out: some hypervisors hide it; then -mno-lzcnt below.)
+    set(navbed_v3_flags ${navbed_v2_flags} avx avx2 bmi1 bmi2 f16c movbe xsave)
+    foreach(level v2 v3)
+      set(navbed_has_all ON)
+      foreach(flag ${navbed_${level}_flags})
+        if(NOT navbed_cpu_flags MATCHES " ${flag}( |$)")
+          set(navbed_has_all OFF)
+        endif()
+      endforeach()
+      if(navbed_has_all)
+        set(navbed_level ${level})
+      endif()
+    endforeach()
+    if(NOT navbed_cpu_flags MATCHES " abm( |$)")
+      set(navbed_no_lzcnt -mno-lzcnt)
+    endif()
+  endif()
+elseif(NOT navbed_level MATCHES "^(v3|v2|baseline)$")
+  message(FATAL_ERROR "NAVBED_X86_LEVEL=${NAVBED_X86_LEVEL}: must be auto, v3, v2 or baseline")
+endif()
+if(NOT navbed_level STREQUAL "baseline")
+  check_cxx_compiler_flag(-march=x86-64-${navbed_level} NAVBED_HAS_MARCH_${navbed_level})
+  if(NOT NAVBED_HAS_MARCH_${navbed_level})
+    set(navbed_level baseline)
+  endif()
+endif()
+message(STATUS "navbed: built for x86-64 level ${navbed_level} ${navbed_no_lzcnt} (NAVBED_X86_LEVEL=${NAVBED_X86_LEVEL})")
+add_library(navbed_isa INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # (-fno-math-errno also lets the distance field's square roots vectorise.)
+  target_compile_options(navbed_isa INTERFACE -ffp-contract=off -fno-math-errno)
+  if(NOT navbed_level STREQUAL "baseline")
+    target_compile_options(navbed_isa INTERFACE -march=x86-64-${navbed_level} -mno-fma
+                           ${navbed_no_lzcnt})
+  endif()
+endif()
+target_link_libraries(navbed_options INTERFACE navbed_isa)
+
 # navbed_module(NAME SOURCES... DEPS targets... [PRIVATE_DEPS targets...]): one library per
 # module of docs/design.md. The link graph is the layer graph: a module can only include what
 # it links. DEPS are the navbed modules (and libraries) its headers expose; PRIVATE_DEPS the

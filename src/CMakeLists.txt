@@ -7,9 +7,6 @@ navbed_module(map
           map/yaml_document.cpp
   DEPS navbed_core
   PRIVATE_DEPS yaml-cpp PkgConfig::TINYXML2)
-# The distance field's square roots vectorise only without errno (they never take a negative, so
-# no value changes).
-set_source_files_properties(map/distance_field.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 navbed_module(scenario
   SOURCES scenario/field_rules.cpp scenario/scenario_io.cpp scenario/world_import.cpp
   DEPS navbed_map navbed_control navbed_crowd
