@@ -134,13 +134,18 @@ std::optional<Cell> CellBeyond(const map::OccupancyGrid& grid, const Vec2& hit_m
   const Vec2 local = (hit_m - grid.origin_m()) / res;
   const double tolerance = 0.01;  // of a cell
   bool edge = false;
+  // Within the tolerance of the nearest grid line: the same test as |x - round(x)| < tolerance
+  // without round's library call. Where x lies within a cell's half of a line, its distance to
+  // that line is exact (x and the line within a factor of two, or the line 0), as |x - round(x)|
+  // is: the two agree to the bit wherever the test is near its threshold.
   const auto axis = [&](double x, double d) {
-    const double nearest = std::round(x);
-    if (std::abs(x - nearest) < tolerance && d != 0.0) {
+    const double below = std::floor(x);
+    const double up = x - below, down = (below + 1.0) - x;  // to the lines below and above
+    if ((up < tolerance || down < tolerance) && d != 0.0) {
       edge = true;
-      return static_cast<int>(nearest) - (d < 0.0 ? 1 : 0);
+      return static_cast<int>(below) + (up < tolerance ? 0 : 1) - (d < 0.0 ? 1 : 0);
     }
-    return static_cast<int>(std::floor(x));
+    return static_cast<int>(below);
   };
   const Cell cell{axis(local.x(), direction.x()), axis(local.y(), direction.y())};
   if (on_edge) *on_edge = edge;
@@ -274,9 +279,13 @@ void RollingWindow::BuildSensedField(const std::vector<Cell>& sensed) {
     sensed_points_m_.push_back(fine_->grid.CellCenter(c));
   }
   lo_i -= grow, lo_j -= grow, hi_i += grow, hi_j += grow;
-  sensed_ = map::OccupancyGrid(hi_i - lo_i + 1, hi_j - lo_j + 1, res,
-                               origin + res * Vec2(double(lo_i), double(lo_j)));
-  for (const Cell& c : sensed) sensed_.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
+  map::OccupancyGrid grid(hi_i - lo_i + 1, hi_j - lo_j + 1, res,
+                          origin + res * Vec2(double(lo_i), double(lo_j)));
+  for (const Cell& c : sensed) grid.SetBlocked(Cell{c.i - lo_i, c.j - lo_j}, true);
+  // The same cells in the same box as before (a fifth of the paper family's cycles): the field
+  // made for them, or to be made, stands.
+  if (grid == sensed_) return;
+  sensed_ = std::move(grid);
   sensed_field_stale_ = true;  // computed by the first Clearance() that needs it
 }
 

@@ -56,6 +56,62 @@ TEST(CellBeyond, EdgesBelongToTheCellAhead) {
   EXPECT_FALSE(CellBeyond(grid, Vec2(10.0, 2.5), Vec2(1.0, 0.0)));
 }
 
+// The edge rule as the header states it, written with std::round: within 1 % of a cell of the
+// nearest grid line on an axis the beam moves along, the cell beyond that line; else the cell
+// holding the point. CellBeyond must give the same cell and edge flag at random points and at
+// points a few ulps either side of the tolerance and of the lines themselves.
+TEST(CellBeyond, IsTheNearestLineRuleEverywhere) {
+  // (1 m cells at the origin: the points' cell coordinates are the coordinates drawn, to the bit.)
+  const map::OccupancyGrid grid(40, 30, 1.0);
+  const auto rule = [&](const Vec2& p, const Vec2& d, bool& edge) {
+    const Vec2 local = (p - grid.origin_m()) / grid.resolution_m();
+    edge = false;
+    const auto axis = [&](double x, double dx) {
+      if (std::abs(x - std::round(x)) < 0.01 && dx != 0.0) {
+        edge = true;
+        return static_cast<int>(std::round(x)) - (dx < 0.0 ? 1 : 0);
+      }
+      return static_cast<int>(std::floor(x));
+    };
+    return Cell{axis(local.x(), d.x()), axis(local.y(), d.y())};
+  };
+  Rng rng(7);
+  int checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    // Cell coordinates: random, or a line plus or minus (the tolerance) plus a few ulps.
+    const auto coordinate = [&](int cells) {
+      const double line = std::floor(rng.Uniform(0.0, cells - 1.0));
+      switch (trial % 4) {
+        case 0:
+          return rng.Uniform(0.0, double(cells));
+        case 1:
+          return line;
+        default: {
+          const double off = (trial % 4 == 2 ? 0.01 : 0.0) * (rng.Uniform(0.0, 1.0) < 0.5 ? -1 : 1);
+          double x = line + off;
+          for (int k = static_cast<int>(rng.Uniform(-4.0, 4.0)); k != 0; k += k > 0 ? -1 : 1)
+            x = std::nextafter(x, k > 0 ? 1e9 : -1e9);
+          return x;
+        }
+      }
+    };
+    const Vec2 local(coordinate(grid.width()), coordinate(grid.height()));
+    const Vec2 p = grid.origin_m() + grid.resolution_m() * local;
+    const double a = rng.Uniform(-kPi, kPi);
+    const Vec2 d =
+        trial % 7 == 0 ? Vec2(trial % 2 ? 1.0 : -1.0, 0.0) : Vec2(std::cos(a), std::sin(a));
+    bool expected_edge = false, edge = true;
+    const Cell expected = rule(p, d, expected_edge);
+    const auto got = CellBeyond(grid, p, d, &edge);
+    ASSERT_EQ(got.has_value(), grid.InBounds(expected)) << trial;
+    if (!got) continue;
+    ASSERT_EQ(*got, expected) << trial << " at " << local.transpose();
+    ASSERT_EQ(edge, expected_edge) << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 15000);
+}
+
 // A lone return on a cell's edge does not make the cell an unknown obstacle; two do.
 TEST(RollingWindow, EdgeReturnsNeedASecond) {
   const map::OccupancyGrid known(20, 20, 1.0);
