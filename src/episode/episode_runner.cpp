@@ -401,7 +401,11 @@ bool Episode::Impl::PhysicsStep() {
     return false;
   }
   FramesDue();
-  metrics_->OnPhysicsStep(pose, twist, world_->robot_clearance_m());
+  // The exact clearance (a search near obstacles) only where the bound may record otherwise.
+  const double bound = world_->robot_clearance_lower_bound_m();
+  metrics_->OnPhysicsStep(
+      pose, twist,
+      bound >= metrics_->clearance_alike_from_m() ? bound : world_->robot_clearance_m());
   if (social_) social_->OnPhysicsStep(world_->time_s(), pose, *world_->crowd());
   if (!world_->collisions().empty()) {
     result_.outcome = Outcome::kCollision;

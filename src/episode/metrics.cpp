@@ -27,6 +27,10 @@ void MetricsAccumulator::OnPhysicsStep(const Pose2& pose, const Twist2& twist, d
   turning_rad_ += std::abs(twist.w_radps) * dt_;
 }
 
+double MetricsAccumulator::clearance_alike_from_m() const {
+  return std::max(min_clearance_m_, kDangerDistanceM);
+}
+
 void MetricsAccumulator::OnControlCycle(const Twist2& twist, double clearance_m, double wall_ms) {
   control_ms_.push_back(wall_ms);
   cycle_clearance_.push_back(clearance_m);

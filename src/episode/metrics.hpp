@@ -26,6 +26,9 @@ class MetricsAccumulator {
   MetricsAccumulator(const Pose2& start, double clearance_m, double physics_hz, double control_hz);
   /// After each physics step: the robot's pose and twist, its clearance.
   void OnPhysicsStep(const Pose2& pose, const Twist2& twist, double clearance_m);
+  /// Every clearance of at least this records the same in OnPhysicsStep as any other (it lowers
+  /// neither the least so far nor counts as danger), m: a caller may pass a lower bound there.
+  double clearance_alike_from_m() const;
   /// After each control cycle: its twist, its clearance, the cycle's wall time.
   void OnControlCycle(const Twist2& twist, double clearance_m, double wall_ms);
   /// Fills the measured fields of `result` (path length, clearances, danger, turning,

@@ -111,7 +111,20 @@ struct World::Impl {
   static constexpr btScalar kReleaseDistanceM = 0.002;
   // The clearance is exact up to this far beyond the robot's radius (see UpdateClearance).
   static constexpr double kExactClearanceMarginM = 0.5;
-  double clearance_m = 0.0;
+  // The robot's clearance after the last step (ExactClearance), or while `clearance_exact` is
+  // false a lower bound of it (ClearanceBound): the static world's part of it costs a search
+  // near obstacles, which most steps' callers need not pay (see UpdateClearance).
+  mutable double clearance_m = 0.0;
+  mutable bool clearance_exact = true;
+  double movers_nearest_m = 0.0;  ///< this step's nearest moving body, from the robot's centre
+  /// The static part of the last exact clearance: the nearest static obstacle measured from the
+  /// robot's centre (its radius added back), at pose `at`.
+  struct StaticNearest {
+    bool valid = false;
+    Pose2 at;
+    double nearest_m = 0.0;
+  };
+  mutable StaticNearest last_static;
   // Contact-free steps (NoContactCanBegin): the margin beyond all travel, and this step's
   // largest displacement of a moving body (infinite when one appeared).
   static constexpr double kContactSkinM = 0.05;
@@ -351,7 +364,7 @@ struct World::Impl {
   bool NoContactCanBegin(const Twist2& twist) const {
     const double robot_reach_m =
         (std::abs(twist.v_mps) + std::abs(twist.w_radps) * robot_spec.radius_m) * dt_s;
-    return clearance_m > robot_reach_m + movers_reach_m + kContactSkinM;
+    return ClearanceAbove(robot_reach_m + movers_reach_m + kContactSkinM);
   }
 
   /// What btDiscreteDynamicsWorld::stepSimulation does to the bodies when it finds no
@@ -440,25 +453,85 @@ struct World::Impl {
     touching.swap(touching_now);
   }
 
+  /// After a step (or a pose set): the moving bodies' part of the clearance, exact, and the
+  /// static part exact where it is cheap (a disc far from everything: the field's bound) or as
+  /// a lower bound from the last exact one (StaticBound), made exact when asked.
   void UpdateClearance() {
     const Pose2 pose = Pose();
-    const auto cell = grid.CellContaining(pose.p_m);
-    if (!cell) {  // outside the map: inside the closed border's walls
+    clearance_exact = true;
+    if (!grid.CellContaining(pose.p_m)) {  // outside the map: inside the closed border's walls
       clearance_m = -robot_spec.radius_m;
       return;
     }
-    // Near obstacles (where it matters) the exact distance to the nearest blocked square,
-    // searched no farther than the distance field's value at the cell plus half a cell
-    // diagonal; farther away, that value less the offset from the cell's centre, a lower
-    // bound within one cell diagonal of the truth, at no search cost.
-    const double res = grid.resolution_m();
-    const double at_centre = field->Distance(*cell);
-    const double offset = (pose.p_m - grid.CellCenter(*cell)).norm();
-    const double exact_within = robot_spec.radius_m + kExactClearanceMarginM;
-    double nearest = footprint ? FootprintStaticClearance(pose) + robot_spec.radius_m
-                     : at_centre - offset > exact_within
-                         ? at_centre - offset
-                         : map::PointClearance(grid, *field, pose.p_m, at_centre + res);
+    movers_nearest_m = MoversNearest(pose);
+    if (const std::optional<double> cheap = CheapStaticNearest(pose)) {
+      clearance_m = std::min(*cheap, movers_nearest_m) - robot_spec.radius_m;
+      return;
+    }
+    clearance_exact = false;
+    if (!last_static.valid) {
+      ExactClearance();
+      return;
+    }
+    clearance_m = std::min(StaticBound(pose), movers_nearest_m) - robot_spec.radius_m;
+  }
+
+  /// The clearance after the last step, exact: as UpdateClearance would have made it with the
+  /// static part searched now (the same pose, field and moving bodies: the same value).
+  double ExactClearance() const {
+    if (clearance_exact) return clearance_m;
+    const Pose2 pose = Pose();
+    last_static = StaticNearest{true, pose, StaticNearestNow(pose)};
+    clearance_m = std::min(last_static.nearest_m, movers_nearest_m) - robot_spec.radius_m;
+    clearance_exact = true;
+    return clearance_m;
+  }
+  /// Whether the clearance after the last step exceeds `threshold_m`, its search made only when
+  /// the bound does not tell.
+  bool ClearanceAbove(double threshold_m) const {
+    return clearance_m > threshold_m || (!clearance_exact && ExactClearance() > threshold_m);
+  }
+
+  /// Near obstacles (where it matters) the exact distance to the nearest blocked square from
+  /// the robot's centre, searched no farther than the distance field's value at the cell plus
+  /// half a cell diagonal; farther away, that value less the offset from the cell's centre, a
+  /// lower bound within one cell diagonal of the truth, at no search cost (CheapStaticNearest).
+  /// A footprint: its outline's bound (FootprintStaticClearance) plus the robot's radius.
+  double StaticNearestNow(const Pose2& pose) const {
+    if (footprint) return FootprintStaticClearance(pose) + robot_spec.radius_m;
+    if (const std::optional<double> cheap = CheapStaticNearest(pose)) return *cheap;
+    const Cell cell = *grid.CellContaining(pose.p_m);
+    return map::PointClearance(grid, *field, pose.p_m, field->Distance(cell) + grid.resolution_m());
+  }
+  /// A disc's static part where it is the field's bound, else nullopt (a footprint: always).
+  std::optional<double> CheapStaticNearest(const Pose2& pose) const {
+    if (footprint) return std::nullopt;
+    const Cell cell = *grid.CellContaining(pose.p_m);
+    const double bound = field->Distance(cell) - (pose.p_m - grid.CellCenter(cell)).norm();
+    if (bound > robot_spec.radius_m + kExactClearanceMarginM) return bound;
+    return std::nullopt;
+  }
+  /// A lower bound of StaticNearestNow(pose) from the last exact one. The true distance falls by
+  /// at most how far the robot's outline moved since (a disc: its centre's travel; a footprint:
+  /// that plus its farthest vertex's turn). A disc's value there is the true distance (the
+  /// search), and it was at most the truth at the last one (search or bound); a footprint's
+  /// value is at least the truth less kFootprintBoundShortM, or the search margin, and was at
+  /// most the truth. 1e-9 m covers the roundings of the values compared.
+  double StaticBound(const Pose2& pose) const {
+    constexpr double kRoundingM = 1e-9;
+    const double moved = (pose.p_m - last_static.at.p_m).norm();
+    const double bound = last_static.nearest_m - moved - kRoundingM;
+    if (!footprint) return bound;
+    const double turned = std::abs(AngleDifference(pose.yaw_rad, last_static.at.yaw_rad)) *
+                          footprint->circumscribed_m();
+    const double short_m = std::sqrt(2.0) * grid.resolution_m() + 0.5 * kFootprintMinSegmentM;
+    return std::min(bound - turned - short_m,
+                    kExactClearanceMarginM + robot_spec.radius_m - kRoundingM);
+  }
+
+  /// The nearest moving body's surface from the robot's centre (+inf without one present).
+  double MoversNearest(const Pose2& pose) const {
+    double nearest = std::numeric_limits<double>::infinity();
     for (const auto& m : moving) {
       if (!m->present) continue;
       const Vec2 from_body = pose.p_m - m->spec.motion.position_m();
@@ -478,7 +551,7 @@ struct World::Impl {
       }
       nearest = std::min(nearest, gap);
     }
-    clearance_m = nearest - robot_spec.radius_m;
+    return nearest;
   }
 
   /// The footprint's outline against the static grid (map::FieldLowerBound), m.
@@ -562,7 +635,8 @@ std::vector<MovingBodyState> World::moving_bodies() const {
   }
   return states;
 }
-double World::robot_clearance_m() const { return impl_->clearance_m; }
+double World::robot_clearance_m() const { return impl_->ExactClearance(); }
+double World::robot_clearance_lower_bound_m() const { return impl_->clearance_m; }
 std::int64_t World::contact_free_steps() const { return impl_->contact_free_steps; }
 std::size_t World::static_rectangles() const { return impl_->rectangles.size(); }
 const map::OccupancyGrid& World::grid() const { return impl_->grid; }

@@ -165,6 +165,11 @@ class World {
   /// outline against the static grid (ConvexFootprint::SurfaceLowerBound on the distance field,
   /// a lower bound within a cell diagonal and 1 cm), moving bodies against its circumscribed disc.
   double robot_clearance_m() const;
+  /// A lower bound of robot_clearance_m() (often it, exactly) that costs no search: for a
+  /// caller to whom every clearance above some value is alike (the metrics' least so far). The
+  /// static world's part is bounded from the last exact value by how far the robot has moved
+  /// since, so asking for robot_clearance_m() now and then keeps it tight.
+  double robot_clearance_lower_bound_m() const;
   /// Steps that skipped Bullet because no contact could begin (WorldConfig), so far.
   std::int64_t contact_free_steps() const;
   /// Number of rectangles in the static mesh (for benchmarks and tests).

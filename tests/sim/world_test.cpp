@@ -7,6 +7,8 @@
 
 #include "core/angles.hpp"
 #include "core/footprint.hpp"
+#include "core/rng.hpp"
+#include "map/distance_field.hpp"
 #include "scenario/scenario_io.hpp"  // kMaxStepTravelRadii
 
 namespace navbed::sim {
@@ -256,6 +258,85 @@ TEST(World, ClearanceIsTheDistanceToTheNearestWallLessTheRadius) {
   EXPECT_LE(far.robot_clearance_m(), 2.0 - 0.2 + 1e-9);
   EXPECT_GE(far.robot_clearance_m(), 2.0 - 0.2 - std::sqrt(2.0));
   EXPECT_GT(near.static_rectangles(), 0u);
+}
+
+// The clearance's static part is searched only when asked (robot_clearance_m) or when its bound
+// does not tell: two worlds driven alike, one asked every step and one every sixtieth, take the
+// same path to the bit, give the same clearance when both are asked, and the lazy one's bound never
+// exceeds the eager one's clearance. Near obstacles a disc's clearance is the brute-force
+// distance (no field) less its radius. Random clutter, a disc and the Jackal's box, a mover.
+TEST(World, TheLazyClearanceIsTheEagerOneAndItsBoundHolds) {
+  const std::vector<Vec2> jackal{{-0.21, -0.165}, {0.21, -0.165}, {0.21, 0.165}, {-0.21, 0.165}};
+  int steps[2] = {0, 0}, near_steps = 0;
+  for (int run = 0; run < 12; ++run) {
+    const bool box = run % 2 == 1;
+    Rng rng(static_cast<std::uint64_t>(run + 1));
+    map::OccupancyGrid grid(80, 80, 0.05);  // 4 m x 4 m
+    for (int k = 0; k < 120; ++k) {
+      const Cell c{static_cast<int>(rng.Uniform(0.0, 80.0)),
+                   static_cast<int>(rng.Uniform(0.0, 80.0))};
+      if ((grid.CellCenter(c) - Vec2(2.0, 2.0)).norm() > 0.5) grid.SetBlocked(c, true);
+    }
+    RobotSpec spec = Robot(Pose2{Vec2(2.0, 2.0), rng.Uniform(-kPi, kPi)});
+    if (box) {
+      spec.footprint_m = jackal;
+      spec.radius_m = ConvexFootprint(jackal).circumscribed_m();
+    }
+    World lazy(grid, WorldConfig{kHz, 0.5}, spec), eager(grid, WorldConfig{kHz, 0.5}, spec);
+    const MovingBodySpec mover{false, 0.15, 0.5, LinearMotion(Vec2(0.5, 3.5), Vec2(0.4, -0.4)),
+                               {},    {}};
+    lazy.AddMovingBody(mover);
+    eager.AddMovingBody(mover);
+    for (int step = 1; step <= 10 * 240 && lazy.collisions().empty(); ++step) {
+      if (step % 24 == 1) {  // a new command every tenth of a second, both worlds alike
+        const double left = rng.Uniform(-20.0, 20.0), right = rng.Uniform(-20.0, 20.0);
+        lazy.CommandWheels(left, right);
+        eager.CommandWheels(left, right);
+      }
+      lazy.Step();
+      eager.Step();
+      ++steps[box];
+      const Pose2 pose = lazy.robot_pose();
+      ASSERT_EQ(pose.p_m, eager.robot_pose().p_m) << run << " " << step;
+      ASSERT_EQ(pose.yaw_rad, eager.robot_pose().yaw_rad) << run << " " << step;
+      const double exact = eager.robot_clearance_m();
+      ASSERT_LE(lazy.robot_clearance_lower_bound_m(), exact) << run << " " << step;
+      if (step % 60 == 0) {
+        ASSERT_EQ(lazy.robot_clearance_m(), exact) << run << " " << step;
+      }
+      if (box || !grid.CellContaining(pose.p_m) || exact > 0.4) continue;
+      const Vec2 mover_at = eager.moving_bodies()[0].position_m;
+      const double brute =
+          std::min(map::PointClearance(grid, pose.p_m, 2.0), (pose.p_m - mover_at).norm() - 0.15);
+      ASSERT_NEAR(exact, brute - 0.2, 1e-12) << run << " " << step;
+      ++near_steps;
+    }
+  }
+  EXPECT_GT(steps[0], 5000);
+  EXPECT_GT(steps[1], 5000);
+  EXPECT_GT(near_steps, 1000);
+}
+
+// A long footprint turning on the spot: its centre stays, its tip sweeps towards a wall. The
+// bound must fall with the turn (not only with the centre's travel) until the tip meets the wall.
+TEST(World, TheClearanceBoundFallsWithATurningFootprint) {
+  map::OccupancyGrid grid(40, 40, 0.05);
+  for (int j = 0; j < 40; ++j) grid.SetBlocked(Cell{30, j}, true);  // a wall at x = 1.5 m
+  RobotSpec spec = Robot(Pose2{Vec2(1.05, 1.0), kPi / 2});  // turned to 0, the tip would be in it
+  spec.footprint_m = {{-0.5, -0.05}, {0.5, -0.05}, {0.5, 0.05}, {-0.5, 0.05}};
+  spec.radius_m = ConvexFootprint(spec.footprint_m).circumscribed_m();
+  World lazy(grid, WorldConfig{kHz, 0.5}, spec), eager(grid, WorldConfig{kHz, 0.5}, spec);
+  lazy.CommandWheels(10.0, -10.0);  // turning clockwise: the tip towards the wall
+  eager.CommandWheels(10.0, -10.0);
+  int steps = 0;
+  for (; steps < 2 * 240 && eager.collisions().empty(); ++steps) {
+    lazy.Step();
+    eager.Step();
+    ASSERT_LE(lazy.robot_clearance_lower_bound_m(), eager.robot_clearance_m()) << steps;
+  }
+  EXPECT_FALSE(eager.collisions().empty());
+  EXPECT_EQ(lazy.collisions().size(), eager.collisions().size());
+  EXPECT_EQ(lazy.robot_pose().yaw_rad, eager.robot_pose().yaw_rad);
 }
 
 // The snapshot carries the robot, the moving bodies and the static rectangles as plain data.
