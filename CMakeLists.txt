@@ -135,8 +135,11 @@ endif()
 message(STATUS "navbed: built for x86-64 level ${navbed_level} ${navbed_no_lzcnt} (NAVBED_X86_LEVEL=${NAVBED_X86_LEVEL})")
 add_library(navbed_isa INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  # (-fno-math-errno also lets the distance field's square roots vectorise.)
-  target_compile_options(navbed_isa INTERFACE -ffp-contract=off -fno-math-errno)
+  # (-fno-math-errno also lets the distance field's square roots vectorise. The libraries are
+  # position-independent for the Python module; -fno-semantic-interposition lets a function be
+  # inlined into its own file's callers there too: navbed never interposes its symbols.)
+  target_compile_options(navbed_isa INTERFACE -ffp-contract=off -fno-math-errno
+                         -fno-semantic-interposition)
   if(NOT navbed_level STREQUAL "baseline")
     target_compile_options(navbed_isa INTERFACE -march=x86-64-${navbed_level} -mno-fma
                            ${navbed_no_lzcnt})
