@@ -112,8 +112,8 @@ struct World::Impl {
   // The clearance is exact up to this far beyond the robot's radius (see UpdateClearance).
   static constexpr double kExactClearanceMarginM = 0.5;
   // The robot's clearance after the last step (ExactClearance), or while `clearance_exact` is
-  // false a lower bound of it (ClearanceBound): the static world's part of it costs a search
-  // near obstacles, which most steps' callers need not pay (see UpdateClearance).
+  // false a lower bound of it (StaticBound): the static world's part of it costs a search near
+  // obstacles, which most steps' callers need not pay (see UpdateClearance).
   mutable double clearance_m = 0.0;
   mutable bool clearance_exact = true;
   double movers_nearest_m = 0.0;  ///< this step's nearest moving body, from the robot's centre
@@ -459,12 +459,13 @@ struct World::Impl {
   void UpdateClearance() {
     const Pose2 pose = Pose();
     clearance_exact = true;
-    if (!grid.CellContaining(pose.p_m)) {  // outside the map: inside the closed border's walls
+    const std::optional<Cell> cell = grid.CellContaining(pose.p_m);
+    if (!cell) {  // outside the map: inside the closed border's walls
       clearance_m = -robot_spec.radius_m;
       return;
     }
     movers_nearest_m = MoversNearest(pose);
-    if (const std::optional<double> cheap = CheapStaticNearest(pose)) {
+    if (const std::optional<double> cheap = CheapStaticNearest(pose, *cell)) {
       clearance_m = std::min(*cheap, movers_nearest_m) - robot_spec.radius_m;
       return;
     }
@@ -480,8 +481,8 @@ struct World::Impl {
   /// static part searched now (the same pose, field and moving bodies: the same value).
   double ExactClearance() const {
     if (clearance_exact) return clearance_m;
-    const Pose2 pose = Pose();
-    last_static = StaticNearest{true, pose, StaticNearestNow(pose)};
+    const Pose2 pose = Pose();  // on the map: off it the clearance is exact
+    last_static = StaticNearest{true, pose, StaticSearch(pose, *grid.CellContaining(pose.p_m))};
     clearance_m = std::min(last_static.nearest_m, movers_nearest_m) - robot_spec.radius_m;
     clearance_exact = true;
     return clearance_m;
@@ -492,31 +493,30 @@ struct World::Impl {
     return clearance_m > threshold_m || (!clearance_exact && ExactClearance() > threshold_m);
   }
 
-  /// Near obstacles (where it matters) the exact distance to the nearest blocked square from
-  /// the robot's centre, searched no farther than the distance field's value at the cell plus
-  /// half a cell diagonal; farther away, that value less the offset from the cell's centre, a
-  /// lower bound within one cell diagonal of the truth, at no search cost (CheapStaticNearest).
-  /// A footprint: its outline's bound (FootprintStaticClearance) plus the robot's radius.
-  double StaticNearestNow(const Pose2& pose) const {
+  /// The static part where CheapStaticNearest has none: near obstacles (where it matters) a
+  /// disc's exact distance to the nearest blocked square from its centre, searched no farther
+  /// than the distance field's value at `cell` (the pose's) plus a cell; a footprint's outline
+  /// bound (FootprintStaticClearance) plus the robot's radius.
+  double StaticSearch(const Pose2& pose, const Cell& cell) const {
     if (footprint) return FootprintStaticClearance(pose) + robot_spec.radius_m;
-    if (const std::optional<double> cheap = CheapStaticNearest(pose)) return *cheap;
-    const Cell cell = *grid.CellContaining(pose.p_m);
     return map::PointClearance(grid, *field, pose.p_m, field->Distance(cell) + grid.resolution_m());
   }
-  /// A disc's static part where it is the field's bound, else nullopt (a footprint: always).
-  std::optional<double> CheapStaticNearest(const Pose2& pose) const {
+  /// A disc far from everything: the field's value at `cell` (the pose's) less the offset from
+  /// its centre, a lower bound within one cell diagonal of the truth, at no search cost; else
+  /// nullopt (a footprint: always).
+  std::optional<double> CheapStaticNearest(const Pose2& pose, const Cell& cell) const {
     if (footprint) return std::nullopt;
-    const Cell cell = *grid.CellContaining(pose.p_m);
     const double bound = field->Distance(cell) - (pose.p_m - grid.CellCenter(cell)).norm();
     if (bound > robot_spec.radius_m + kExactClearanceMarginM) return bound;
     return std::nullopt;
   }
-  /// A lower bound of StaticNearestNow(pose) from the last exact one. The true distance falls by
-  /// at most how far the robot's outline moved since (a disc: its centre's travel; a footprint:
-  /// that plus its farthest vertex's turn). A disc's value there is the true distance (the
-  /// search), and it was at most the truth at the last one (search or bound); a footprint's
-  /// value is at least the truth less kFootprintBoundShortM, or the search margin, and was at
-  /// most the truth. 1e-9 m covers the roundings of the values compared.
+  /// A lower bound of StaticSearch at `pose` from the last search. The true distance falls by at
+  /// most how far the robot's outline moved since (a disc: its centre's travel; a footprint:
+  /// that plus its farthest vertex's turn). A disc's search gives the true distance, and every
+  /// earlier value was at most the truth; a footprint's outline bound is at least the truth less
+  /// a cell diagonal (the field's lookup) and half of kFootprintMinSegmentM, or at least the
+  /// search margin, and was at most the truth. 1e-9 m covers the roundings of the values
+  /// compared.
   double StaticBound(const Pose2& pose) const {
     constexpr double kRoundingM = 1e-9;
     const double moved = (pose.p_m - last_static.at.p_m).norm();
