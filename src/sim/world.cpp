@@ -466,7 +466,7 @@ struct World::Impl {
     }
     movers_nearest_m = MoversNearest(pose);
     if (const std::optional<double> cheap = CheapStaticNearest(pose, *cell)) {
-      clearance_m = std::min(*cheap, movers_nearest_m) - robot_spec.radius_m;
+      clearance_m = ClearanceFrom(*cheap);
       return;
     }
     clearance_exact = false;
@@ -474,7 +474,11 @@ struct World::Impl {
       ExactClearance();
       return;
     }
-    clearance_m = std::min(StaticBound(pose), movers_nearest_m) - robot_spec.radius_m;
+    clearance_m = ClearanceFrom(StaticBound(pose));
+  }
+  /// The clearance from the static world's part (from the robot's centre) and this step's movers.
+  double ClearanceFrom(double static_nearest_m) const {
+    return std::min(static_nearest_m, movers_nearest_m) - robot_spec.radius_m;
   }
 
   /// The clearance after the last step, exact: as UpdateClearance would have made it with the
@@ -483,7 +487,7 @@ struct World::Impl {
     if (clearance_exact) return clearance_m;
     const Pose2 pose = Pose();  // on the map: off it the clearance is exact
     last_static = StaticNearest{true, pose, StaticSearch(pose, *grid.CellContaining(pose.p_m))};
-    clearance_m = std::min(last_static.nearest_m, movers_nearest_m) - robot_spec.radius_m;
+    clearance_m = ClearanceFrom(last_static.nearest_m);
     clearance_exact = true;
     return clearance_m;
   }
