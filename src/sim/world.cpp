@@ -54,12 +54,14 @@ struct World::Impl {
 
   // Bullet, in construction order (destroyed in reverse). The default pools hold 4096
   // manifolds and 4096 algorithms (several MiB written at construction, most of an episode's
-  // set-up time on a small map); a world has a robot, one mesh and a few dozen bodies, and a
-  // pool that runs out falls back to the heap.
+  // set-up time on a small map); only pairs with the robot, the one dynamic body, collide (the
+  // mesh and the kinematic bodies are never paired among themselves), so a few manifolds and
+  // algorithms are live at once, and a pool that runs out falls back to the heap. 256 of each
+  // took 0.6-0.8 ms to construct in a fresh process, 32 about 0.2 ms (2026-12-25).
   static btDefaultCollisionConstructionInfo PoolSizes() {
     btDefaultCollisionConstructionInfo info;
-    info.m_defaultMaxPersistentManifoldPoolSize = 256;
-    info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+    info.m_defaultMaxPersistentManifoldPoolSize = 32;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 32;
     return info;
   }
   btDefaultCollisionConfiguration collision_configuration{PoolSizes()};
