@@ -1,6 +1,5 @@
 navbed_module(core
-  SOURCES core/error.cpp core/file_io.cpp core/footprint.cpp core/large_buffer.cpp core/rng.cpp
-          core/text.cpp
+  SOURCES core/error.cpp core/file_io.cpp core/footprint.cpp core/rng.cpp core/text.cpp
   DEPS Eigen3::Eigen)
 navbed_module(map
   SOURCES map/block_grid.cpp map/connectivity.cpp map/distance_field.cpp map/incremental_inflation.cpp map/map_io.cpp map/moving_ai_scen.cpp

@@ -23,7 +23,7 @@ function(navbed_test name)
 endfunction()
 
 navbed_test(core_test
-  SOURCES core/rng_test.cpp core/core_test.cpp core/large_buffer_test.cpp
+  SOURCES core/rng_test.cpp core/core_test.cpp
   DEPS navbed_core)
 navbed_test(map_test
   SOURCES map/distance_field_test.cpp map/map_io_test.cpp map/moving_ai_scen_test.cpp

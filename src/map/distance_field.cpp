@@ -1,5 +1,9 @@
 #include "map/distance_field.hpp"
 
+#if __has_include(<sys/mman.h>)
+#include <sys/mman.h>  // madvise (ResizeFresh)
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +16,24 @@ namespace navbed::map {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Resizes `v` to n values, asking the kernel to map a fresh large buffer's pages in one go
+/// (MADV_POPULATE_WRITE, Linux 5.14) rather than one fault each as they are first written: on
+/// a KVM guest where a fault costs about 5 us, a 5 MB field's pages took 10.5 ms one by one and
+/// 6.0 ms so. The same values either way; where the call is missing or fails, the faults.
+void ResizeFresh(std::vector<double>& v, std::size_t n) {
+#ifdef MADV_POPULATE_WRITE
+  constexpr std::size_t kPage = 4096, kWorthIt = std::size_t{1} << 20;
+  if (n > v.capacity() && n * sizeof(double) >= kWorthIt) {
+    std::vector<double>().swap(v);
+    v.reserve(n);
+    const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kPage - 1) & ~(kPage - 1);
+    const auto end = reinterpret_cast<std::uintptr_t>(v.data() + n) & ~(kPage - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+  }
+#endif
+  v.resize(n);
+}
 
 // One 1-D pass. Input f[q], q in [0, n): the squared distance (in half cells, squared) already
 // known for cell q along the other axis, +inf for none. Output out[p] = min_q f[q] + phi(p - q),
@@ -149,7 +171,7 @@ void DistanceField::Compute(const OccupancyGrid& grid, DistanceFieldOptions opti
   width_ = grid.width();
   height_ = grid.height();
   options_ = options;
-  distances_m_.resize(grid.cell_count());
+  ResizeFresh(distances_m_, grid.cell_count());
   const std::uint8_t* cells = grid.cells().data();
   ColumnPass(
       width_, height_, [&](int j) { return cells + static_cast<std::size_t>(j) * width_; },
@@ -165,7 +187,7 @@ void DistanceField::ComputeSubdivided(const OccupancyGrid& coarse, int subdivisi
   width_ = coarse_width * n;
   height_ = coarse.height() * n;
   options_ = options;
-  distances_m_.resize(static_cast<std::size_t>(width_) * height_);
+  ResizeFresh(distances_m_, static_cast<std::size_t>(width_) * height_);
   // The n fine columns of a coarse column are alike, and so is their first pass: it is made
   // once per coarse column (over the fine rows) and spread over the n columns row by row.
   const std::uint8_t* cells = coarse.cells().data();

@@ -18,7 +18,6 @@
 #include <memory>
 #include <vector>
 
-#include "core/large_buffer.hpp"
 #include "map/occupancy_grid.hpp"
 
 namespace navbed::map {
@@ -52,7 +51,7 @@ class DistanceField {
   /// Distance from the centre of in-bounds cell c to the nearest blocked cell, m (checked).
   double Distance(Cell c) const;
   /// All distances, row-major from the bottom row, m.
-  const LargeVector<double>& distances_m() const { return distances_m_; }
+  const std::vector<double>& distances_m() const { return distances_m_; }
   /// The options it was computed with.
   const DistanceFieldOptions& options() const { return options_; }
 
@@ -65,7 +64,7 @@ class DistanceField {
   int width_ = 0;
   int height_ = 0;
   DistanceFieldOptions options_;
-  LargeVector<double> distances_m_;  // large: see core/large_buffer.hpp
+  std::vector<double> distances_m_;
   std::vector<double> row_;  ///< one row of the second pass
 };
 

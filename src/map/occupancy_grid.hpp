@@ -17,7 +17,6 @@
 #include "core/check.hpp"
 #include "core/error.hpp"
 #include "core/geometry.hpp"
-#include "core/large_buffer.hpp"
 
 namespace navbed::map {
 
@@ -84,7 +83,7 @@ class OccupancyGrid {
 
   std::size_t BlockedCount() const;
   /// One byte per cell, row-major from the bottom row: 0 free, 1 blocked.
-  const LargeVector<std::uint8_t>& cells() const { return cells_; }
+  const std::vector<std::uint8_t>& cells() const { return cells_; }
 
   friend bool operator==(const OccupancyGrid& a, const OccupancyGrid& b) {
     return a.width_ == b.width_ && a.height_ == b.height_ &&
@@ -97,7 +96,7 @@ class OccupancyGrid {
   int height_ = 0;
   double resolution_m_ = 1.0;
   Vec2 origin_m_ = Vec2::Zero();
-  LargeVector<std::uint8_t> cells_;  // large: see core/large_buffer.hpp
+  std::vector<std::uint8_t> cells_;
 };
 
 /// Whether `coarse` with each cell split into subdivision x subdivision cells is a grid:

@@ -6,7 +6,7 @@ namespace navbed::map {
 
 std::vector<CellRect> MergeBlockedCells(const OccupancyGrid& grid) {
   const int width = grid.width(), height = grid.height();
-  const auto& cells = grid.cells();
+  const std::vector<std::uint8_t>& cells = grid.cells();
   std::vector<std::uint8_t> used(cells.size(), 0);
   auto free_to_take = [&](int i, int j) {
     const std::size_t index = static_cast<std::size_t>(j) * width + i;

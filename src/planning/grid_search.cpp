@@ -1,10 +1,8 @@
 #include "planning/grid_search.hpp"
 
-#include <cstdlib>
 #include <new>
 
 #include "core/check.hpp"
-#include "core/large_buffer.hpp"
 
 namespace navbed::planning {
 namespace {
@@ -58,22 +56,6 @@ GridSearch::Spare& GridSearch::ThreadSpare() {
   return spare;
 }
 
-void GridSearch::Free::operator()(Node* p) const {
-  if (cells * sizeof(Node) >= kLargeBytes) {
-    ReleaseLarge(p, cells * sizeof(Node));
-  } else {
-    std::free(p);
-  }
-}
-
-GridSearch::NodeArray GridSearch::NewNodes(std::size_t cells) {
-  // (cells is at most kMaxGridSide^2, so the product does not overflow.)
-  void* p = cells * sizeof(Node) >= kLargeBytes ? AllocateLarge(cells * sizeof(Node), true)
-                                                : std::calloc(cells, sizeof(Node));
-  if (p == nullptr) throw std::bad_alloc();
-  return NodeArray(static_cast<Node*>(p), Free{cells});
-}
-
 GridSearch::~GridSearch() {
   if (!nodes_ || spare_gone) return;
   Spare& spare = ThreadSpare();  // the older spare, if any, is freed
@@ -90,7 +72,8 @@ void GridSearch::Prepare(const map::OccupancyGrid& grid) {
       nodes_ = std::move(spare.nodes);
       generation_ = spare.generation;
     } else {
-      nodes_ = NewNodes(cells_);
+      nodes_.reset(static_cast<Node*>(std::calloc(cells_, sizeof(Node))));
+      if (!nodes_) throw std::bad_alloc();
       generation_ = 0;
     }
   }

@@ -110,14 +110,10 @@ class GridSearch {
     std::uint32_t closed;  // generation in which the node was expanded
     std::uint32_t slot;    // position in open_ while open (seen and not closed)
   };
-  /// The array's memory: large ones from AllocateLarge (core/large_buffer.hpp), else calloc's.
   struct Free {
-    std::size_t cells;  // (no initialiser: a nested class's would not be usable here yet)
-    void operator()(Node* p) const;
+    void operator()(Node* p) const { std::free(p); }
   };
   using NodeArray = std::unique_ptr<Node[], Free>;
-  /// `cells` nodes, all zero.
-  static NodeArray NewNodes(std::size_t cells);
   /// The spare array of this thread, if any: the last one a GridSearch of `cells` cells left,
   /// with the generation it had reached (every stamp in it is at most that).
   struct Spare {

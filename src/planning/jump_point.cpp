@@ -190,7 +190,7 @@ std::vector<Cell> FillRuns(const std::vector<Cell>& jump_points) {
 }  // namespace
 
 void JumpPointSearch::RebuildIfChanged(const map::OccupancyGrid& grid) {
-  const auto& cells = grid.cells();
+  const std::vector<std::uint8_t>& cells = grid.cells();
   const int width = grid.width(), height = grid.height();
   // The padded copy and the bit lines are rebuilt only when the grid differs from the one
   // they were built from.

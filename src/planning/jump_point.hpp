@@ -48,8 +48,8 @@ class JumpPointSearch : public GlobalPlanner {
   bool bit_scans_;
   GridSearch search_;
   BitLines rows_, columns_;
-  LargeVector<std::uint8_t> padded_;  // the grid inside a ring of blocked cells
-  LargeVector<std::uint8_t> built_cells_;
+  std::vector<std::uint8_t> padded_;  // the grid inside a ring of blocked cells
+  std::vector<std::uint8_t> built_cells_;
   int built_width_ = -1, built_height_ = -1;
 };
 

@@ -29,7 +29,7 @@ map::OccupancyGrid Load(const std::string& path) {
   }
 }
 
-std::uint64_t Checksum(const LargeVector<double>& values) {
+std::uint64_t Checksum(const std::vector<double>& values) {
   std::uint64_t h = 1469598103934665603ull;
   for (const double v : values) {
     std::uint64_t bits;
