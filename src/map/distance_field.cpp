@@ -91,21 +91,32 @@ class LineTransform {
       if (left != right) add(2 * q, std::min(left, right));
     }
     add(2 * n, closed_ends ? 0.0 : f[(n - 1) * stride]);
-    int segment = 0;
-    for (int p = 0; p < n; ++p) {
-      const std::int64_t x = 2 * std::int64_t{p} + 1;
-      double value = f[p * stride];  // the cell's own centre
-      if (count > 0) {
-        while (segment + 1 < count && numerators_[segment + 1] < x * denominators_[segment + 1])
-          ++segment;
-        const double dx = static_cast<double>(x - roots_[segment]);
-        value = std::min(value, dx * dx + root_values_[segment]);
+    // Each cell takes the lower of its own centre's value (f[p]) and the envelope's at its
+    // centre x = 2p + 1: the parabola whose segment holds x. The segments in turn, each over
+    // its cells in one loop that the compiler vectorises (every term an integer below 2^53, so
+    // the same values as taken cell by cell).
+    int p = 0;
+    for (int segment = 0; segment < count && p < n; ++segment) {
+      const int end = segment + 1 < count
+                          ? FirstCellBeyond(numerators_[segment + 1], denominators_[segment + 1], n)
+                          : n;
+      const double root = roots_[segment], height = root_values_[segment];
+      for (; p < end; ++p) {
+        const double dx = static_cast<double>(2 * p + 1) - root;
+        out[p * out_stride] = std::min(f[p * stride], dx * dx + height);
       }
-      out[p * out_stride] = value;
     }
+    for (; p < n; ++p) out[p * out_stride] = f[p * stride];  // no envelope
   }
 
  private:
+  /// The first cell p in [0, n] whose centre x = 2p + 1 lies beyond the breakpoint num / den
+  /// (den > 0), n if none: x > num / den, that is x at least floor(num / den) + 1.
+  static int FirstCellBeyond(std::int64_t num, std::int64_t den, int n) {
+    const std::int64_t floor = num >= 0 ? num / den : -((-num + den - 1) / den);
+    const std::int64_t p = floor >= 0 ? (floor + 1) / 2 : -(-floor / 2);  // ceil(floor / 2)
+    return static_cast<int>(std::clamp<std::int64_t>(p, 0, n));
+  }
   static std::int64_t Lift(int k, double value) {
     return static_cast<std::int64_t>(value) + std::int64_t{k} * k;
   }
