@@ -72,8 +72,31 @@ struct ScanView {
 /// point on the face; nudging it along the beam would leave it outside, in the free cell next
 /// to the obstacle. `on_edge` (optional) tells whether the edge rule decided. nullopt off the
 /// grid.
-std::optional<Cell> CellBeyond(const map::OccupancyGrid& grid, const Vec2& hit_m, const Vec2& direction,
-                               bool* on_edge = nullptr);
+/// Inline: the window calls it twice for each return of each scan.
+inline std::optional<Cell> CellBeyond(const map::OccupancyGrid& grid, const Vec2& hit_m,
+                                      const Vec2& direction, bool* on_edge = nullptr) {
+  const double res = grid.resolution_m();
+  const Vec2 local = (hit_m - grid.origin_m()) / res;
+  const double tolerance = 0.01;  // of a cell
+  bool edge = false;
+  // Within the tolerance of the nearest grid line: the same test as |x - round(x)| < tolerance
+  // without round's library call. Where x lies within a cell's half of a line, its distance to
+  // that line is exact (x and the line within a factor of two, or the line 0), as |x - round(x)|
+  // is: the two agree to the bit wherever the test is near its threshold.
+  const auto axis = [&](double x, double d) {
+    const double below = std::floor(x);
+    const double up = x - below, down = (below + 1.0) - x;  // to the lines below and above
+    if ((up < tolerance || down < tolerance) && d != 0.0) {
+      edge = true;
+      return static_cast<int>(below) + (up < tolerance ? 0 : 1) - (d < 0.0 ? 1 : 0);
+    }
+    return static_cast<int>(below);
+  };
+  const Cell cell{axis(local.x(), direction.x()), axis(local.y(), direction.y())};
+  if (on_edge) *on_edge = edge;
+  if (!grid.InBounds(cell)) return std::nullopt;
+  return cell;
+}
 
 class RollingWindow {
  public:
