@@ -112,9 +112,11 @@ void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, dou
 
 /// Simulate for any callable `clearance` (double(const Vec2&)) into `rollout`, which it resets
 /// (keeping its poses' memory: a planner rolling out as many commands every cycle allocates
-/// nothing once its rollouts have grown). The rolling window's own lookup inlines into the
-/// loop, where a ClearanceFunction would cost a type-erased call per query. The same arithmetic
-/// as Simulate, so the same result to the bit.
+/// nothing once its rollouts have grown). The rolling window's own lookup is called directly,
+/// where a ClearanceFunction would cost a type-erased call per query. The poses are made first,
+/// in a loop without a call, and then queried: with the call in one loop with them, every
+/// value of the arc was kept in memory across it (the paper family 1889x -> 2033x). The same
+/// arithmetic as Simulate, so the same result to the bit.
 template <typename Clearance>
 void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig& config,
                   const Clearance& clearance, const RolloutTrig& trig, const Prediction* prediction,
@@ -149,8 +151,14 @@ void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig
     buffer.clear();
     centres = &buffer;
   }
+  // First every pose, in a loop without a call (its values stay in registers), ...
+  thread_local std::vector<Vec2> polygon_headings;  // (touched only for a polygon: see above)
+  std::vector<Vec2>* headings = nullptr;
+  if (config.polygon) {
+    polygon_headings.clear();
+    headings = &polygon_headings;
+  }
   double c = c0, s = s0;
-  double skip_until_m = -1.0;
   for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
     const double t = k * config.step_s;
     const double c_next = c * cd - s * sd;
@@ -163,35 +171,43 @@ void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig
     } else {  // the exact arc of radius v / w
       pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
     }
-    const double travelled = sweep_mps * t;
     if (moving) centres->push_back(pose.p_m);
-    if (k > steps) continue;         // beyond the rollout's own horizon: the moving obstacles only
-    if (travelled < skip_until_m) {  // the last query guarantees the floor up to here
-      rollout.poses.push_back(pose);
-      continue;
-    }
+    if (k > steps) continue;  // beyond the rollout's own horizon: the moving obstacles only
+    rollout.poses.push_back(pose);
+    if (headings) headings->push_back(Vec2(c, s));
+  }
+  // ... then the footprint's clearance along them, up to the first contact.
+  double skip_until_m = -1.0, min_clearance_m = rollout.min_clearance_m;
+  for (int k = 1; k <= steps; ++k) {
+    const double travelled = sweep_mps * (k * config.step_s);
+    if (travelled < skip_until_m) continue;  // the last query guarantees the floor up to here
+    const Pose2& pose = rollout.poses[static_cast<std::size_t>(k - 1)];
     // A footprint clearance at or above the lowest so far (or the saturation) changes nothing:
     // a polygon's outline is not refined past it, ...
-    const double floor_m = std::min(enough, rollout.min_clearance_m);
-    const double surface =
-        still ? still_clearance - config.radius_m
-              : FootprintSurface(pose, c, s, clearance(pose.p_m), config, clearance, floor_m,
-                                 0.5 * sweep_mps * config.step_s);
-    rollout.min_clearance_m = std::min(rollout.min_clearance_m, surface);
+    const double floor_m = std::min(enough, min_clearance_m);
+    double surface = still_clearance - config.radius_m;
+    if (!still) {
+      const Vec2 heading = headings ? (*headings)[static_cast<std::size_t>(k - 1)] : Vec2(c0, s0);
+      surface = FootprintSurface(pose, heading.x(), heading.y(), clearance(pose.p_m), config,
+                                 clearance, floor_m, 0.5 * sweep_mps * config.step_s);
+    }
+    min_clearance_m = std::min(min_clearance_m, surface);
     // ... and as the clearance falls by at most the distance travelled, the poses before the
     // footprint can have come down to the floor need no query. (A disc's floor is the
     // saturation alone: the window's lookup is a bound that may step down by a little where a
     // pose crosses into another cell, so a floor at the lowest so far would change some of
     // its runs, for no measurable speed: 7 of 500 moving paper worlds, 0.7 % fewer queries.)
-    const double new_floor_m = config.polygon ? std::min(enough, rollout.min_clearance_m) : enough;
+    const double new_floor_m = config.polygon ? std::min(enough, min_clearance_m) : enough;
     if (surface > new_floor_m) skip_until_m = travelled + (surface - new_floor_m);
-    rollout.poses.push_back(pose);
     if (surface <= 0.0) {  // the rest of the rollout does not matter: it is dropped either way
       rollout.distance_to_collision_m = std::abs(v) * (k - 1) * config.step_s;
       rollout.time_to_collision_s = (k - 1) * config.step_s;
+      rollout.poses.resize(static_cast<std::size_t>(k));
+      if (moving) centres->resize(static_cast<std::size_t>(k));
       break;
     }
   }
+  rollout.min_clearance_m = min_clearance_m;
   if (moving)
     detail::Predict(*prediction, *centres, config.step_s, std::abs(v), config.radius_m, rollout);
 }
