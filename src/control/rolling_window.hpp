@@ -131,8 +131,10 @@ class RollingWindow {
   /// window's cell centres, a lower bound elsewhere (Lookup::At).
   /// The sensed cells' field is computed by the first call after an Update() (a window whose
   /// clearance nobody asks for, as in a Python environment without the expert, never pays
-  /// for it); so a window is not to be read from two threads at once.
-  double Clearance(const Vec2& p_m) const {  // inline: the DWA's innermost call
+  /// for it); so a window is not to be read from two threads at once. Always inlined: the
+  /// rollouts' innermost call (the paper family 1962x -> 2029x once the rollouts' queries had a
+  /// loop of their own; level before).
+  [[gnu::always_inline]] double Clearance(const Vec2& p_m) const {
     double d = InOpenBox(p_m)
                    ? config_.reach_m
                    : std::min(config_.reach_m, fine_lookup_.At(p_m, 0.0, config_.reach_m));
