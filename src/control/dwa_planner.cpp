@@ -216,7 +216,11 @@ LocalPlan DwaPlanner::Compute(const LocalPlanInput& input) {
   context.clearance_horizon_m = config_.clearance_horizon_m;
   const RollingWindow& window = *input.window;
   const Prediction prediction(input.obstacles, PredictionFor(input, config_.prediction));
-  const auto clearance = [&window](const Vec2& p) { return window.Clearance(p); };
+  // Inlined into the rollouts and the polygon's outline bound, where it is called (the paper
+  // family 2027x -> 2058x).
+  const auto clearance = [&window](const Vec2& p) __attribute__((always_inline)) {
+    return window.Clearance(p);
+  };
   const RobotLimits limits = LimitsFor(input, config_.limits, config_.window.period_s);
   DwaResult r = PlanWith(input.pose, input.twist, context, clearance, input.footprint_radius_m,
                          &prediction, limits, input.spare_arcs);
