@@ -243,9 +243,20 @@ std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
   };
   // A time budget makes the plan depend on the machine: such plans are not shared.
   if (config_.plan_budget.max_time_s > 0.0) return plan(&last_plan_status_);
-  // The map; from, goal, planner, radii, smoothing, spacing, expansions.
-  using Key = LargeKey<map::OccupancyGrid, Vec2, Vec2, std::string, std::vector<double>,
-                       planning::SmoothingConfig, double, std::int64_t>;
+  struct Key {
+    map::OccupancyGrid map;
+    Vec2 from_m, goal_m;
+    std::string planner;
+    std::vector<double> radii_m;
+    planning::SmoothingConfig smoothing;
+    double spacing_m;
+    std::int64_t max_expansions;
+    bool operator==(const Key& o) const {
+      return from_m == o.from_m && goal_m == o.goal_m && planner == o.planner &&
+             radii_m == o.radii_m && smoothing == o.smoothing && spacing_m == o.spacing_m &&
+             max_expansions == o.max_expansions && map == o.map;
+    }
+  };
   struct Planned {
     std::optional<GlobalPath> path;
     planning::PlanStatus status;
@@ -255,9 +266,8 @@ std::optional<GlobalPath> FusionPlanner::FirstPlan(const Vec2& from_m) {
   static SharedCache<Key, Planned> cache(8, std::size_t{64} << 20,
                                          [](const Planned& p) { return p.bytes; });
   const auto planned = cache.Get(
-      Key::Probe{planning_map_,
-                 {from_m, goal_m_, config_.global_planner, inflation_radii_m(), config_.smoothing,
-                  config_.tracking.spacing_m, config_.plan_budget.max_expansions}},
+      Key{planning_map_, from_m, goal_m_, config_.global_planner, inflation_radii_m(),
+          config_.smoothing, config_.tracking.spacing_m, config_.plan_budget.max_expansions},
       [&] {
         Planned p;
         p.status = planning::PlanStatus::kSuccess;

@@ -96,12 +96,18 @@ RollingWindow::FineMap RollingWindow::MakeFineMap(const map::OccupancyGrid& know
 
 std::shared_ptr<const RollingWindow::FineMap> RollingWindow::SharedFineMap(
     const map::OccupancyGrid& known, int subdivision) {
-  using Key = LargeKey<map::OccupancyGrid, int>;  // the known map, the subdivision
+  struct Key {
+    map::OccupancyGrid known;
+    int subdivision;
+    bool operator==(const Key& other) const {
+      return subdivision == other.subdivision && known == other.known;
+    }
+  };
   // The last 4 maps, up to 256 MiB of fine maps.
   static SharedCache<Key, FineMap> cache(4, std::size_t{256} << 20, [](const FineMap& f) {
     return f.grid.cell_count() * (sizeof(double) + 1);
   });
-  return cache.Get(Key::Probe{known, {subdivision}}, [&] {
+  return cache.Get(Key{known, subdivision}, [&] {
     return MakeFineMap(known, subdivision, 0, 0, std::int64_t{known.width()} * subdivision,
                        std::int64_t{known.height()} * subdivision, true);
   });

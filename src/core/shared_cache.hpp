@@ -11,28 +11,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace navbed {
-
-/// A SharedCache key of one large part (a map, compared whole) and small ones, with its Probe:
-/// the same parts with the large one by reference. A lookup passes the probe; the large part
-/// is copied into a key only when the lookup misses (a 0.02 m map is 640 KB: its copy cost
-/// more than its comparison, most of it in the first writes to fresh pages).
-template <typename Large, typename... Small>
-struct LargeKey {
-  struct Probe {
-    const Large& large;
-    std::tuple<Small...> small;
-  };
-  explicit LargeKey(const Probe& probe) : large(probe.large), small(probe.small) {}
-  bool operator==(const Probe& probe) const { return small == probe.small && large == probe.large; }
-
-  Large large;
-  std::tuple<Small...> small;
-};
 
 template <typename Key, typename Value>
 class SharedCache {
@@ -43,20 +25,18 @@ class SharedCache {
               std::function<std::size_t(const Value&)> bytes)
       : max_entries_(max_entries), budget_bytes_(budget_bytes), bytes_(std::move(bytes)) {}
 
-  /// The value of the key `probe` stands for: the cached one, or make() (called without the
-  /// lock held). `probe` is a Key or what a Key compares with (`key == probe`) and is made from
-  /// (`Key(probe)`), say a LargeKey's Probe: made only on a miss, so that a hit copies no map.
-  template <typename Probe, typename Make>
-  std::shared_ptr<const Value> Get(const Probe& probe, Make&& make) {
+  /// The value of `key`: the cached one, or make() (called without the lock held).
+  template <typename Make>
+  std::shared_ptr<const Value> Get(const Key& key, Make&& make) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const Entry& e : entries_) {
-        if (e.key == probe) return e.value;
+        if (e.key == key) return e.value;
       }
     }
     std::shared_ptr<const Value> value = std::make_shared<const Value>(make());
     std::lock_guard<std::mutex> lock(mutex_);
-    entries_.insert(entries_.begin(), Entry{Key(probe), value});
+    entries_.insert(entries_.begin(), Entry{key, value});
     std::size_t total = 0, keep = 0;
     for (; keep < entries_.size() && keep < max_entries_; ++keep) {
       total += bytes_(*entries_[keep].value);

@@ -46,7 +46,14 @@ double ThreadCpuSeconds() {
 /// episodes of one map, start and goal without unknown obstacles (their truth is the known
 /// map) share one computation (the last 8, up to 64 MiB of maps).
 double ShortestPathM(const map::OccupancyGrid& truth, Cell start, Cell goal, double radius_m) {
-  using Key = LargeKey<map::OccupancyGrid, Cell, Cell, double>;  // truth, start, goal, radius
+  struct Key {
+    map::OccupancyGrid truth;
+    Cell start, goal;
+    double radius_m;
+    bool operator==(const Key& o) const {
+      return start == o.start && goal == o.goal && radius_m == o.radius_m && truth == o.truth;
+    }
+  };
   struct Length {
     double m;
     std::size_t bytes;
@@ -54,7 +61,7 @@ double ShortestPathM(const map::OccupancyGrid& truth, Cell start, Cell goal, dou
   static SharedCache<Key, Length> cache(8, std::size_t{64} << 20,
                                         [](const Length& l) { return l.bytes; });
   return cache
-      .Get(Key::Probe{truth, {start, goal, radius_m}},
+      .Get(Key{truth, start, goal, radius_m},
            [&] {
              const planning::PlanResult r =
                  planning::PlanForDisc(*planning::MakeGridPlanner("theta"), truth,

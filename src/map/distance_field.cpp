@@ -355,12 +355,18 @@ OccupancyGrid Inflate(const OccupancyGrid& grid, double radius_m) {
 
 std::shared_ptr<const DistanceField> SharedDistanceField(const OccupancyGrid& grid,
                                                          DistanceFieldOptions options) {
-  using Key = LargeKey<OccupancyGrid, bool, double>;  // options: outside_is_blocked, cap_m
+  struct Key {
+    OccupancyGrid grid;
+    DistanceFieldOptions options;
+    bool operator==(const Key& o) const {
+      return options.outside_is_blocked == o.options.outside_is_blocked &&
+             options.cap_m == o.options.cap_m && grid == o.grid;
+    }
+  };
   static SharedCache<Key, DistanceField> cache(
       8, std::size_t{512} << 20,
       [](const DistanceField& f) { return f.distances_m().size() * sizeof(double); });
-  return cache.Get(Key::Probe{grid, {options.outside_is_blocked, options.cap_m}},
-                   [&] { return DistanceField(grid, options); });
+  return cache.Get(Key{grid, options}, [&] { return DistanceField(grid, options); });
 }
 
 }  // namespace navbed::map

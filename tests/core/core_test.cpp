@@ -11,7 +11,6 @@
 #include "core/footprint.hpp"
 #include "core/geometry.hpp"
 #include "core/rng.hpp"
-#include "core/shared_cache.hpp"
 #include "core/text.hpp"
 
 namespace navbed {
@@ -191,32 +190,4 @@ TEST(ConvexFootprint, ProblemsAndRadii) {
 }
 
 }  // namespace
-TEST(SharedCache, AProbeHitCopiesNothingAndAMissCopiesOnce) {
-  // A large part that counts its copies; equal by value.
-  struct Large {
-    int value = 0;
-    int* copies = nullptr;
-    Large(int v, int* c) : value(v), copies(c) {}
-    Large(const Large& o) : value(o.value), copies(o.copies) { ++*copies; }
-    Large(Large&&) = default;  // (the cache moves its entries: not copies)
-    Large& operator=(Large&&) = default;
-    Large& operator=(const Large&) = delete;
-    bool operator==(const Large& o) const { return value == o.value; }
-  };
-  int copies = 0, made = 0;
-  using Key = LargeKey<Large, int>;
-  SharedCache<Key, int> cache(4, 1 << 20, [](const int&) { return std::size_t{4}; });
-  const Large seven(7, &copies);
-  const auto make = [&] { return ++made; };
-  EXPECT_EQ(*cache.Get(Key::Probe{seven, {1}}, make), 1);
-  EXPECT_EQ(copies, 1);  // into the new key
-  EXPECT_EQ(*cache.Get(Key::Probe{seven, {1}}, make), 1);
-  EXPECT_EQ(*cache.Get(Key::Probe{Large(7, &copies), {1}}, make), 1);  // equal, not the same
-  EXPECT_EQ(copies, 1);
-  EXPECT_EQ(made, 1);
-  EXPECT_EQ(*cache.Get(Key::Probe{seven, {2}}, make), 2);  // a small part differs: a miss
-  EXPECT_EQ(*cache.Get(Key::Probe{Large(8, &copies), {1}}, make), 3);  // the large one does
-  EXPECT_EQ(copies, 3);
-}
-
 }  // namespace navbed
