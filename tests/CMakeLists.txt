@@ -29,7 +29,7 @@ navbed_test(map_test
   SOURCES map/distance_field_test.cpp map/map_io_test.cpp map/moving_ai_scen_test.cpp
           map/import_test.cpp map/rectangles_test.cpp map/incremental_inflation_test.cpp
           map/grid_traversal_test.cpp map/block_grid_test.cpp
-          map/connectivity_test.cpp
+          map/connectivity_test.cpp map/occupancy_grid_test.cpp
   DEPS navbed_map)
 navbed_test(scenario_test
   SOURCES scenario/scenario_io_test.cpp

@@ -30,11 +30,34 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, Vec2 or
                width, height);
   NAVBED_CHECK(std::isfinite(resolution_m) && resolution_m > 0.0, resolution_m);
   NAVBED_CHECK(origin_m.allFinite(), origin_m.x(), origin_m.y());
-  cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  cells_ = std::make_shared<std::vector<std::uint8_t>>(cell_count(), std::uint8_t{0});
+  data_ = cells_->data();
+}
+
+OccupancyGrid& OccupancyGrid::operator=(OccupancyGrid&& other) noexcept {
+  if (this == &other) return *this;
+  width_ = std::exchange(other.width_, 0);
+  height_ = std::exchange(other.height_, 0);
+  resolution_m_ = std::exchange(other.resolution_m_, 1.0);
+  origin_m_ = std::exchange(other.origin_m_, Vec2::Zero());
+  cells_ = std::move(other.cells_);
+  data_ = std::exchange(other.data_, nullptr);
+  return *this;
+}
+
+const std::vector<std::uint8_t>& OccupancyGrid::cells() const {
+  static const std::vector<std::uint8_t> kNone;
+  return cells_ ? *cells_ : kNone;
+}
+
+void OccupancyGrid::Unshare() {
+  cells_ = std::make_shared<std::vector<std::uint8_t>>(*cells_);
+  data_ = cells_->data();
 }
 
 std::size_t OccupancyGrid::BlockedCount() const {
-  return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
+  const std::vector<std::uint8_t>& cells = this->cells();
+  return static_cast<std::size_t>(std::count(cells.begin(), cells.end(), std::uint8_t{1}));
 }
 
 bool SubdivisionFits(const OccupancyGrid& coarse, int subdivision) {

@@ -5,13 +5,19 @@
 /// origin + ((i + 0.5) * res, (j + 0.5) * res). Storage is row-major from the bottom row, one
 /// byte per cell. File formats whose rows run from the top are flipped once, in their loader.
 /// Unknown space (ROS trinary maps) is resolved to free or blocked when a map is loaded, so a
-/// grid only ever answers "free" or "blocked". Cheap to copy for small maps; immutable in use.
+/// grid only ever answers "free" or "blocked". Copies share their cells until one of them is
+/// edited (SetBlocked copies them first when they are shared): the planner, its rolling window,
+/// the world and the caches' keys all hold the same map, and a 0.02 m map is 640 KB, whose
+/// copy costs more in first writes to fresh pages than in the copying.
 
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/check.hpp"
@@ -35,6 +41,11 @@ class OccupancyGrid {
  public:
   /// An empty 0x0 grid; useful only as a placeholder.
   OccupancyGrid() = default;
+  OccupancyGrid(const OccupancyGrid&) = default;  // shares the cells
+  OccupancyGrid& operator=(const OccupancyGrid&) = default;
+  /// The source is left an empty 0x0 grid.
+  OccupancyGrid(OccupancyGrid&& other) noexcept { *this = std::move(other); }
+  OccupancyGrid& operator=(OccupancyGrid&& other) noexcept;
   /// A grid of free cells. Preconditions (checked): size within CheckGridSizeOrThrow's limits,
   /// resolution finite and > 0, origin finite.
   OccupancyGrid(int width, int height, double resolution_m, Vec2 origin_m = Vec2::Zero());
@@ -45,7 +56,9 @@ class OccupancyGrid {
   double resolution_m() const { return resolution_m_; }
   /// World position of the lower-left corner of cell (0, 0), m.
   const Vec2& origin_m() const { return origin_m_; }
-  std::size_t cell_count() const { return cells_.size(); }
+  std::size_t cell_count() const {
+    return static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  }
 
   bool InBounds(Cell c) const { return c.i >= 0 && c.j >= 0 && c.i < width_ && c.j < height_; }
   /// Row-major index from the bottom row. Precondition: InBounds(c) (not checked here).
@@ -58,13 +71,18 @@ class OccupancyGrid {
                 static_cast<int>(index / static_cast<std::size_t>(width_))};
   }
   /// True when c is blocked, or outside the grid: the map's border is closed.
-  bool IsBlocked(Cell c) const { return !InBounds(c) || cells_[Index(c)] != 0; }
+  bool IsBlocked(Cell c) const { return !InBounds(c) || data_[Index(c)] != 0; }
   bool IsFree(Cell c) const { return !IsBlocked(c); }
   /// Marks an in-bounds cell (checked) blocked or free.
   /// Inline: map edits (inflation stamps, sensed cells) are made cell by cell.
   void SetBlocked(Cell c, bool blocked) {
     NAVBED_CHECK(InBounds(c), c.i, c.j, width_, height_);
-    cells_[Index(c)] = blocked ? 1 : 0;
+    if (cells_.use_count() > 1) {
+      Unshare();
+    } else {  // the last other owner's reads, if any, come before this write
+      std::atomic_thread_fence(std::memory_order_acquire);
+    }
+    data_[Index(c)] = blocked ? 1 : 0;
   }
 
   /// Centre of cell c in the world frame, m. Defined for any c, in bounds or not.
@@ -83,12 +101,12 @@ class OccupancyGrid {
 
   std::size_t BlockedCount() const;
   /// One byte per cell, row-major from the bottom row: 0 free, 1 blocked.
-  const std::vector<std::uint8_t>& cells() const { return cells_; }
+  const std::vector<std::uint8_t>& cells() const;
 
+  /// The same size, placement and cells (grids sharing their cells compare without a look).
   friend bool operator==(const OccupancyGrid& a, const OccupancyGrid& b) {
-    return a.width_ == b.width_ && a.height_ == b.height_ &&
-           a.resolution_m_ == b.resolution_m_ && a.origin_m_ == b.origin_m_ &&
-           a.cells_ == b.cells_;
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.resolution_m_ == b.resolution_m_ &&
+           a.origin_m_ == b.origin_m_ && (a.cells_ == b.cells_ || a.cells() == b.cells());
   }
 
  private:
@@ -96,7 +114,13 @@ class OccupancyGrid {
   int height_ = 0;
   double resolution_m_ = 1.0;
   Vec2 origin_m_ = Vec2::Zero();
-  std::vector<std::uint8_t> cells_;
+  /// Gives this grid its own copy of the cells (before an edit, when they are shared).
+  void Unshare();
+  /// The cells (null for an empty grid), shared by copies; data_ is cells_->data(). A grid
+  /// edits them only as their one owner (use_count 1): another owner may be reading them in
+  /// another thread, so shared cells are never written in place.
+  std::shared_ptr<std::vector<std::uint8_t>> cells_;
+  std::uint8_t* data_ = nullptr;
 };
 
 /// Whether `coarse` with each cell split into subdivision x subdivision cells is a grid:
