@@ -151,13 +151,14 @@ void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig
     buffer.clear();
     centres = &buffer;
   }
-  // First every pose, in a loop without a call (its values stay in registers), ...
-  thread_local std::vector<Vec2> polygon_headings;  // (touched only for a polygon: see above)
+  // A polygon's outline needs each pose's heading (touched only then, as the centres above).
   std::vector<Vec2>* headings = nullptr;
   if (config.polygon) {
-    polygon_headings.clear();
-    headings = &polygon_headings;
+    thread_local std::vector<Vec2> buffer;
+    buffer.clear();
+    headings = &buffer;
   }
+  // First every pose, in a loop without a call (its values stay in registers), ...
   double c = c0, s = s0;
   for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
     const double t = k * config.step_s;
