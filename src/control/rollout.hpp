@@ -110,6 +110,40 @@ void Predict(const Prediction& prediction, const std::vector<Vec2>& centres, dou
              double speed_mps, double radius_m, Rollout& rollout);
 }  // namespace detail
 
+namespace detail {
+/// SimulateInto's first pass: the poses of `command`'s arc from `start`, one each `step_s`,
+/// steps 1 to `steps` into `poses`, their positions to `total` (>= steps) steps into `centres`
+/// and their headings' cosines and sines into `headings` (each if not null). The heading's
+/// cosine and sine advance by a rotation of w * step each step (one sincos per rollout instead
+/// of one per step); the position is the exact arc (or line) from the start.
+inline void MakeArc(const Pose2& start, const Twist2& command, double step_s,
+                    const RolloutTrig& trig, int steps, int total, std::vector<Pose2>& poses,
+                    std::vector<Vec2>* centres, std::vector<Vec2>* headings) {
+  const double v = command.v_mps, w = command.w_radps;
+  const double c0 = trig.cos_yaw, s0 = trig.sin_yaw;
+  const double cd = trig.cos_step, sd = trig.sin_step;
+  const bool straight = std::abs(w) < 1e-9;
+  double c = c0, s = s0;
+  for (int k = 1; k <= total; ++k) {
+    const double t = k * step_s;
+    const double c_next = c * cd - s * sd;
+    s = s * cd + c * sd;
+    c = c_next;
+    Pose2 pose;
+    pose.yaw_rad = start.yaw_rad + w * t;
+    if (straight) {
+      pose.p_m = start.p_m + v * t * Vec2(c0, s0);
+    } else {  // the exact arc of radius v / w
+      pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
+    }
+    if (centres) centres->push_back(pose.p_m);
+    if (k > steps) continue;  // beyond the rollout's own horizon: the moving obstacles only
+    poses.push_back(pose);
+    if (headings) headings->push_back(Vec2(c, s));
+  }
+}
+}  // namespace detail
+
 /// Simulate for any callable `clearance` (double(const Vec2&)) into `rollout`, which it resets
 /// (keeping its poses' memory: a planner rolling out as many commands every cycle allocates
 /// nothing once its rollouts have grown). The rolling window's own lookup is called directly,
@@ -127,11 +161,6 @@ void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig
   const int steps = static_cast<int>(std::ceil(config.horizon_s / config.step_s - 1e-9));
   rollout.poses.reserve(static_cast<std::size_t>(steps));
   const double v = command.v_mps, w = command.w_radps;
-  // The heading's cosine and sine advance by a rotation of w * step each step (one sincos per
-  // rollout instead of one per step); the position is the exact arc (or line) from the start.
-  const double c0 = trig.cos_yaw, s0 = trig.sin_yaw;
-  const double cd = trig.cos_step, sd = trig.sin_step;
-  const bool straight = std::abs(w) < 1e-9;
   // Turning on the spot: a disc stays where it is, one query serves all steps.
   const bool still = v == 0.0 && !config.polygon;
   const double still_clearance = still ? clearance(start.p_m) : 0.0;
@@ -159,24 +188,8 @@ void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig
     headings = &buffer;
   }
   // First every pose, in a loop without a call (its values stay in registers), ...
-  double c = c0, s = s0;
-  for (int k = 1; k <= std::max(steps, moving_steps); ++k) {
-    const double t = k * config.step_s;
-    const double c_next = c * cd - s * sd;
-    s = s * cd + c * sd;
-    c = c_next;
-    Pose2 pose;
-    pose.yaw_rad = start.yaw_rad + w * t;
-    if (straight) {
-      pose.p_m = start.p_m + v * t * Vec2(c0, s0);
-    } else {  // the exact arc of radius v / w
-      pose.p_m = start.p_m + (v / w) * Vec2(s - s0, c0 - c);
-    }
-    if (moving) centres->push_back(pose.p_m);
-    if (k > steps) continue;  // beyond the rollout's own horizon: the moving obstacles only
-    rollout.poses.push_back(pose);
-    if (headings) headings->push_back(Vec2(c, s));
-  }
+  detail::MakeArc(start, command, config.step_s, trig, steps, std::max(steps, moving_steps),
+                  rollout.poses, centres, headings);
   // ... then the footprint's clearance along them, up to the first contact.
   double skip_until_m = -1.0, min_clearance_m = rollout.min_clearance_m;
   for (int k = 1; k <= steps; ++k) {
@@ -188,7 +201,8 @@ void SimulateInto(const Pose2& start, const Twist2& command, const RolloutConfig
     const double floor_m = std::min(enough, min_clearance_m);
     double surface = still_clearance - config.radius_m;
     if (!still) {
-      const Vec2 heading = headings ? (*headings)[static_cast<std::size_t>(k - 1)] : Vec2(c0, s0);
+      const Vec2 heading = headings ? (*headings)[static_cast<std::size_t>(k - 1)]
+                                    : Vec2(trig.cos_yaw, trig.sin_yaw);  // (a disc: unread)
       surface = FootprintSurface(pose, heading.x(), heading.y(), clearance(pose.p_m), config,
                                  clearance, floor_m, 0.5 * sweep_mps * config.step_s);
     }
